@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(chord VERSION 0.1.0 LANGUAGES CXX)
+
+# chord: nonlinear static and dynamic analysis of framed structures.
+# Thin kernel (kernel/) + run-time plugins (plugins/) loaded with Boost.DLL.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CHORD_WERROR "Treat warnings as errors" ON)
+option(CHORD_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(CHORD_BUILD_TESTS "Build the test suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Build-tree layout mirrors the install layout: bin/chord, lib/libchord_kernel.so,
+# lib/chord/plugins/*.so (the built-in plugin folder, found relative to the executable).
+include(GNUInstallDirs)
+set(CHORD_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/chord/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CHORD_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${CHORD_PLUGIN_SUBDIR}")
+
+add_library(chord_warnings INTERFACE)
+target_compile_options(chord_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+if(CHORD_WERROR)
+  target_compile_options(chord_warnings INTERFACE -Werror)
+endif()
+if(CHORD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/ChordPlugin.cmake)
+
+add_subdirectory(kernel)
+add_subdirectory(plugins)
+
+if(CHORD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

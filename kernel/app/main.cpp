@@ -1,0 +1,183 @@
+// chord — nonlinear static and dynamic analysis of framed structures.
+// Command line (config-format.md): run | check | plugins | describe, with documented exit codes.
+
+#include <chord/describe.hpp>
+#include <chord/model_builder.hpp>
+#include <chord/plugin_loader.hpp>
+#include <chord/results.hpp>
+#include <chord/run_settings.hpp>
+#include <chord/static_analysis.hpp>
+#include <chord/version.hpp>
+#include <chord/yaml_reader.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace chord;
+
+void usage(std::ostream& out) {
+  out << "chord " CHORD_VERSION_STRING " — nonlinear analysis of framed structures\n\n"
+         "usage:\n"
+         "  chord run FILE.yaml [--out DIR] [--quiet]   run an analysis\n"
+         "  chord check FILE.yaml                       read and validate only\n"
+         "  chord plugins                               list registered names\n"
+         "  chord describe NAME                         parameters of NAME (also: phase, "
+         "solution, output)\n\n"
+         "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
+         "4 internal error\n";
+}
+
+struct Options {
+  std::string command;
+  std::string file;
+  std::string out;
+  bool quiet = false;
+};
+
+/// Plugins named in the run file, relative to the run file's folder.
+void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
+                           Registry& registry) {
+  const Value* plugins = root.find("plugins");
+  if (!plugins || plugins->is_null()) return;
+  if (!plugins->is_sequence())
+    throw InputError(plugins->mark(), "plugins", "expected a list of library files or folders");
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  for (const Value& p : plugins->items()) {
+    std::filesystem::path path = p.as_string("plugins");
+    if (path.is_relative()) path = base / path;
+    try {
+      libraries.load(path, registry);
+    } catch (const PluginError& e) {
+      throw PluginError(p.mark().str() + ": " + e.what());
+    }
+  }
+}
+
+int run_or_check(const Options& options, PluginLibraries& libraries, Registry& registry) {
+  const Value root = read_yaml_file(options.file);
+  load_run_file_plugins(root, options.file, libraries, registry);
+  Model model = build_model(root, registry);
+  const RunSettings settings = read_run_settings(root, model);
+  if (options.command == "check") {
+    std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
+              << model.elements().size() << " elements, " << settings.phases.size()
+              << " phase(s)\n";
+    return exit_success;
+  }
+  std::filesystem::path directory = options.out;
+  if (directory.empty()) directory = settings.output.directory;
+  if (directory.empty())
+    directory = std::filesystem::path("results") / std::filesystem::path(options.file).stem();
+  std::vector<std::string> tracks;
+  for (const Track& t : settings.output.track) tracks.push_back(t.name);
+
+  const auto start = std::chrono::steady_clock::now();
+  ResultsWriter results(directory, tracks, options.quiet);
+  RunSummary summary;
+  summary.title = settings.title;
+  for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
+  results.log("chord " CHORD_VERSION_STRING ": " + options.file +
+              (settings.title.empty() ? "" : " — " + settings.title));
+  results.log(std::to_string(model.num_nodes()) + " nodes, " +
+              std::to_string(model.elements().size()) + " elements; results in " +
+              directory.string());
+  auto finish = [&] {
+    summary.elements.clear();
+    for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
+    summary.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    results.write_summary(summary);
+  };
+  try {
+    run_static_analysis(model, settings, results, summary);
+  } catch (const std::exception& e) {
+    summary.status = "failed";
+    summary.message = e.what();
+    results.log("analysis failed: " + summary.message);
+    finish();
+    return exit_internal;
+  }
+  finish();
+  results.log("status: " + summary.status + " — " + summary.message + " (" +
+              std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
+              " iterations, " + std::to_string(summary.wall_seconds) + " s)");
+  return summary.status == "completed" ? exit_success : exit_stopped;
+}
+
+int list_plugins(const Registry& registry) {
+  for (const RegistryEntry* e : registry.entries())
+    std::cout << e->name << "\t" << to_string(e->kind) << "\t" << e->library << "\n";
+  return exit_success;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  Options options;
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size()) {
+      options.out = args[++i];
+    } else if (args[i] == "--quiet" || args[i] == "-q") {
+      options.quiet = true;
+    } else if (args[i] == "--help" || args[i] == "-h") {
+      usage(std::cout);
+      return exit_success;
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      std::cerr << "chord: unknown option '" << args[i] << "'\n";
+      usage(std::cerr);
+      return exit_bad_input;
+    } else {
+      positional.push_back(args[i]);
+    }
+  }
+  if (positional.empty()) {
+    usage(std::cerr);
+    return exit_bad_input;
+  }
+  options.command = positional[0];
+  const bool needs_file = options.command == "run" || options.command == "check";
+  const bool needs_name = options.command == "describe";
+  if (!needs_file && !needs_name && options.command != "plugins") {
+    std::cerr << "chord: unknown command '" << options.command << "'\n";
+    usage(std::cerr);
+    return exit_bad_input;
+  }
+  if ((needs_file || needs_name) && positional.size() != 2) {
+    std::cerr << "chord " << options.command << ": expected one " << (needs_file ? "FILE" : "NAME")
+              << "\n";
+    return exit_bad_input;
+  }
+  if (needs_file) options.file = positional[1];
+
+  // Libraries outlive the registry and every object made through it (their code lives there).
+  PluginLibraries libraries;
+  Registry registry;
+  try {
+    libraries.load_standard(registry);
+    if (options.command == "plugins") return list_plugins(registry);
+    if (options.command == "describe") {
+      if (!describe(std::cout, registry, positional[1])) {
+        std::cerr << "chord describe: nothing is registered as '" << positional[1] << "'\n";
+        return exit_bad_input;
+      }
+      return exit_success;
+    }
+    return run_or_check(options, libraries, registry);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const PluginError& e) {
+    std::cerr << "plugin error: " << e.what() << "\n";
+    return exit_plugin;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_internal;
+  }
+}

@@ -1,0 +1,48 @@
+#pragma once
+/// \file assembler.hpp
+/// Assembly (thesis eq. 7.23): every element is given its trial displacements and returns
+/// global forces and tangent; forces are summed into the structure resistance, tangents are
+/// kept per element for the frontal solver, which assembles them in the element order.
+
+#include <chord/element.hpp>
+#include <chord/model.hpp>
+
+#include <vector>
+
+namespace chord {
+
+class Assembler {
+ public:
+  explicit Assembler(Model& model);
+
+  /// Re-read the model's elements and freedoms (after elements are added or replaced).
+  void refresh();
+
+  /// Evaluate every element at trial displacements U (committed: Uc). Fills `resistance`
+  /// (size num_freedoms) and, when want_tangent, the element tangents.
+  /// Throws SolutionError naming the element on NaN/Inf or on a plugin exception.
+  void evaluate(const Vector& U, const Vector& Uc, bool want_tangent, Vector& resistance);
+
+  /// The tangent of element e from the last evaluate() with want_tangent.
+  const Matrix& tangent(std::size_t e) const { return tangents_[e]; }
+  /// Freedom-carrying nodes of each element (for ordering and the front).
+  const std::vector<std::vector<int>>& element_nodes() const { return element_nodes_; }
+  /// Global freedoms of element e.
+  const std::vector<int>& element_freedoms(std::size_t e) const { return freedoms_[e]; }
+
+  void commit();
+  void revert();
+
+  /// "element 7 (quartic)"
+  std::string describe(std::size_t e) const;
+
+ private:
+  Model& model_;
+  std::vector<std::vector<int>> element_nodes_;
+  std::vector<std::vector<int>> freedoms_;
+  std::vector<Matrix> tangents_;
+  ElementResponse response_;
+  Vector total_, increment_;
+};
+
+}  // namespace chord

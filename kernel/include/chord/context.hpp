@@ -1,0 +1,40 @@
+#pragma once
+/// \file context.hpp
+/// What a plugin factory may ask of the model while it builds an object.
+
+#include <chord/material.hpp>
+#include <chord/params.hpp>
+#include <chord/section.hpp>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace chord {
+
+/// Given to element factories.
+class ElementContext {
+ public:
+  virtual ~ElementContext() = default;
+  virtual int dimension() const = 0;
+  /// The element's connectivity (model node indices) as given in the run file.
+  virtual const std::vector<int>& nodes() const = 0;
+  /// Initial coordinates of a model node (z = 0 in 2D).
+  virtual Eigen::Vector3d coordinates(int node) const = 0;
+  /// Model node index of a node_ref parameter (validated by the kernel).
+  virtual int node_parameter(const ParamSet& params, const std::string& name) const = 0;
+  /// Sections and materials by name (validated by the kernel for *_ref parameters).
+  virtual const Section& section(const std::string& name) const = 0;
+  virtual std::unique_ptr<UniaxialMaterial> material(const std::string& name) const = 0;
+};
+
+/// Given to section factories.
+class SectionContext {
+ public:
+  virtual ~SectionContext() = default;
+  virtual std::unique_ptr<UniaxialMaterial> material(const std::string& name) const = 0;
+};
+
+}  // namespace chord

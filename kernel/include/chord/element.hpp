@@ -1,0 +1,74 @@
+#pragma once
+/// \file element.hpp
+/// The element interface: the only thing the kernel knows about an element.
+///
+/// The kernel gives an element the trial displacements of its freedoms; the element
+/// gives back global forces and the global tangent. After equilibrium the kernel commits
+/// every element; after a failed step it reverts them. Elements keep their own trial and
+/// committed state (never globals).
+
+#include <Eigen/Core>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chord {
+
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::MatrixXd;
+
+/// Velocities and accelerations of the element's freedoms at the trial (dynamic runs only).
+struct ElementKinematics {
+  Eigen::Ref<const Vector> velocity;
+  Eigen::Ref<const Vector> acceleration;
+};
+
+/// Trial displacements of the element's freedoms, in the order of nodes() with the
+/// model's freedoms per node (2D: ux uy rz; 3D: ux uy uz rx ry rz) for each node.
+struct ElementTrial {
+  Eigen::Ref<const Vector> total;      ///< from the initial configuration (thesis 7.24, 2D)
+  Eigen::Ref<const Vector> increment;  ///< from the last committed state (thesis 7.24, 3D)
+  const ElementKinematics* kinematics = nullptr;  ///< null in static analysis
+  bool want_tangent = true;            ///< false: forces only (tangent may be left empty)
+};
+
+/// What an element returns for a trial. Structural elements fill `force`/`stiffness`;
+/// non-structural dynamic elements (mass, damping) fill the inertia or damping parts.
+/// Empty vectors/matrices mean "no contribution". The kernel combines them with the
+/// time integrator's weights and effective-stiffness factors (thesis eq. 6.4, 6.6).
+struct ElementResponse {
+  Vector force;          ///< resistance forces (global, element freedoms)
+  Matrix stiffness;      ///< tangent of `force` with respect to the displacements
+  Vector damping_force;  ///< damping forces C·v
+  Matrix damping;        ///< tangent of damping_force with respect to velocities
+  Vector inertia_force;  ///< inertia forces M·a
+  Matrix mass;           ///< tangent of inertia_force with respect to accelerations
+  void clear();
+};
+
+/// Named scalar quantities an element reports for output (committed state only).
+using ElementReport = std::vector<std::pair<std::string, double>>;
+
+class Element {
+ public:
+  virtual ~Element() = default;
+
+  /// Model node indices carrying the element's freedoms, in freedom order.
+  virtual const std::vector<int>& nodes() const = 0;
+
+  /// Forces and tangent for a trial. Must not change the committed state.
+  virtual void compute(const ElementTrial& trial, ElementResponse& response) = 0;
+  /// Accept the last trial as the committed (equilibrium) state.
+  virtual void commit() = 0;
+  /// Discard trial state: the next compute() starts from the committed state.
+  virtual void revert() = 0;
+
+  /// Committed state for output (e.g. chord forces, end forces, hinge state).
+  virtual ElementReport report() const { return {}; }
+  /// True for mass/damping elements: they never take part in subdivision and
+  /// contribute nothing in static analysis.
+  virtual bool is_structural() const { return true; }
+};
+
+}  // namespace chord

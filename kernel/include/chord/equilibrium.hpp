@@ -1,0 +1,80 @@
+#pragma once
+/// \file equilibrium.hpp
+/// One equilibrium step of proportional loading (thesis 7.1, 7.3.1): the structure state
+/// (trial and committed displacements and load factor), the iterations with a set number of
+/// stiffness reformations, the two right-hand sides of displacement control (eq. 7.4), the
+/// convergence norms (eq. 7.20–7.21) and the termination tests (eq. 7.22).
+
+#include <chord/assembler.hpp>
+#include <chord/frontal_solver.hpp>
+#include <chord/model.hpp>
+#include <chord/run_settings.hpp>
+
+#include <string>
+
+namespace chord {
+
+/// Applied loading P = base + λ·nominal (forces at free freedoms, displacements at fixed).
+struct LoadPattern {
+  Vector base_force, base_displacement;
+  Vector nominal_force, nominal_displacement;
+};
+
+/// What a step controls (thesis 7.1.1, 7.1.2 eq. 7.4–7.5).
+struct StepControl {
+  enum class Kind { load, displacement, element_displacement } kind = Kind::load;
+  double load_increment = 0.0;          ///< load control: Δλ
+  double displacement_increment = 0.0;  ///< displacement control: ΔU_f (or ΔU_f2 − ΔU_f1)
+  int freedom = -1, freedom2 = -1;
+};
+
+struct StepResult {
+  bool converged = false;
+  int iterations = 0;
+  double norm = 0.0;
+  std::string reason;  ///< why the step was terminated
+};
+
+class Equilibrium {
+ public:
+  Equilibrium(Model& model, const SolutionSettings& settings, std::vector<std::size_t> order);
+
+  /// Iterate one step from the committed state. On failure the trial state is left as it
+  /// was: call revert().
+  StepResult try_step(const StepControl& control);
+  void commit();
+  void revert();
+
+  /// Tangential response pU = K⁻¹·nominal at the committed state (eq. 7.4), with the
+  /// number of negative pivots of K (its stability sign).
+  Vector nominal_response(int& negative_pivots);
+
+  LoadPattern& load() { return load_; }
+  double load_factor() const { return lambda_c_; }
+  void set_load_factor(double lambda) { lambda_ = lambda_c_ = lambda; }
+  const Vector& displacements() const { return Uc_; }
+  /// Resistance forces at the committed state (reactions at restrained freedoms).
+  const Vector& resistance() const { return Fc_; }
+  const FrontalStatistics& front() const { return frontal_.statistics(); }
+  /// Fill reference values of the norm left at 0 from the loads and the model size.
+  void default_references();
+  const SolutionSettings& settings() const { return settings_; }
+
+ private:
+  double force_norm(const Vector& residual) const;
+  double displacement_norm(const Vector& du) const;
+  void factorize();
+
+  Model& model_;
+  SolutionSettings settings_;
+  Assembler assembler_;
+  FrontalSolver frontal_;
+  LoadPattern load_;
+  std::vector<bool> fixed_;
+  std::vector<bool> rotation_;
+  Vector U_, Uc_, F_, Fc_;
+  double lambda_ = 0.0, lambda_c_ = 0.0;
+  Eigen::MatrixXd rhs_;
+};
+
+}  // namespace chord

@@ -1,0 +1,96 @@
+#pragma once
+/// \file frontal_solver.hpp
+/// The frontal method (Irons 1970; thesis 7.3.2): element matrices are assembled in a given
+/// order into a dense front; a node's freedoms are eliminated as soon as its last element
+/// has been assembled. Restrained and prescribed freedoms are handled by row replacement
+/// (thesis 7.4): the row becomes the unit row and the right-hand side carries the required
+/// increment. The factors are kept, so further right-hand sides (displacement control's
+/// second system, modified Newton) are solved without reassembly.
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace chord {
+
+/// Freedom layout: global freedom number = node * dofs_per_node + local freedom.
+struct FrontalTopology {
+  int dofs_per_node = 3;
+  int num_nodes = 0;
+  std::vector<std::vector<int>> element_nodes;  ///< per element, node indices
+  std::vector<std::size_t> order;               ///< assembly order of the elements
+};
+
+struct FrontalStatistics {
+  int max_front_nodes = 0;     ///< largest number of nodes in the front
+  int max_front_freedoms = 0;  ///< largest number of freedoms in the front
+  int negative_pivots = 0;     ///< among free freedoms: the number of negative eigenvalues
+                               ///< of the tangent (Sylvester), used for stability checks
+};
+
+/// Thrown when a pivot is (numerically) zero: a mechanism. Names node and local freedom.
+class SingularPivot : public std::runtime_error {
+ public:
+  SingularPivot(int node, int freedom, double pivot);
+  int node() const { return node_; }
+  int freedom() const { return freedom_; }
+
+ private:
+  int node_;
+  int freedom_;
+};
+
+class FrontalSolver {
+ public:
+  /// Element matrix of element e (size: nodes of e × dofs_per_node, square).
+  using ElementMatrix = std::function<const Eigen::MatrixXd&(std::size_t element)>;
+
+  /// Set or change the topology (after subdivision). Freedoms of nodes without elements
+  /// are left out of the system: their solution is the prescribed value (or zero).
+  void set_topology(FrontalTopology topology);
+  const FrontalTopology& topology() const { return topology_; }
+
+  /// Assemble and reduce. `fixed[g]` marks restrained/prescribed global freedoms
+  /// (row replacement). Throws SingularPivot on a zero pivot.
+  void factorize(const ElementMatrix& element_matrix, const std::vector<bool>& fixed);
+
+  /// Solve with the stored factors, in place: each column of `rhs` (global freedom order)
+  /// holds forces at free freedoms and required displacement values at fixed ones;
+  /// on return it holds the displacements.
+  void solve(Eigen::Ref<Eigen::MatrixXd> rhs) const;
+
+  bool factorized() const { return factorized_; }
+  const FrontalStatistics& statistics() const { return statistics_; }
+
+ private:
+  struct EliminatedBlock;  // one node's pivot block with its rows/columns over the front
+  FrontalTopology topology_;
+  std::vector<EliminatedBlock> blocks_;
+  std::vector<bool> fixed_;
+  FrontalStatistics statistics_;
+  bool factorized_ = false;
+
+  // Elimination schedule of the topology (set_topology): per node the position in `order`
+  // of its last element (-1: no elements); per elimination, in sequence, the node and the
+  // number of other nodes in the front at that moment; the widest front in nodes.
+  std::vector<int> last_step_;
+  std::vector<int> elimination_node_;
+  std::vector<int> elimination_others_;
+  int front_nodes_bound_ = 0;
+  // Factors of all eliminated blocks (offsets in EliminatedBlock), reused between
+  // factorizations, and the front itself (capacity front_nodes_bound_ x dofs_per_node).
+  std::vector<double> factor_values_;
+  std::vector<int> factor_indices_;
+  Eigen::MatrixXd front_;
+
+ public:
+  FrontalSolver();
+  ~FrontalSolver();
+  FrontalSolver(FrontalSolver&&) noexcept;
+  FrontalSolver& operator=(FrontalSolver&&) noexcept;
+};
+
+}  // namespace chord

@@ -1,0 +1,31 @@
+#pragma once
+/// \file material.hpp
+/// Uniaxial material law: maps a strain increment (from the last committed state) to
+/// stress and tangent; commits after equilibrium, reverts after a failed step.
+
+#include <memory>
+
+namespace chord {
+
+struct MaterialResponse {
+  double stress = 0.0;
+  double tangent = 0.0;
+};
+
+class UniaxialMaterial {
+ public:
+  virtual ~UniaxialMaterial() = default;
+  /// Trial state for a total strain increment measured from the last committed state.
+  virtual MaterialResponse trial(double strain_increment) = 0;
+  /// Accept the current trial state as the committed state.
+  virtual void commit() = 0;
+  /// Return to the committed state (the next trial starts from it).
+  virtual void revert() = 0;
+  /// Initial (elastic) Young's modulus and shear modulus.
+  virtual double young_modulus() const = 0;
+  virtual double shear_modulus() const = 0;
+  /// An independent copy in the virgin state (one per monitoring point).
+  virtual std::unique_ptr<UniaxialMaterial> fresh_copy() const = 0;
+};
+
+}  // namespace chord

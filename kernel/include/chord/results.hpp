@@ -1,0 +1,66 @@
+#pragma once
+/// \file results.hpp
+/// Result files (config-format.md): history.csv, summary.json and progress.log, written
+/// as the run goes and flushed after every converged step, so a crash loses nothing that
+/// was already computed. Only committed (equilibrium) states are written.
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace chord {
+
+struct HistoryRow {
+  long step = 0;
+  int phase = 0;
+  double time = 0.0;
+  double load_factor = 0.0;
+  bool has_load_factor = true;
+  int level = 0;
+  int iterations = 0;
+  double norm = 0.0;
+  std::vector<double> tracked;
+};
+
+struct RunSummary {
+  std::string status = "failed";  ///< completed | stopped | failed
+  std::string message;
+  long steps = 0;
+  double max_load_factor = 0.0;
+  double min_load_factor = 0.0;
+  std::map<std::string, int> elements;
+  int max_front = 0;
+  double wall_seconds = 0.0;
+  long iterations = 0;
+  long step_reductions = 0;
+  std::string title;
+};
+
+class ResultsWriter {
+ public:
+  /// Creates the folder and opens the files; throws std::runtime_error when it cannot.
+  ResultsWriter(std::filesystem::path directory, const std::vector<std::string>& track_names,
+                bool quiet);
+  const std::filesystem::path& directory() const { return directory_; }
+
+  void write_step(const HistoryRow& row);
+  /// One line in progress.log (and on the terminal unless quiet).
+  void log(const std::string& line);
+  /// A line for progress.log only.
+  void log_file_only(const std::string& line);
+  /// (Re)write summary.json atomically.
+  void write_summary(const RunSummary& summary);
+
+ private:
+  std::filesystem::path directory_;
+  std::ofstream history_;
+  std::ofstream progress_;
+  bool quiet_;
+};
+
+/// JSON string escaping.
+std::string json_escape(const std::string& s);
+
+}  // namespace chord

@@ -1,0 +1,87 @@
+#pragma once
+/// \file run_settings.hpp
+/// The analysis and output parts of a run file, validated against the model.
+
+#include <chord/errors.hpp>
+#include <chord/model.hpp>
+#include <chord/params.hpp>
+#include <chord/value.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chord {
+
+/// The phase ends as soon as its quantity leaves [lower, upper] (thesis B.1.12.1).
+struct StopCondition {
+  enum class Quantity { load_factor, displacement } quantity = Quantity::load_factor;
+  int freedom = -1;  ///< global freedom for displacement
+  double lower = 0.0, upper = 0.0;
+  std::string label;  ///< for messages: "load factor", "node 3 uy"
+};
+
+/// Sign rule of the increment (thesis 7.5.1.9): follow the loading or the unloading path,
+/// or keep the sign as given.
+enum class SignRule { load, unload, keep };
+
+/// One proportional-loading phase (thesis 7.1).
+struct Phase {
+  enum class Control { load, displacement, element_displacement, automatic };
+  Control control = Control::load;
+  double increment = 0.0;  ///< load-factor or displacement increment per step
+  int steps = 0;           ///< number of level-0 steps (automatic: an upper bound)
+  SignRule sign = SignRule::keep;
+  int freedom = -1;                ///< displacement control: global freedom
+  int freedom2 = -1;               ///< element control: freedom at the element's second end
+  bool rotation = false;           ///< automatic: control by rotations instead of translations
+  bool element_control = false;    ///< automatic: element (differential) control
+  std::vector<StopCondition> stop;
+  SourceMark mark;
+  std::string label;  ///< "phase 2 (displacement control, node 3 uy)"
+};
+
+/// Iterative strategy and convergence criteria (thesis 7.3.1, B.1.13).
+struct SolutionSettings {
+  int iterations = 10;         ///< maximum iterations per step
+  int reformations = 10;       ///< stiffness reformations at the first iterations
+  int step_reduction = 4;      ///< n_R: sub-steps per reduction level, up to 3 levels
+  int divergence_check_after = 4;
+  double tolerance = 1.0e-6;
+  enum class Norm { force, displacement } norm = Norm::force;
+  double reference_force = 0.0;  ///< 0: the largest nominal (or initial) force, or 1
+  double reference_moment = 0.0;
+  double reference_translation = 0.0;
+  double reference_rotation = 0.0;
+  double max_norm = 1.0e10;
+};
+
+struct Track {
+  enum class Kind { displacement, reaction } kind = Kind::displacement;
+  int freedom = -1;
+  std::string name;  ///< column name: node3.uy, reaction.node1.uy
+};
+
+struct OutputSettings {
+  std::string directory;  ///< empty: results/<run file stem>
+  int every = 1;
+  std::vector<Track> track;
+};
+
+struct RunSettings {
+  std::string title;
+  std::string type = "static";  ///< static | time_history | dynamic | eigen
+  std::vector<Phase> phases;
+  SolutionSettings solution;
+  OutputSettings output;
+};
+
+/// Validate the `analysis:` and `output:` parts of a run file against the model.
+RunSettings read_run_settings(const Value& root, const Model& model);
+
+/// The kernel's own schemas for run-file blocks (for `chord describe` and the reference).
+const ParamSchema& phase_schema();
+const ParamSchema& solution_schema();
+const ParamSchema& output_schema();
+
+}  // namespace chord

@@ -1,0 +1,17 @@
+#pragma once
+/// \file static_analysis.hpp
+/// Static proportional loading (thesis 7.1): initial loads first, then the phases in order
+/// (load, displacement, element displacement and automatic control), each step re-applied
+/// in n_R sub-steps over up to three reduction levels when it fails (7.3.1.2).
+
+#include <chord/model.hpp>
+#include <chord/results.hpp>
+#include <chord/run_settings.hpp>
+
+namespace chord {
+
+/// Runs the analysis, writing results as it goes; fills `summary` (status, message, counts).
+void run_static_analysis(Model& model, const RunSettings& settings, ResultsWriter& results,
+                         RunSummary& summary);
+
+}  // namespace chord

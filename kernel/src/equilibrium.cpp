@@ -1,0 +1,223 @@
+#include <chord/equilibrium.hpp>
+#include <chord/errors.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace chord {
+
+Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
+                         std::vector<std::size_t> order)
+    : model_(model), settings_(settings), assembler_(model) {
+  const int n = model.num_freedoms();
+  FrontalTopology topology;
+  topology.dofs_per_node = model.freedoms_per_node();
+  topology.num_nodes = model.num_nodes();
+  topology.element_nodes = assembler_.element_nodes();
+  topology.order = std::move(order);
+  frontal_.set_topology(std::move(topology));
+  fixed_ = model.restrained();
+  rotation_.resize(static_cast<std::size_t>(n));
+  for (int g = 0; g < n; ++g)
+    rotation_[static_cast<std::size_t>(g)] = model.is_rotation(g % model.freedoms_per_node());
+  U_ = Uc_ = F_ = Fc_ = Vector::Zero(n);
+  load_.base_force = load_.base_displacement = Vector::Zero(n);
+  load_.nominal_force = load_.nominal_displacement = Vector::Zero(n);
+  rhs_.resize(n, 2);
+}
+
+void Equilibrium::default_references() {
+  double fmax = 0.0, mmax = 0.0;
+  for (const Vector* v : {&load_.nominal_force, &load_.base_force, &model_.initial_loads().force,
+                          &model_.nominal_loads().force})
+    for (Eigen::Index g = 0; g < v->size(); ++g) {
+      const double x = std::abs((*v)[g]);
+      if (rotation_[static_cast<std::size_t>(g)])
+        mmax = std::max(mmax, x);
+      else
+        fmax = std::max(fmax, x);
+    }
+  // Model size: the diagonal of the nodes' bounding box.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d hi = -lo;
+  for (const Node& node : model_.nodes()) {
+    lo = lo.cwiseMin(node.position);
+    hi = hi.cwiseMax(node.position);
+  }
+  const double size = model_.num_nodes() ? std::max((hi - lo).norm(), 1e-30) : 1.0;
+  if (settings_.reference_force <= 0.0) settings_.reference_force = fmax > 0.0 ? fmax : 1.0;
+  if (settings_.reference_moment <= 0.0)
+    settings_.reference_moment = mmax > 0.0 ? mmax : settings_.reference_force * size;
+  if (settings_.reference_translation <= 0.0) settings_.reference_translation = size;
+  if (settings_.reference_rotation <= 0.0) settings_.reference_rotation = 1.0;
+}
+
+double Equilibrium::force_norm(const Vector& residual) const {
+  // Eq. 7.20 (out-of-balance forces), free freedoms only.
+  double sum = 0.0;
+  for (Eigen::Index g = 0; g < residual.size(); ++g) {
+    if (fixed_[static_cast<std::size_t>(g)]) continue;
+    const double r = rotation_[static_cast<std::size_t>(g)] ? settings_.reference_moment
+                                                            : settings_.reference_force;
+    sum += (residual[g] / r) * (residual[g] / r);
+  }
+  return std::sqrt(sum);
+}
+
+double Equilibrium::displacement_norm(const Vector& du) const {
+  // Eq. 7.20 (iterative displacement increments).
+  double sum = 0.0;
+  for (Eigen::Index g = 0; g < du.size(); ++g) {
+    const double r = rotation_[static_cast<std::size_t>(g)] ? settings_.reference_rotation
+                                                            : settings_.reference_translation;
+    sum += (du[g] / r) * (du[g] / r);
+  }
+  return std::sqrt(sum);
+}
+
+void Equilibrium::factorize() {
+  frontal_.factorize([this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); },
+                     fixed_);
+}
+
+namespace {
+std::string pivot_message(const SingularPivot& p, const Model& model) {
+  std::ostringstream os;
+  os << "singular tangent (a mechanism or a limit point) at node " << model.node(p.node()).id
+     << " freedom " << model.freedom_names()[static_cast<std::size_t>(p.freedom())];
+  return os.str();
+}
+}  // namespace
+
+Vector Equilibrium::nominal_response(int& negative_pivots) {
+  assembler_.evaluate(Uc_, Uc_, true, F_);
+  factorize();
+  negative_pivots = frontal_.statistics().negative_pivots;
+  for (Eigen::Index g = 0; g < rhs_.rows(); ++g)
+    rhs_(g, 0) = fixed_[static_cast<std::size_t>(g)] ? load_.nominal_displacement[g]
+                                                     : load_.nominal_force[g];
+  Eigen::MatrixXd column = rhs_.col(0);
+  frontal_.solve(column);
+  assembler_.revert();
+  return column.col(0);
+}
+
+StepResult Equilibrium::try_step(const StepControl& control) {
+  StepResult result;
+  U_ = Uc_;
+  lambda_ = lambda_c_;
+  const int n = model_.num_freedoms();
+  Vector residual(n), du(n);
+  double previous_norm = std::numeric_limits<double>::infinity();
+  const bool force_norm_used = settings_.norm == SolutionSettings::Norm::force;
+  const int reformations = std::max(1, settings_.reformations);
+
+  for (int i = 0;; ++i) {  // i: iterations (solves) done so far in this step
+    const bool reform = i < reformations;
+    try {
+      assembler_.evaluate(U_, Uc_, reform, F_);
+    } catch (const SolutionError& e) {
+      result.reason = e.what();
+      return result;
+    }
+    // Out-of-balance forces G = base + λ·P0 − F at free freedoms (eq. 7.2).
+    for (int g = 0; g < n; ++g)
+      residual[g] = fixed_[static_cast<std::size_t>(g)]
+                        ? 0.0
+                        : load_.base_force[g] + lambda_ * load_.nominal_force[g] - F_[g];
+    if (i > 0) {
+      const double norm = force_norm_used ? force_norm(residual) : displacement_norm(du);
+      result.norm = norm;
+      result.iterations = i;
+      const bool norm_meaningful = force_norm_used || i > 1;  // first δU is the predictor
+      if (norm_meaningful && norm < settings_.tolerance) {
+        result.converged = true;
+        return result;
+      }
+      if (!std::isfinite(norm) || norm > settings_.max_norm) {
+        result.reason = "convergence norm exceeds max_norm";
+        return result;
+      }
+      if (norm_meaningful && i > settings_.divergence_check_after && norm > previous_norm) {
+        result.reason = "diverging after iteration " + std::to_string(settings_.divergence_check_after);
+        return result;
+      }
+      if (norm_meaningful) previous_norm = norm;
+      if (i >= settings_.iterations) {
+        result.reason = "no convergence in " + std::to_string(settings_.iterations) + " iterations";
+        return result;
+      }
+    }
+    if (reform) {
+      try {
+        factorize();
+      } catch (const SingularPivot& p) {
+        result.reason = pivot_message(p, model_);
+        return result;
+      }
+    }
+    // Two right-hand sides (eq. 7.4): nominal loads → pU, out-of-balance → gU.
+    for (int g = 0; g < n; ++g) {
+      if (fixed_[static_cast<std::size_t>(g)]) {
+        rhs_(g, 0) = load_.nominal_displacement[g];
+        rhs_(g, 1) = load_.base_displacement[g] + lambda_ * load_.nominal_displacement[g] - U_[g];
+      } else {
+        rhs_(g, 0) = load_.nominal_force[g];
+        rhs_(g, 1) = residual[g];
+      }
+    }
+    frontal_.solve(rhs_);
+    const auto pU = rhs_.col(0);
+    const auto gU = rhs_.col(1);
+    double dlambda = 0.0;
+    switch (control.kind) {
+      case StepControl::Kind::load:
+        dlambda = i == 0 ? control.load_increment : 0.0;
+        break;
+      case StepControl::Kind::displacement: {
+        const int f = control.freedom;
+        const double target = Uc_[f] + control.displacement_increment;
+        if (std::abs(pU[f]) < 1e-300) {
+          result.reason = "no response of the controlled freedom to the nominal loads";
+          return result;
+        }
+        dlambda = (target - U_[f] - gU[f]) / pU[f];
+        break;
+      }
+      case StepControl::Kind::element_displacement: {
+        const int f1 = control.freedom, f2 = control.freedom2;
+        const double target = Uc_[f2] - Uc_[f1] + control.displacement_increment;
+        const double p = pU[f2] - pU[f1];
+        if (std::abs(p) < 1e-300) {
+          result.reason = "no response of the controlled element freedoms to the nominal loads";
+          return result;
+        }
+        dlambda = (target - (U_[f2] - U_[f1]) - (gU[f2] - gU[f1])) / p;  // eq. 7.5
+        break;
+      }
+    }
+    du = dlambda * pU + gU;
+    if (!du.allFinite()) {
+      result.reason = "NaN in the iterative displacements";
+      return result;
+    }
+    U_ += du;
+    lambda_ += dlambda;
+  }
+}
+
+void Equilibrium::commit() {
+  assembler_.commit();
+  Uc_ = U_;
+  Fc_ = F_;
+  lambda_c_ = lambda_;
+}
+
+void Equilibrium::revert() {
+  assembler_.revert();
+  U_ = Uc_;
+  lambda_ = lambda_c_;
+}
+
+}  // namespace chord

@@ -1,0 +1,543 @@
+/// \file frontal_solver.cpp
+/// The frontal method (Irons 1970; thesis 7.3.2) with row replacement for supports (7.4).
+///
+/// The front is a dense matrix kept compact: the active nodes occupy the leading node slots
+/// (dofs_per_node rows/columns each). A node is eliminated right after its last element has
+/// been assembled: its slot is swapped to the end of the front, so that
+///   F = [ F_AA  F_Ap ]   A: freedoms staying in the front, p: the node's freedoms,
+///       [ F_pA  F_pp ]
+/// and the front is reduced by F_AA -= F_Ap F_pp^-1 F_pA.
+///
+/// Row replacement (7.4): the row of a fixed freedom is the unit row from the moment its
+/// node enters the front (element contributions to it are not assembled), its column is
+/// assembled as usual. A unit row is unchanged by the elimination of other nodes and leaves
+/// the free-free part of the front untouched, so this is the same as replacing the row of
+/// the assembled matrix; in solve() the known value, held in the right-hand side, is carried
+/// to the other equations through the column.
+///
+/// Pivot block: the node's freedoms are put in block order, fixed ones first. Then
+///   F_pp = [ I  0 ]  (rows and columns: fixed, free),   F_pp^-1 F_pA = [    0    ]
+///          [ C  B ]                                                    [ B^-1 F_fA ]
+/// The fixed columns are eliminated without interchange (pivot 1); B, the free-free pivot
+/// block, by LU with partial pivoting among its rows (no symmetry or definiteness assumed).
+/// A pivot of B with |pivot| <= 1e-13 x (largest free diagonal magnitude of the element
+/// matrices assembled so far) is a zero pivot: SingularPivot names the node and the local
+/// freedom of that column.
+///
+/// Negative pivots (the stability count): the free-free part of the front evolves as block
+/// Gaussian elimination of the free-free tangent K_ff, unaffected by the unit rows. For a
+/// symmetric K_ff, Sylvester's law with the inertia additivity of Schur complements
+/// (Haynsworth) gives: negative eigenvalues of K_ff = sum over blocks of the negative
+/// eigenvalues of B. So each block counts the negative eigenvalues of its B (a small
+/// symmetric eigenproblem) - exact whatever the row interchanges inside B. If B is not
+/// symmetric (unsymmetric tangent) the negative real parts of its eigenvalues are counted,
+/// which keeps the parity (the sign of det K_ff) right.
+///
+/// Stored per block for solve(): LU of the block (d x d, with interchanges), F_Ap (front
+/// rows x d: forward reduction), W = B^-1 F_fA (free freedoms x front: back substitution),
+/// the block's freedom order and the nodes in the front at that moment. All blocks live in
+/// two pools (doubles, ints) sized exactly from the elimination schedule and reused by later
+/// factorizations; the front is allocated once at its widest (known from the topology).
+
+#include "chord/frontal_solver.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace chord {
+namespace {
+
+using Eigen::Index;
+
+constexpr double kZeroPivot = 1e-13;  // relative to the largest free diagonal seen
+
+std::string singular_pivot_message(int node, int freedom, double pivot) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "zero pivot " << pivot << " at node " << node << ", freedom " << freedom
+      << ": the structure is a mechanism or the tangent stiffness is singular";
+  return out.str();
+}
+
+/// LU with row interchanges, in place, of a d x d column-major pivot block whose first
+/// `fixed` rows are unit rows: those columns are eliminated without interchange, the others
+/// with partial pivoting. Returns the first column whose pivot is not above `tolerance`
+/// (its value in `pivot`), or -1.
+int factor_block(double* lu, int d, int fixed, int* perm, double tolerance, double* pivot) {
+  const auto at = [d, lu](int row, int col) -> double& { return lu[col * d + row]; };
+  for (int k = 0; k < d; ++k) {
+    int p = k;
+    if (k >= fixed) {
+      double best = std::abs(at(k, k));
+      for (int i = k + 1; i < d; ++i) {
+        if (std::abs(at(i, k)) > best) {
+          best = std::abs(at(i, k));
+          p = i;
+        }
+      }
+    }
+    perm[k] = p;
+    if (p != k) {
+      for (int j = 0; j < d; ++j) std::swap(at(k, j), at(p, j));
+    }
+    const double pk = at(k, k);
+    if (k >= fixed && !(std::abs(pk) > tolerance)) {
+      *pivot = pk;
+      return k;
+    }
+    for (int i = k + 1; i < d; ++i) at(i, k) /= pk;
+    for (int j = k + 1; j < d; ++j) {
+      const double ukj = at(k, j);
+      if (ukj == 0.0) continue;
+      for (int i = k + 1; i < d; ++i) at(i, j) -= at(i, k) * ukj;
+    }
+  }
+  return -1;
+}
+
+/// Solves with the trailing part (rows/columns first..d-1) of a factor_block() result:
+/// x has d - first rows (leading dimension ldx) and `columns` columns.
+void solve_block(const double* lu, int d, const int* perm, int first, double* x, Index ldx,
+                 Index columns) {
+  const auto at = [d, lu](int row, int col) { return lu[col * d + row]; };
+  const int m = d - first;
+  for (Index c = 0; c < columns; ++c) {
+    double* xc = x + c * ldx;  // xc[i] holds row first + i
+    for (int k = 0; k < m; ++k) {
+      const int p = perm[first + k] - first;
+      if (p != k) std::swap(xc[k], xc[p]);
+    }
+    for (int k = 0; k < m; ++k) {
+      const double xk = xc[k];
+      if (xk == 0.0) continue;
+      for (int i = k + 1; i < m; ++i) xc[i] -= at(first + i, first + k) * xk;
+    }
+    for (int k = m - 1; k >= 0; --k) {
+      xc[k] /= at(first + k, first + k);
+      const double xk = xc[k];
+      for (int i = 0; i < k; ++i) xc[i] -= at(first + i, first + k) * xk;
+    }
+  }
+}
+
+/// Negative eigenvalues of a symmetric m x m matrix (column-major, overwritten) by
+/// Sylvester's law: LDL^T with Bunch-Kaufman 1x1/2x2 pivots (a congruence, so the inertia
+/// of D is that of the matrix). A 2x2 pivot with negative determinant has one negative
+/// eigenvalue, with positive determinant the sign of its diagonal twice.
+int symmetric_negative_count(double* s, int m) {
+  const auto at = [m, s](int row, int col) -> double& { return s[col * m + row]; };
+  const auto swap_symmetric = [&](int i, int j) {  // exchange freedoms i and j
+    for (int c = 0; c < m; ++c) std::swap(at(i, c), at(j, c));
+    for (int r = 0; r < m; ++r) std::swap(at(r, i), at(r, j));
+  };
+  const double alpha = (1.0 + std::sqrt(17.0)) / 8.0;
+  int negative = 0;
+  int k = 0;
+  while (k < m) {
+    double lambda = 0.0;
+    int r = k;
+    for (int i = k + 1; i < m; ++i) {
+      if (std::abs(at(i, k)) > lambda) {
+        lambda = std::abs(at(i, k));
+        r = i;
+      }
+    }
+    bool two_by_two = false;
+    if (lambda > 0.0 && std::abs(at(k, k)) < alpha * lambda) {
+      double sigma = 0.0;
+      for (int i = k; i < m; ++i) {
+        if (i != r) sigma = std::max(sigma, std::abs(at(i, r)));
+      }
+      if (std::abs(at(k, k)) * sigma >= alpha * lambda * lambda) {
+        // 1x1 pivot at k
+      } else if (std::abs(at(r, r)) >= alpha * sigma) {
+        swap_symmetric(k, r);  // 1x1 pivot at r
+      } else {
+        swap_symmetric(k + 1, r);  // 2x2 pivot on k, r
+        two_by_two = true;
+      }
+    }
+    if (!two_by_two) {
+      const double p = at(k, k);
+      if (p < 0.0) ++negative;
+      if (p != 0.0) {
+        for (int j = k + 1; j < m; ++j) {
+          const double f = at(k, j) / p;
+          for (int i = k + 1; i < m; ++i) at(i, j) -= at(i, k) * f;
+        }
+      }
+      k += 1;
+      continue;
+    }
+    const double d11 = at(k, k);
+    const double d12 = at(k + 1, k);
+    const double d22 = at(k + 1, k + 1);
+    const double det = d11 * d22 - d12 * d12;
+    negative += det < 0.0 ? 1 : (d11 + d22 < 0.0 ? 2 : 0);
+    for (int j = k + 2; j < m; ++j) {  // rows k, k+1 of D^-1 times the pivot rows
+      const double f1 = (d22 * at(k, j) - d12 * at(k + 1, j)) / det;
+      const double f2 = (d11 * at(k + 1, j) - d12 * at(k, j)) / det;
+      for (int i = k + 2; i < m; ++i) at(i, j) -= at(i, k) * f1 + at(i, k + 1) * f2;
+    }
+    k += 2;
+  }
+  return negative;
+}
+
+/// Negative eigenvalues of the free pivot block B (trailing block of `lu` from row and
+/// column `first`, before factor_block()): exact inertia when B is symmetric, else the
+/// number of eigenvalues with negative real part (unsymmetric tangents; parity exact).
+int count_negative_eigenvalues(const double* lu, int d, int first) {
+  const int m = d - first;
+  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> b(
+      lu + first * d + first, m, m, Eigen::OuterStride<>(d));
+  const double size = b.cwiseAbs().maxCoeff();
+  if ((b - b.transpose()).cwiseAbs().maxCoeff() <= 1e-8 * size) {
+    constexpr int kSmall = 8;  // usual node blocks: no heap allocation
+    double small[kSmall * kSmall];
+    std::vector<double> large;
+    double* s = small;
+    if (m > kSmall) {
+      large.resize(static_cast<std::size_t>(m) * static_cast<std::size_t>(m));
+      s = large.data();
+    }
+    Eigen::Map<Eigen::MatrixXd> sym(s, m, m);
+    sym = 0.5 * (b + b.transpose());
+    return symmetric_negative_count(s, m);
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(Eigen::MatrixXd(b), false);
+  return static_cast<int>((eig.eigenvalues().real().array() < 0.0).count());
+}
+
+}  // namespace
+
+SingularPivot::SingularPivot(int node, int freedom, double pivot)
+    : std::runtime_error(singular_pivot_message(node, freedom, pivot)),
+      node_(node),
+      freedom_(freedom) {}
+
+/// One eliminated node. Offsets into the solver's pools:
+///   factor_values_[values ...]: LU (d x d), F_Ap (a x d), W (m x a), column-major,
+///   factor_indices_[indices ...]: block order of the local freedoms (d), row interchanges
+///   of the LU (d), the nodes in the front at elimination (front_nodes);
+/// with a = front_nodes x d and m = d - num_fixed.
+struct FrontalSolver::EliminatedBlock {
+  int node = 0;
+  int num_fixed = 0;
+  int front_nodes = 0;
+  std::size_t values = 0;
+  std::size_t indices = 0;
+};
+
+FrontalSolver::FrontalSolver() = default;
+FrontalSolver::~FrontalSolver() = default;
+FrontalSolver::FrontalSolver(FrontalSolver&&) noexcept = default;
+FrontalSolver& FrontalSolver::operator=(FrontalSolver&&) noexcept = default;
+
+void FrontalSolver::set_topology(FrontalTopology topology) {
+  factorized_ = false;
+  if (topology.dofs_per_node < 1) {
+    throw std::invalid_argument("frontal solver: dofs_per_node must be positive");
+  }
+  if (topology.num_nodes < 0) throw std::invalid_argument("frontal solver: negative num_nodes");
+  const std::size_t num_elements = topology.element_nodes.size();
+  if (topology.order.size() != num_elements) {
+    throw std::invalid_argument("frontal solver: the assembly order lists " +
+                                std::to_string(topology.order.size()) + " elements, there are " +
+                                std::to_string(num_elements));
+  }
+  const auto nn = static_cast<std::size_t>(topology.num_nodes);
+  std::vector<int> last(nn, -1);
+  std::vector<bool> listed(num_elements, false);
+  for (std::size_t t = 0; t < num_elements; ++t) {
+    const std::size_t e = topology.order[t];
+    if (e >= num_elements || listed[e]) {
+      throw std::invalid_argument("frontal solver: the assembly order is not a permutation");
+    }
+    listed[e] = true;
+    for (const int v : topology.element_nodes[e]) {
+      if (v < 0 || v >= topology.num_nodes) {
+        throw std::invalid_argument("frontal solver: element " + std::to_string(e) +
+                                    " refers to node " + std::to_string(v));
+      }
+      last[static_cast<std::size_t>(v)] = static_cast<int>(t);
+    }
+  }
+
+  // The elimination schedule, exactly as factorize() will walk it.
+  elimination_node_.clear();
+  elimination_others_.clear();
+  std::vector<bool> in_front(nn, false);
+  int front = 0;
+  int widest = 0;
+  for (std::size_t t = 0; t < num_elements; ++t) {
+    const auto& nodes = topology.element_nodes[topology.order[t]];
+    for (const int v : nodes) {
+      const auto u = static_cast<std::size_t>(v);
+      if (!in_front[u] && last[u] >= static_cast<int>(t)) {
+        in_front[u] = true;
+        ++front;
+      }
+    }
+    widest = std::max(widest, front);
+    for (const int v : nodes) {
+      const auto u = static_cast<std::size_t>(v);
+      if (last[u] == static_cast<int>(t) && in_front[u]) {
+        in_front[u] = false;
+        --front;
+        elimination_node_.push_back(v);
+        elimination_others_.push_back(front);
+      }
+    }
+  }
+  last_step_ = std::move(last);
+  front_nodes_bound_ = widest;
+  topology_ = std::move(topology);
+  blocks_.clear();
+  statistics_ = FrontalStatistics{};
+  statistics_.max_front_nodes = widest;
+  statistics_.max_front_freedoms = widest * topology_.dofs_per_node;
+}
+
+void FrontalSolver::factorize(const ElementMatrix& element_matrix,
+                              const std::vector<bool>& fixed) {
+  factorized_ = false;
+  const FrontalTopology& topo = topology_;
+  const int d = topo.dofs_per_node;
+  const auto nn = static_cast<std::size_t>(topo.num_nodes);
+  const auto ud = static_cast<std::size_t>(d);
+  if (fixed.size() != nn * ud) {
+    throw std::invalid_argument("frontal solver: `fixed` has " + std::to_string(fixed.size()) +
+                                " entries, the system " + std::to_string(nn * ud) +
+                                " freedoms");
+  }
+  fixed_ = fixed;
+  blocks_.clear();
+  factor_values_.clear();
+  factor_indices_.clear();
+  statistics_ = FrontalStatistics{};
+
+  // Exact factor storage, so that the pools never move during the reduction.
+  std::size_t num_values = 0;
+  std::size_t num_indices = 0;
+  for (std::size_t i = 0; i < elimination_node_.size(); ++i) {
+    const auto node = static_cast<std::size_t>(elimination_node_[i]);
+    const auto a = static_cast<std::size_t>(elimination_others_[i]) * ud;
+    std::size_t free = 0;
+    for (std::size_t j = 0; j < ud; ++j) free += fixed[node * ud + j] ? 0 : 1;
+    num_values += ud * ud + a * ud + free * a;
+    num_indices += 2 * ud + static_cast<std::size_t>(elimination_others_[i]);
+  }
+  factor_values_.reserve(num_values);
+  factor_indices_.reserve(num_indices);
+  blocks_.reserve(elimination_node_.size());
+
+  const Index capacity = static_cast<Index>(front_nodes_bound_) * d;
+  if (front_.rows() < capacity) front_.resize(capacity, capacity);
+  Eigen::MatrixXd& front = front_;
+  std::vector<int> slot_of(nn, -1);  // front slot of an active node
+  std::vector<int> node_at(static_cast<std::size_t>(front_nodes_bound_), -1);
+  int active = 0;
+  double scale = 0.0;  // largest free diagonal of the element matrices so far
+
+  const auto is_fixed = [&](int node, int local) {
+    return fixed[static_cast<std::size_t>(node) * ud + static_cast<std::size_t>(local)];
+  };
+
+  const auto enter = [&](int v) {
+    const int s = active++;
+    slot_of[static_cast<std::size_t>(v)] = s;
+    node_at[static_cast<std::size_t>(s)] = v;
+    const Index r0 = static_cast<Index>(s) * d;
+    const Index size = static_cast<Index>(active) * d;
+    front.block(r0, 0, d, size).setZero();
+    front.block(0, r0, size, d).setZero();
+    for (int j = 0; j < d; ++j) {
+      if (is_fixed(v, j)) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
+    }
+  };
+
+  const auto eliminate = [&](int v) {
+    const int s = slot_of[static_cast<std::size_t>(v)];
+    const int last = active - 1;
+    const Index size = static_cast<Index>(active) * d;
+    if (s != last) {  // move the node to the end of the front
+      const int w = node_at[static_cast<std::size_t>(last)];
+      for (int j = 0; j < d; ++j) {
+        const Index r1 = static_cast<Index>(s) * d + j;
+        const Index r2 = static_cast<Index>(last) * d + j;
+        front.row(r1).head(size).swap(front.row(r2).head(size));
+        front.col(r1).head(size).swap(front.col(r2).head(size));
+      }
+      node_at[static_cast<std::size_t>(s)] = w;
+      slot_of[static_cast<std::size_t>(w)] = s;
+      node_at[static_cast<std::size_t>(last)] = v;
+      slot_of[static_cast<std::size_t>(v)] = last;
+    }
+    const Index a = static_cast<Index>(last) * d;  // freedoms staying in the front
+
+    EliminatedBlock block;
+    block.node = v;
+    block.front_nodes = last;
+    block.indices = factor_indices_.size();
+    block.values = factor_values_.size();
+    for (int j = 0; j < d; ++j) {
+      if (is_fixed(v, j)) factor_indices_.push_back(j);
+    }
+    block.num_fixed = static_cast<int>(factor_indices_.size() - block.indices);
+    for (int j = 0; j < d; ++j) {
+      if (!is_fixed(v, j)) factor_indices_.push_back(j);
+    }
+    factor_indices_.resize(factor_indices_.size() + ud);  // row interchanges
+    factor_indices_.insert(factor_indices_.end(), node_at.begin(), node_at.begin() + last);
+    const int nc = block.num_fixed;
+    const int m = d - nc;
+    factor_values_.resize(factor_values_.size() + ud * ud + static_cast<std::size_t>(a) * ud +
+                          static_cast<std::size_t>(m) * static_cast<std::size_t>(a));
+
+    const int* local = factor_indices_.data() + block.indices;
+    int* perm = factor_indices_.data() + block.indices + d;
+    double* lu = factor_values_.data() + block.values;
+    for (int c = 0; c < d; ++c) {
+      for (int r = 0; r < d; ++r) lu[c * d + r] = front(a + local[r], a + local[c]);
+    }
+    Eigen::Map<Eigen::MatrixXd> f_ap(lu + d * d, a, d);
+    for (int c = 0; c < d; ++c) f_ap.col(c) = front.col(a + local[c]).head(a);
+    Eigen::Map<Eigen::MatrixXd> w(lu + d * d + a * d, m, a);
+    for (int r = 0; r < m; ++r) w.row(r) = front.row(a + local[nc + r]).head(a);
+
+    if (m > 0) {
+      statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
+    }
+    double pivot = 0.0;
+    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * scale, &pivot);
+    if (bad >= 0) throw SingularPivot(v, local[bad], pivot);
+    if (m > 0 && a > 0) {
+      solve_block(lu, d, perm, nc, w.data(), m, a);          // W = B^-1 F_fA
+      front.topLeftCorner(a, a).noalias() -= f_ap.rightCols(m) * w;  // F_AA -= F_Af W
+    }
+    blocks_.push_back(block);
+    slot_of[static_cast<std::size_t>(v)] = -1;
+    active = last;
+  };
+
+  for (std::size_t t = 0; t < topo.order.size(); ++t) {
+    const std::size_t e = topo.order[t];
+    const std::vector<int>& nodes = topo.element_nodes[e];
+    if (nodes.empty()) continue;
+    for (const int v : nodes) {
+      if (slot_of[static_cast<std::size_t>(v)] < 0) enter(v);
+    }
+    statistics_.max_front_nodes = std::max(statistics_.max_front_nodes, active);
+
+    const Eigen::MatrixXd& ke = element_matrix(e);
+    const Index ne = static_cast<Index>(nodes.size()) * d;
+    if (ke.rows() != ne || ke.cols() != ne) {
+      throw std::invalid_argument("frontal solver: element " + std::to_string(e) + " matrix is " +
+                                  std::to_string(ke.rows()) + "x" + std::to_string(ke.cols()) +
+                                  ", expected " + std::to_string(ne) + "x" +
+                                  std::to_string(ne));
+    }
+    for (std::size_t bj = 0; bj < nodes.size(); ++bj) {
+      const Index col = static_cast<Index>(slot_of[static_cast<std::size_t>(nodes[bj])]) * d;
+      const Index kc = static_cast<Index>(bj) * d;
+      for (std::size_t ai = 0; ai < nodes.size(); ++ai) {
+        const int u = nodes[ai];
+        const Index row = static_cast<Index>(slot_of[static_cast<std::size_t>(u)]) * d;
+        const Index kr = static_cast<Index>(ai) * d;
+        for (int i = 0; i < d; ++i) {
+          if (is_fixed(u, i)) continue;  // unit row (7.4)
+          if (ai == bj) scale = std::max(scale, std::abs(ke(kr + i, kr + i)));
+          for (int j = 0; j < d; ++j) front(row + i, col + j) += ke(kr + i, kc + j);
+        }
+      }
+    }
+    for (const int v : nodes) {
+      if (last_step_[static_cast<std::size_t>(v)] == static_cast<int>(t) &&
+          slot_of[static_cast<std::size_t>(v)] >= 0) {
+        eliminate(v);
+      }
+    }
+  }
+  statistics_.max_front_freedoms = statistics_.max_front_nodes * d;
+  factorized_ = true;
+}
+
+void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
+  if (!factorized_) throw std::logic_error("frontal solver: solve() before factorize()");
+  const int d = topology_.dofs_per_node;
+  const Index num_dofs = static_cast<Index>(topology_.num_nodes) * d;
+  if (rhs.rows() != num_dofs) {
+    throw std::invalid_argument("frontal solver: right-hand side has " +
+                                std::to_string(rhs.rows()) + " rows, the system " +
+                                std::to_string(num_dofs) + " freedoms");
+  }
+  const Index k = rhs.cols();
+  if (k == 0) return;
+  Eigen::MatrixXd pivot_rows(d, k);
+  Eigen::MatrixXd front_rows(statistics_.max_front_freedoms, k);
+
+  const auto gather = [&](const int* nodes, int count) {
+    for (int i = 0; i < count; ++i) {
+      for (int j = 0; j < d; ++j) {
+        front_rows.row(static_cast<Index>(i) * d + j) =
+            rhs.row(static_cast<Index>(nodes[i]) * d + j);
+      }
+    }
+  };
+
+  // Forward reduction: y_p = F_pp^-1 b_p, b_A -= F_Ap y_p.
+  for (const EliminatedBlock& block : blocks_) {
+    const double* lu = factor_values_.data() + block.values;
+    const int* local = factor_indices_.data() + block.indices;
+    const int* perm = local + d;
+    const int* nodes = local + 2 * d;
+    const Index base = static_cast<Index>(block.node) * d;
+    for (int r = 0; r < d; ++r) pivot_rows.row(r) = rhs.row(base + local[r]);
+    solve_block(lu, d, perm, 0, pivot_rows.data(), d, k);
+    for (int r = 0; r < d; ++r) rhs.row(base + local[r]) = pivot_rows.row(r);
+    const Index a = static_cast<Index>(block.front_nodes) * d;
+    if (a == 0) continue;
+    const Eigen::Map<const Eigen::MatrixXd> f_ap(lu + d * d, a, d);
+    gather(nodes, block.front_nodes);
+    front_rows.topRows(a).noalias() -= f_ap * pivot_rows;
+    for (int i = 0; i < block.front_nodes; ++i) {
+      for (int j = 0; j < d; ++j) {
+        rhs.row(static_cast<Index>(nodes[i]) * d + j) =
+            front_rows.row(static_cast<Index>(i) * d + j);
+      }
+    }
+  }
+
+  // Back substitution, last eliminated first: x_f = y_f - W x_A (x_fixed = prescribed).
+  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) {
+    const EliminatedBlock& block = *it;
+    const int m = d - block.num_fixed;
+    const Index a = static_cast<Index>(block.front_nodes) * d;
+    if (m == 0 || a == 0) continue;
+    const double* lu = factor_values_.data() + block.values;
+    const int* local = factor_indices_.data() + block.indices;
+    const int* nodes = local + 2 * d;
+    const Eigen::Map<const Eigen::MatrixXd> w(lu + d * d + a * d, m, a);
+    gather(nodes, block.front_nodes);
+    pivot_rows.topRows(m).noalias() = w * front_rows.topRows(a);
+    const Index base = static_cast<Index>(block.node) * d;
+    for (int r = 0; r < m; ++r) rhs.row(base + local[block.num_fixed + r]) -= pivot_rows.row(r);
+  }
+
+  // Freedoms outside the system (nodes without elements): prescribed value or zero.
+  for (std::size_t v = 0; v < last_step_.size(); ++v) {
+    if (last_step_[v] >= 0) continue;
+    for (int j = 0; j < d; ++j) {
+      const auto g = v * static_cast<std::size_t>(d) + static_cast<std::size_t>(j);
+      if (!fixed_[g]) rhs.row(static_cast<Index>(g)).setZero();
+    }
+  }
+}
+
+}  // namespace chord

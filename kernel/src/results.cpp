@@ -1,0 +1,106 @@
+#include <chord/results.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace chord {
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+          out += buffer;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string number(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(12) << x;
+  return os.str();
+}
+}  // namespace
+
+ResultsWriter::ResultsWriter(std::filesystem::path directory,
+                             const std::vector<std::string>& track_names, bool quiet)
+    : directory_(std::move(directory)), quiet_(quiet) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) throw std::runtime_error("cannot create results folder '" + directory_.string() + "': " + ec.message());
+  history_.open(directory_ / "history.csv");
+  progress_.open(directory_ / "progress.log");
+  if (!history_ || !progress_)
+    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
+  history_ << "step,phase,time,load_factor,level,iterations,norm";
+  for (const auto& n : track_names) history_ << ',' << n;
+  history_ << '\n';
+  history_.flush();
+}
+
+void ResultsWriter::write_step(const HistoryRow& row) {
+  history_ << row.step << ',' << row.phase << ',' << number(row.time) << ','
+           << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level
+           << ',' << row.iterations << ',' << number(row.norm);
+  for (double x : row.tracked) history_ << ',' << number(x);
+  history_ << '\n';
+  history_.flush();
+}
+
+void ResultsWriter::log(const std::string& line) {
+  log_file_only(line);
+  if (!quiet_) std::cout << line << '\n' << std::flush;
+}
+
+void ResultsWriter::log_file_only(const std::string& line) {
+  progress_ << line << '\n';
+  progress_.flush();
+}
+
+void ResultsWriter::write_summary(const RunSummary& s) {
+  std::ostringstream os;
+  os << "{\n"
+     << "  \"status\": \"" << s.status << "\",\n"
+     << "  \"message\": \"" << json_escape(s.message) << "\",\n"
+     << "  \"title\": \"" << json_escape(s.title) << "\",\n"
+     << "  \"steps\": " << s.steps << ",\n"
+     << "  \"max_load_factor\": " << number(s.max_load_factor) << ",\n"
+     << "  \"min_load_factor\": " << number(s.min_load_factor) << ",\n"
+     << "  \"elements\": {";
+  bool first = true;
+  for (const auto& [type, count] : s.elements) {
+    os << (first ? "" : ", ") << '"' << json_escape(type) << "\": " << count;
+    first = false;
+  }
+  os << "},\n"
+     << "  \"max_front\": " << s.max_front << ",\n"
+     << "  \"iterations\": " << s.iterations << ",\n"
+     << "  \"step_reductions\": " << s.step_reductions << ",\n"
+     << "  \"wall_seconds\": " << number(s.wall_seconds) << "\n}\n";
+  const auto tmp = directory_ / "summary.json.tmp";
+  {
+    std::ofstream out(tmp);
+    out << os.str();
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, directory_ / "summary.json", ec);
+}
+
+}  // namespace chord

@@ -1,0 +1,310 @@
+#include <chord/model_builder.hpp>
+#include <chord/run_settings.hpp>
+
+#include <cmath>
+
+namespace chord {
+
+const ParamSchema& phase_schema() {
+  static const ParamSchema schema = [] {
+    ParamSchema s;
+    s.required("control", ParamType::string,
+               "load: increment the load factor; displacement: increment a node freedom's "
+               "displacement (node, dof) or the difference between an element's two ends "
+               "(element, dof); automatic: the program chooses the controlled freedom "
+               "(thesis 7.1.3)")
+        .allowed({"load", "displacement", "automatic"});
+    s.optional_no_default("increment", ParamType::real,
+                          "load-factor or displacement increment per step (automatic: the "
+                          "first increment; default from tangential continuity, eq. 7.8)");
+    s.optional_no_default("steps", ParamType::integer,
+                          "number of steps (automatic: the most steps the phase may take)")
+        .positive();
+    s.optional("sign", ParamType::string, "keep",
+               "load / unload: sign the increment to follow the loading or unloading path; "
+               "keep: as given")
+        .allowed({"load", "unload", "keep"});
+    s.optional_no_default("node", ParamType::node_ref, "displacement control: controlled node");
+    s.optional_no_default("element", ParamType::integer,
+                          "displacement control: element whose end difference is controlled");
+    s.optional_no_default("dof", ParamType::string, "displacement control: controlled freedom");
+    s.optional("kind", ParamType::string, "translation",
+               "automatic control: choose among translational or rotational freedoms")
+        .allowed({"translation", "rotation"});
+    s.optional("differential", ParamType::boolean, "false",
+               "automatic control: control element end differences instead of nodal freedoms");
+    s.optional_no_default("stop", ParamType::any,
+                          "list of ranges: the phase ends as soon as a quantity leaves its "
+                          "range: {load_factor: {between: [lo, hi]}} or "
+                          "{node: n, dof: d, displacement: {between: [lo, hi]}}");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema& solution_schema() {
+  static const ParamSchema schema = [] {
+    ParamSchema s;
+    s.optional("iterations", ParamType::integer, "10", "maximum iterations per step").positive();
+    s.optional_no_default("reformations", ParamType::integer,
+                          "stiffness reformations at the first iterations of a step "
+                          "(default = iterations: full Newton; 1: modified Newton)")
+        .non_negative();
+    s.optional("step_reduction", ParamType::integer, "4",
+               "n_R: a failed step is re-applied as n_R sub-steps, up to 3 levels (7.3.1.2)")
+        .range(2, 1000);
+    s.optional("divergence_check_after", ParamType::integer, "4",
+               "iteration after which a growing norm terminates the step (eq. 7.22)")
+        .positive();
+    s.optional("tolerance", ParamType::real, "1.0e-6", "convergence tolerance on the norm (7.21)")
+        .positive();
+    s.optional("norm", ParamType::string, "force",
+               "force: out-of-balance forces; displacement: iterative displacements (eq. 7.20)")
+        .allowed({"force", "displacement"});
+    s.optional_no_default("reference", ParamType::any,
+                          "reference values of the norm: {force, moment} or {translation, "
+                          "rotation}; default: the largest nominal load (force norm) or 1");
+    s.optional("max_norm", ParamType::real, "1.0e10",
+               "a norm above this terminates the step at once (eq. 7.22)")
+        .positive();
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema& output_schema() {
+  static const ParamSchema schema = [] {
+    ParamSchema s;
+    s.optional_no_default("directory", ParamType::string,
+                          "results folder (default results/<run file stem>; --out overrides)");
+    s.optional("every", ParamType::integer, "1", "write every n-th converged step").positive();
+    s.optional_no_default("track", ParamType::any,
+                          "history.csv columns: {node, dof} displacements and "
+                          "{reaction: {node, dof}} reactions");
+    return s;
+  }();
+  return schema;
+}
+
+namespace {
+
+std::string freedom_label(const Model& model, int g) {
+  const int n = g / model.freedoms_per_node();
+  const int k = g % model.freedoms_per_node();
+  return "node " + std::to_string(model.node(n).id) + " " +
+         model.freedom_names()[static_cast<std::size_t>(k)];
+}
+
+std::pair<double, double> read_range(const Value& v, const std::string& entity) {
+  if (!v.is_map()) throw InputError(v.mark(), entity, "expected {between: [lo, hi]}");
+  const Value* between = v.find("between");
+  if (!between || v.entries().size() != 1)
+    throw InputError(v.mark(), entity, "expected {between: [lo, hi]}");
+  const std::vector<double> r = between->as_reals(entity);
+  if (r.size() != 2 || !(r[0] < r[1]))
+    throw InputError(between->mark(), entity, "expected two numbers lo < hi");
+  return {r[0], r[1]};
+}
+
+std::vector<StopCondition> read_stops(const Value& list, const Model& model,
+                                      const std::string& entity) {
+  std::vector<StopCondition> out;
+  if (!list.is_sequence()) throw InputError(list.mark(), entity, "'stop' takes a list of ranges");
+  for (const Value& item : list.items()) {
+    StopCondition c;
+    if (!item.is_map()) throw InputError(item.mark(), entity, "expected a stop range map");
+    if (const Value* lf = item.find("load_factor")) {
+      if (item.entries().size() != 1)
+        throw InputError(item.mark(), entity, "a load-factor stop takes only 'load_factor'");
+      c.quantity = StopCondition::Quantity::load_factor;
+      std::tie(c.lower, c.upper) = read_range(*lf, entity);
+      c.label = "load factor";
+    } else if (const Value* d = item.find("displacement")) {
+      for (const auto& [k, v] : item.entries())
+        if (k != "node" && k != "dof" && k != "displacement")
+          throw InputError(item.key_mark(k), entity, "unknown key '" + k + "' in a displacement stop");
+      c.quantity = StopCondition::Quantity::displacement;
+      c.freedom = read_freedom(item, model, entity);
+      std::tie(c.lower, c.upper) = read_range(*d, entity);
+      c.label = freedom_label(model, c.freedom) + " displacement";
+    } else {
+      throw InputError(item.mark(), entity,
+                       "a stop is {load_factor: {between: [lo, hi]}} or {node, dof, "
+                       "displacement: {between: [lo, hi]}}");
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+Phase read_phase(const Value& v, int number, const Model& model) {
+  const std::string entity = "phase " + std::to_string(number);
+  const ParamSet p = validate(phase_schema(), entity, v);
+  Phase phase;
+  phase.mark = v.mark();
+  const std::string& control = p.string("control");
+  const std::string& sign = p.string("sign");
+  phase.sign = sign == "load" ? SignRule::load : sign == "unload" ? SignRule::unload : SignRule::keep;
+  if (p.has("stop")) phase.stop = read_stops(p.value("stop"), model, entity);
+  auto forbid = [&](std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+      if (p.has(k)) p.fail(k, std::string("not used by ") + control + " control");
+  };
+  auto need = [&](const char* k) {
+    if (!p.has(k)) p.fail("", std::string("'") + k + "' is required for " + control + " control");
+  };
+  if (control == "load") {
+    phase.control = Phase::Control::load;
+    forbid({"node", "element", "dof"});
+    need("increment");
+    need("steps");
+    phase.label = entity + " (load control)";
+  } else if (control == "displacement") {
+    need("increment");
+    need("steps");
+    need("dof");
+    if (p.has("node") == p.has("element"))
+      p.fail("", "displacement control needs either 'node' (nodal) or 'element' (differential)");
+    if (p.has("node")) {
+      phase.control = Phase::Control::displacement;
+      phase.freedom = read_freedom(v, model, entity);
+      phase.label = entity + " (displacement control, " + freedom_label(model, phase.freedom) + ")";
+    } else {
+      phase.control = Phase::Control::element_displacement;
+      const long id = p.integer("element");
+      const int e = model.element_index(id);
+      if (e < 0) p.fail("element", "element " + std::to_string(id) + " does not exist");
+      const auto& nodes = model.elements()[static_cast<std::size_t>(e)].element->nodes();
+      if (nodes.size() < 2) p.fail("element", "element control needs an element with two ends");
+      const int local = model.local_freedom(p.string("dof"));
+      if (local < 0) p.fail("dof", "unknown freedom '" + p.string("dof") + "'");
+      phase.freedom = model.freedom(nodes.front(), local);
+      phase.freedom2 = model.freedom(nodes.back(), local);
+      phase.label = entity + " (element displacement control, element " + std::to_string(id) +
+                    " " + p.string("dof") + ")";
+    }
+    const std::size_t g = static_cast<std::size_t>(phase.freedom);
+    if (model.restrained()[g] ||
+        (phase.freedom2 >= 0 && model.restrained()[static_cast<std::size_t>(phase.freedom2)]))
+      p.fail("dof", "the controlled freedom is restrained");
+  } else {
+    phase.control = Phase::Control::automatic;
+    forbid({"node", "element", "dof"});
+    if (sign == "keep") p.fail("sign", "automatic control follows 'load' or 'unload'");
+    phase.rotation = p.string("kind") == "rotation";
+    phase.element_control = p.boolean("differential");
+    if (phase.stop.empty())
+      p.fail("stop", "automatic control needs stop conditions (the range of interest)");
+    phase.label = entity + " (automatic control)";
+  }
+  phase.increment = p.has("increment") ? p.real("increment") : 0.0;
+  phase.steps = p.has("steps") ? static_cast<int>(p.integer("steps")) : 10000;
+  if (phase.control != Phase::Control::automatic && phase.increment == 0.0)
+    p.fail("increment", "must not be zero");
+  return phase;
+}
+
+SolutionSettings read_solution(const Value& v) {
+  const ParamSet p = validate(solution_schema(), "solution", v);
+  SolutionSettings s;
+  s.iterations = static_cast<int>(p.integer("iterations"));
+  s.reformations = p.has("reformations") ? static_cast<int>(p.integer("reformations")) : s.iterations;
+  s.step_reduction = static_cast<int>(p.integer("step_reduction"));
+  s.divergence_check_after = static_cast<int>(p.integer("divergence_check_after"));
+  s.tolerance = p.real("tolerance");
+  s.norm = p.string("norm") == "force" ? SolutionSettings::Norm::force
+                                        : SolutionSettings::Norm::displacement;
+  s.max_norm = p.real("max_norm");
+  if (p.has("reference")) {
+    const Value& r = p.value("reference");
+    if (!r.is_map()) p.fail("reference", "expected {force, moment} or {translation, rotation}");
+    for (const auto& [k, x] : r.entries()) {
+      const double value = x.as_real("solution.reference");
+      if (!(value > 0.0)) throw InputError(x.mark(), "solution.reference", "'" + k + "' must be > 0");
+      if (k == "force") s.reference_force = value;
+      else if (k == "moment") s.reference_moment = value;
+      else if (k == "translation") s.reference_translation = value;
+      else if (k == "rotation") s.reference_rotation = value;
+      else throw InputError(r.key_mark(k), "solution.reference", "unknown key '" + k + "'");
+    }
+  }
+  return s;
+}
+
+OutputSettings read_output(const Value* v, const Model& model) {
+  OutputSettings out;
+  if (!v || v->is_null()) return out;
+  const ParamSet p = validate(output_schema(), "output", *v);
+  if (p.has("directory")) out.directory = p.string("directory");
+  out.every = static_cast<int>(p.integer("every"));
+  if (p.has("track")) {
+    const Value& list = p.value("track");
+    if (!list.is_sequence()) p.fail("track", "expected a list");
+    for (const Value& item : list.items()) {
+      Track t;
+      if (!item.is_map()) throw InputError(item.mark(), "output.track", "expected a map");
+      const Value* reaction = item.find("reaction");
+      const Value& where = reaction ? *reaction : item;
+      if (reaction && item.entries().size() != 1)
+        throw InputError(item.mark(), "output.track", "a reaction track takes only 'reaction'");
+      for (const auto& [k, x] : where.entries())
+        if (k != "node" && k != "dof")
+          throw InputError(where.key_mark(k), "output.track", "unknown key '" + k + "' (node, dof)");
+      t.kind = reaction ? Track::Kind::reaction : Track::Kind::displacement;
+      t.freedom = read_freedom(where, model, "output.track");
+      const int n = t.freedom / model.freedoms_per_node();
+      const int k = t.freedom % model.freedoms_per_node();
+      t.name = std::string(reaction ? "reaction." : "") + "node" + std::to_string(model.node(n).id) +
+               "." + model.freedom_names()[static_cast<std::size_t>(k)];
+      if (reaction && !model.restrained()[static_cast<std::size_t>(t.freedom)])
+        throw InputError(where.mark(), "output.track",
+                         "a reaction needs a restrained freedom: " + t.name.substr(9) + " is free");
+      out.track.push_back(t);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+RunSettings read_run_settings(const Value& root, const Model& model) {
+  RunSettings s;
+  if (const Value* t = root.find("title")) s.title = t->as_string("title");
+  const Value* analysis = root.find("analysis");
+  if (!analysis || !analysis->is_map())
+    throw InputError(analysis ? analysis->mark() : root.mark(), "analysis",
+                     "an 'analysis' map with 'type' is required");
+  static const std::vector<std::string> keys{"type",   "phases",     "solution", "integrator",
+                                             "curves", "start_time", "stages",   "modes"};
+  for (const auto& [k, v] : analysis->entries())
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      const std::string hint = nearest_name(k, keys);
+      throw InputError(analysis->key_mark(k), "analysis",
+                       "unknown key '" + k + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+  const Value* type = analysis->find("type");
+  if (!type) throw InputError(analysis->mark(), "analysis", "'type' is required");
+  s.type = type->as_string("analysis");
+  if (s.type != "static") {
+    if (s.type == "time_history" || s.type == "dynamic" || s.type == "eigen")
+      throw InputError(type->mark(), "analysis",
+                       "analysis type '" + s.type + "' is not available in this version of chord yet");
+    throw InputError(type->mark(), "analysis",
+                     "unknown analysis type '" + s.type + "' (static, time_history, dynamic, eigen)");
+  }
+  for (const char* k : {"integrator", "curves", "start_time", "stages", "modes"})
+    if (const Value* v = analysis->find(k))
+      throw InputError(v->mark(), "analysis", std::string("'") + k + "' is not used by static analysis");
+  const Value* phases = analysis->find("phases");
+  if (!phases || !phases->is_sequence() || phases->items().empty())
+    throw InputError(phases ? phases->mark() : analysis->mark(), "analysis",
+                     "static analysis needs a non-empty list of 'phases'");
+  int number = 1;
+  for (const Value& v : phases->items()) s.phases.push_back(read_phase(v, number++, model));
+  const Value* solution = analysis->find("solution");
+  s.solution = read_solution(solution ? *solution : Value::map({}, analysis->mark()));
+  s.output = read_output(root.find("output"), model);
+  return s;
+}
+
+}  // namespace chord

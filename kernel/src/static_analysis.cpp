@@ -1,0 +1,402 @@
+#include <chord/element_ordering.hpp>
+#include <chord/equilibrium.hpp>
+#include <chord/static_analysis.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace chord {
+namespace {
+
+constexpr int max_reduction_level = 3;  // thesis 7.3.1.2
+
+enum class PhaseEnd { steps_done, stop_condition, terminated };
+
+/// Step reduction (7.3.1.2): a failed step is re-applied as n_R sub-steps, up to three
+/// levels; after n_R good sub-steps the solution returns to the level above.
+class ReductionLevels {
+ public:
+  explicit ReductionLevels(int sub_steps) : sub_steps_(sub_steps) {}
+  int level() const { return level_; }
+  double scale() const { return std::pow(static_cast<double>(sub_steps_), -level_); }
+  /// After a failed step: false when already at the last level.
+  bool reduce() {
+    if (level_ == max_reduction_level) return false;
+    done_[++level_] = 0;
+    return true;
+  }
+  /// After a converged step: true when it completed a level-0 step.
+  bool converged() {
+    if (level_ == 0) return true;
+    ++done_[level_];
+    while (level_ > 0 && done_[level_] == sub_steps_) {
+      done_[level_] = 0;
+      if (--level_ == 0) return true;
+      ++done_[level_];
+    }
+    return false;
+  }
+  void reset() {
+    level_ = 0;
+    done_[1] = done_[2] = done_[3] = 0;
+  }
+  /// True at the start of a fresh level-0 step.
+  bool at_level0_start() const { return level_ == 0; }
+
+ private:
+  int sub_steps_;
+  int level_ = 0;
+  int done_[max_reduction_level + 1] = {0, 0, 0, 0};
+};
+
+std::string fmt(double x, int precision = 6) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << x;
+  return os.str();
+}
+
+class ProportionalLoading {
+ public:
+  ProportionalLoading(Model& model, const RunSettings& settings, ResultsWriter& results,
+                      RunSummary& summary, std::vector<std::size_t> order)
+      : model_(model),
+        settings_(settings),
+        results_(results),
+        summary_(summary),
+        equilibrium_(model, settings.solution, std::move(order)) {}
+
+  void run();
+
+ private:
+  PhaseEnd run_phase(const Phase& phase, int number);
+  bool apply_initial_loads();
+  void record(int phase, int level, const StepResult& step);
+  bool stop_reached(const Phase& phase, std::string& which) const;
+  std::string freedom_label(int g) const;
+  /// Automatic control (7.1.3): freedom of largest nominal tangential response (eq. 7.6),
+  /// excluding `exclude`; increment for tangential continuity (eq. 7.8).
+  bool choose_automatic(const Phase& phase, double dlambda_equivalent,
+                        const std::vector<int>& exclude, StepControl& control);
+
+  Model& model_;
+  const RunSettings& settings_;
+  ResultsWriter& results_;
+  RunSummary& summary_;
+  Equilibrium equilibrium_;
+  long step_ = 0;
+  double time_ = 0.0;
+  double last_dlambda_ = 0.0;  // load-factor change of the last converged step
+  bool any_step_ = false;
+};
+
+std::string ProportionalLoading::freedom_label(int g) const {
+  const int per = model_.freedoms_per_node();
+  return "node " + std::to_string(model_.node(g / per).id) + " " +
+         model_.freedom_names()[static_cast<std::size_t>(g % per)];
+}
+
+void ProportionalLoading::record(int phase, int level, const StepResult& step) {
+  ++step_;
+  summary_.steps = step_;
+  summary_.iterations += step.iterations;
+  const double lambda = equilibrium_.load_factor();
+  if (!any_step_) {
+    summary_.max_load_factor = summary_.min_load_factor = lambda;
+    any_step_ = true;
+  }
+  summary_.max_load_factor = std::max(summary_.max_load_factor, lambda);
+  summary_.min_load_factor = std::min(summary_.min_load_factor, lambda);
+  std::ostringstream line;
+  line << "step " << std::setw(5) << step_ << "  phase " << phase << "  level " << level
+       << "  load factor " << std::setw(13) << fmt(lambda, 8) << "  iterations " << std::setw(2)
+       << step.iterations << "  norm " << fmt(step.norm, 3);
+  results_.log_file_only(line.str());
+  if (step_ % settings_.output.every != 0) return;
+  HistoryRow row;
+  row.step = step_;
+  row.phase = phase;
+  row.time = time_;
+  row.load_factor = lambda;
+  row.level = level;
+  row.iterations = step.iterations;
+  row.norm = step.norm;
+  for (const Track& t : settings_.output.track)
+    row.tracked.push_back(t.kind == Track::Kind::displacement ? equilibrium_.displacements()[t.freedom]
+                                                              : equilibrium_.resistance()[t.freedom]);
+  results_.write_step(row);
+}
+
+bool ProportionalLoading::stop_reached(const Phase& phase, std::string& which) const {
+  for (const StopCondition& c : phase.stop) {
+    const double x = c.quantity == StopCondition::Quantity::load_factor
+                         ? equilibrium_.load_factor()
+                         : equilibrium_.displacements()[c.freedom];
+    if (x < c.lower || x > c.upper) {
+      which = c.label + " = " + fmt(x) + " left [" + fmt(c.lower) + ", " + fmt(c.upper) + "]";
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ProportionalLoading::apply_initial_loads() {
+  const NodalLoads& initial = model_.initial_loads();
+  if (initial.force.cwiseAbs().maxCoeff() == 0.0 && initial.displacement.cwiseAbs().maxCoeff() == 0.0)
+    return true;
+  // The initial loads as a load-control stage 0 → 1 with step reduction.
+  LoadPattern& load = equilibrium_.load();
+  load.nominal_force = initial.force;
+  load.nominal_displacement = initial.displacement;
+  equilibrium_.default_references();
+  results_.log("initial loads: applied in full before the phases");
+  ReductionLevels levels(settings_.solution.step_reduction);
+  double applied = 0.0;
+  while (applied < 1.0 - 1e-12) {
+    StepControl control;
+    control.load_increment = std::min(levels.scale(), 1.0 - applied);
+    const StepResult r = equilibrium_.try_step(control);
+    if (!r.converged) {
+      equilibrium_.revert();
+      ++summary_.step_reductions;
+      if (!levels.reduce()) {
+        summary_.message = "the initial loads could not be applied: " + r.reason;
+        return false;
+      }
+      continue;
+    }
+    equilibrium_.commit();
+    applied = equilibrium_.load_factor();
+    levels.converged();
+  }
+  load.base_force = initial.force;
+  load.base_displacement = initial.displacement;
+  equilibrium_.set_load_factor(0.0);
+  return true;
+}
+
+bool ProportionalLoading::choose_automatic(const Phase& phase, double dlambda_equivalent,
+                                           const std::vector<int>& exclude, StepControl& control) {
+  int negative = 0;
+  const Vector pU = equilibrium_.nominal_response(negative);
+  const int per = model_.freedoms_per_node();
+  double best = 0.0;
+  int f1 = -1, f2 = -1;
+  auto eligible = [&](int g) {
+    return std::find(exclude.begin(), exclude.end(), g) == exclude.end() &&
+           !model_.restrained()[static_cast<std::size_t>(g)] && model_.node(g / per).has_freedoms &&
+           model_.is_rotation(g % per) == phase.rotation;
+  };
+  if (!phase.element_control) {
+    for (int g = 0; g < model_.num_freedoms(); ++g)
+      if (eligible(g) && std::abs(pU[g]) > best) {
+        best = std::abs(pU[g]);
+        f1 = g;
+      }
+  } else {
+    for (const ModelElement& e : model_.elements()) {
+      const auto& nodes = e.element->nodes();
+      if (nodes.size() < 2 || !e.element->is_structural()) continue;
+      for (int k = 0; k < per; ++k) {
+        const int a = model_.freedom(nodes.front(), k), b = model_.freedom(nodes.back(), k);
+        if (!eligible(a) || !eligible(b)) continue;
+        const double d = std::abs(pU[b] - pU[a]);  // eq. 7.7
+        if (d > best) {
+          best = d;
+          f1 = a;
+          f2 = b;
+        }
+      }
+    }
+  }
+  if (f1 < 0 || best == 0.0) return false;
+  if (f2 < 0) {
+    control.kind = StepControl::Kind::displacement;
+    control.freedom = f1;
+    control.displacement_increment = dlambda_equivalent * pU[f1];  // eq. 7.8.a
+  } else {
+    control.kind = StepControl::Kind::element_displacement;
+    control.freedom = f1;
+    control.freedom2 = f2;
+    control.displacement_increment = dlambda_equivalent * (pU[f2] - pU[f1]);
+  }
+  return control.displacement_increment != 0.0;
+}
+
+PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
+  const int nR = settings_.solution.step_reduction;
+  results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
+
+  StepControl control;  // the level-0 control of the current step
+  switch (phase.control) {
+    case Phase::Control::load:
+      control.kind = StepControl::Kind::load;
+      control.load_increment = phase.increment;
+      break;
+    case Phase::Control::displacement:
+      control.kind = StepControl::Kind::displacement;
+      control.freedom = phase.freedom;
+      control.displacement_increment = phase.increment;
+      break;
+    case Phase::Control::element_displacement:
+      control.kind = StepControl::Kind::element_displacement;
+      control.freedom = phase.freedom;
+      control.freedom2 = phase.freedom2;
+      control.displacement_increment = phase.increment;
+      break;
+    case Phase::Control::automatic: {
+      double dlambda = phase.increment != 0.0 ? phase.increment : last_dlambda_;
+      if (dlambda == 0.0) {
+        summary_.message = phase.label + ": no previous step to continue from; give 'increment'";
+        return PhaseEnd::terminated;
+      }
+      if (phase.sign == SignRule::unload) dlambda = -dlambda;
+      if (!choose_automatic(phase, dlambda, {}, control)) {
+        summary_.message = phase.label + ": no freedom responds to the nominal loads";
+        return PhaseEnd::terminated;
+      }
+      results_.log("  automatic control: " + freedom_label(control.freedom) +
+                   (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
+                   ", increment " + fmt(control.displacement_increment));
+      break;
+    }
+  }
+
+  ReductionLevels levels(nR);
+  int steps_done = 0;
+  std::vector<int> failed_controls;  // freedoms that failed since the last converged step
+  while (steps_done < phase.steps) {
+    StepControl trial = control;
+    // Sign rule (7.5.1.9): follow the loading (or unloading) path by the stiffness sign.
+    if (levels.at_level0_start() && phase.sign != SignRule::keep &&
+        phase.control != Phase::Control::automatic) {
+      int negative = 0;
+      const Vector pU = equilibrium_.nominal_response(negative);
+      double s = (negative % 2 == 0 ? 1.0 : -1.0) * (phase.sign == SignRule::unload ? -1.0 : 1.0);
+      if (control.kind == StepControl::Kind::load) {
+        trial.load_increment = std::abs(phase.increment) * s * (phase.increment < 0 ? -1.0 : 1.0);
+      } else {
+        const double p = control.kind == StepControl::Kind::displacement
+                             ? pU[control.freedom]
+                             : pU[control.freedom2] - pU[control.freedom];
+        trial.displacement_increment =
+            std::abs(phase.increment) * s * (phase.increment < 0 ? -1.0 : 1.0) * (p < 0 ? -1.0 : 1.0);
+      }
+      control = trial;
+    }
+    const double scale = levels.scale();
+    const int level = levels.level();
+    trial.load_increment *= scale;
+    trial.displacement_increment *= scale;
+    const StepResult r = equilibrium_.try_step(trial);
+    if (!r.converged) {
+      equilibrium_.revert();
+      ++summary_.step_reductions;
+      results_.log_file_only("  step terminated at level " + std::to_string(level) + ": " + r.reason);
+      if (levels.reduce()) {
+        results_.log_file_only("  step reduced to level " + std::to_string(levels.level()));
+        continue;
+      }
+      if (phase.control == Phase::Control::automatic && failed_controls.size() < 6) {
+        // Switch the controlled freedom, keeping tangential continuity (eq. 7.8.b).
+        int negative = 0;
+        const Vector pU = equilibrium_.nominal_response(negative);
+        const double p = control.kind == StepControl::Kind::displacement
+                             ? pU[control.freedom]
+                             : pU[control.freedom2] - pU[control.freedom];
+        // Continuity with the failed control at the size it failed with (level 3).
+        const double dlambda =
+            p != 0.0 ? control.displacement_increment * levels.scale() / p : last_dlambda_;
+        failed_controls.push_back(control.kind == StepControl::Kind::displacement
+                                      ? control.freedom
+                                      : control.freedom2);
+        StepControl next;
+        if (choose_automatic(phase, dlambda, failed_controls, next)) {
+          control = next;
+          levels.reset();
+          results_.log("  control switched to " + freedom_label(control.freedom) +
+                       (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
+                       ", increment " + fmt(control.displacement_increment) + " (after: " +
+                       r.reason + ")");
+          continue;
+        }
+      }
+      summary_.message = phase.label + " terminated at reduction level 3 at load factor " +
+                         fmt(equilibrium_.load_factor()) + ": " + r.reason;
+      results_.log(summary_.message);
+      return PhaseEnd::terminated;
+    }
+    const double before = equilibrium_.load_factor();
+    equilibrium_.commit();
+    failed_controls.clear();
+    time_ += scale;
+    last_dlambda_ = equilibrium_.load_factor() - before;  // λ(s−1) − λ(s−2), eq. 7.8.b
+    record(number, level, r);
+    std::string which;
+    if (stop_reached(phase, which)) {
+      results_.log(phase.label + ": stop condition reached: " + which);
+      return PhaseEnd::stop_condition;
+    }
+    if (levels.converged()) {
+      ++steps_done;
+      if (phase.control == Phase::Control::automatic && level == 0) {
+        // Increment adaptation (eq. 7.9): ΔU(s+1) = ΔU(s)·integer(4·i_max / (3·i_s)), bounded
+        // to [1, 2] (the thesis's Lee's-frame output doubles the increment after 3–4 of 6
+        // iterations and keeps it after 5–6); decreases come from step reduction.
+        const int factor = std::clamp(4 * settings_.solution.iterations / (3 * std::max(1, r.iterations)), 1, 2);
+        double next = control.displacement_increment * factor;
+        control.displacement_increment = next;
+      }
+    }
+  }
+  results_.log(phase.label + ": " + std::to_string(phase.steps) + " steps done at load factor " +
+               fmt(equilibrium_.load_factor()));
+  return PhaseEnd::steps_done;
+}
+
+void ProportionalLoading::run() {
+  if (!apply_initial_loads()) {
+    summary_.status = "stopped";
+    return;
+  }
+  LoadPattern& load = equilibrium_.load();
+  load.nominal_force = model_.nominal_loads().force;
+  load.nominal_displacement = model_.nominal_loads().displacement;
+  equilibrium_.default_references();
+  summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);
+  PhaseEnd end = PhaseEnd::steps_done;
+  for (std::size_t p = 0; p < settings_.phases.size(); ++p) {
+    end = run_phase(settings_.phases[p], static_cast<int>(p) + 1);
+    summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);
+  }
+  // A terminated phase hands over to the next (7.3.1.2); only the last one decides.
+  if (end == PhaseEnd::terminated) {
+    summary_.status = "stopped";
+  } else {
+    summary_.status = "completed";
+    summary_.message = "all phases completed";
+  }
+}
+
+}  // namespace
+
+void run_static_analysis(Model& model, const RunSettings& settings, ResultsWriter& results,
+                         RunSummary& summary) {
+  std::vector<std::vector<int>> element_nodes;
+  for (const ModelElement& e : model.elements()) element_nodes.push_back(e.element->nodes());
+  const ElementOrder order = automatic_order(element_nodes, model.num_nodes());
+  std::ostringstream line;
+  line << "element assembly order (thesis 7.3.2.1):";
+  for (std::size_t i = 0; i < order.order.size(); ++i) {
+    const ModelElement& e = model.elements()[order.order[i]];
+    line << (i % 10 == 0 ? "\n  " : " ") << e.id;
+  }
+  results.log_file_only(line.str());
+  results.log("maximum nodal front: " + std::to_string(order.max_front) + " nodes");
+  summary.max_front = order.max_front;
+  ProportionalLoading loading(model, settings, results, summary, order.order);
+  loading.run();
+}
+
+}  // namespace chord

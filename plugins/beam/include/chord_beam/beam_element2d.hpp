@@ -1,0 +1,100 @@
+#pragma once
+/// \file beam_element2d.hpp
+/// A 2D two-node chord element: the chord transformations of thesis 2.1.2 around a
+/// local chord law `Local` (Quartic2d, Cubic2d, ...), implementing chord::Element with
+/// total global displacements (thesis 2.3.5.1). `Local` provides
+///   ChordResponse2d compute(const Eigen::Vector3d& q, bool want_tangent);
+///   void commit();  void revert();
+/// and optionally append_report(std::vector<std::pair<std::string, double>>&) const.
+
+#include <chord/element.hpp>
+#include <chord/errors.hpp>
+#include <chord_beam/chord2d.hpp>
+#include <chord_beam/types.hpp>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chord::beam {
+
+template <class Local>
+class BeamElement2d final : public Element {
+ public:
+  BeamElement2d(std::vector<int> nodes, const Chord2d& chord, Local local)
+      : nodes_(std::move(nodes)), chord_(chord), local_(std::move(local)) {}
+
+  const std::vector<int>& nodes() const override { return nodes_; }
+
+  void compute(const ElementTrial& trial, ElementResponse& response) override {
+    if (trial.total.size() != 6)
+      throw SolutionError("2D beam element: expected 6 freedoms (ux uy rz per node)");
+    Vector6d force;
+    Matrix6d stiffness;
+    compute_global(trial.total, trial.want_tangent, force,
+                   trial.want_tangent ? &stiffness : nullptr);
+    response.force = force;
+    if (trial.want_tangent)
+      response.stiffness = stiffness;
+    else
+      response.stiffness.resize(0, 0);
+  }
+
+  /// Global forces (and tangent when `stiffness` is given) at total displacements u:
+  /// eq. 2.1 → local law → eq. 2.2 and 2.3. Sets the trial state.
+  void compute_global(const Vector6d& u, bool want_tangent, Vector6d& force, Matrix6d* stiffness) {
+    const Chord2dState st = chord_.state(u, committed_.rotation);
+    const ChordResponse2d local = local_.compute(st.q, want_tangent && stiffness != nullptr);
+    force = st.global_force(local.force);
+    if (!force.allFinite()) throw SolutionError("2D beam element: forces are not finite");
+    if (want_tangent && stiffness) *stiffness = st.global_tangent(local.force, local.tangent);
+    trial_ = {st.rotation, st.q, local.force, force};
+  }
+
+  void commit() override {
+    local_.commit();
+    committed_ = trial_;
+  }
+  void revert() override {
+    local_.revert();
+    trial_ = committed_;
+  }
+
+  /// Committed chord forces "M1", "M2", "F", the local law's own entries (quartic: "t"),
+  /// and the global end forces "Fx1", "Fy1", "Mz1", "Fx2", "Fy2", "Mz2".
+  ElementReport report() const override {
+    ElementReport out{{"M1", committed_.chord_force(0)},
+                      {"M2", committed_.chord_force(1)},
+                      {"F", committed_.chord_force(2)}};
+    if constexpr (requires(const Local& l, ElementReport& r) { l.append_report(r); })
+      local_.append_report(out);
+    const char* names[6] = {"Fx1", "Fy1", "Mz1", "Fx2", "Fy2", "Mz2"};
+    for (int i = 0; i < 6; ++i) out.emplace_back(names[i], committed_.global_force(i));
+    return out;
+  }
+
+  const Chord2d& chord() const { return chord_; }
+  const Local& local() const { return local_; }
+  double committed_rotation() const { return committed_.rotation; }
+  const Eigen::Vector3d& committed_chord_displacement() const { return committed_.q; }
+  const Eigen::Vector3d& committed_chord_force() const { return committed_.chord_force; }
+  const Vector6d& committed_global_force() const { return committed_.global_force; }
+
+ private:
+  struct Snapshot {
+    double rotation = 0.0;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    Eigen::Vector3d chord_force = Eigen::Vector3d::Zero();
+    Vector6d global_force = Vector6d::Zero();
+  };
+
+  std::vector<int> nodes_;
+  Chord2d chord_;
+  Local local_;
+  Snapshot trial_;
+  Snapshot committed_;
+};
+
+}  // namespace chord::beam

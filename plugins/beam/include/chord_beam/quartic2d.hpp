@@ -1,0 +1,90 @@
+#pragma once
+/// \file quartic2d.hpp
+/// The 2D elastic quartic beam-column of thesis 2.3 (derivation re-checked in
+/// docs theory-notes): chord freedoms (θ1, θ2, Δ) plus the mid-side transverse
+/// displacement t, all measured from the imperfect shape; constant axial strain
+/// (eq. 2.18/2.20); t solved internally from T = 0 (eq. 2.26) and statically condensed
+/// (eq. 2.29). Chord system x ∈ [−L/2, L/2], L the initial length.
+
+#include <chord_beam/types.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chord::beam {
+
+/// Quartic-form freedoms (θ1, θ2, t) of a transverse shape; used for imperfections.
+struct QuarticShape2d {
+  double theta1 = 0.0;
+  double theta2 = 0.0;
+  double t = 0.0;
+};
+
+/// The quartic v(x), x ∈ [−L/2, L/2], with v(±L/2) = 0, v'(−L/2) = θ1, v'(L/2) = θ2,
+/// v(0) = t (eq. 2.16.b).
+double quartic2d_shape(double L, const QuarticShape2d& shape, double x);
+
+/// The quartic through transverse offsets at 0.25L, 0.5L and 0.75L from end 1.
+QuarticShape2d quartic2d_imperfection(double L, const std::array<double, 3>& offsets);
+
+/// Condensed 2x2 bending stiffness (over θ1, θ2) of a perfect straight quartic element
+/// under axial force F (tension positive): the quartic's version of the stability
+/// functions, k11 = s·EI/L, k12 = s·c·EI/L (thesis 2.4.1, fig. 2.15.a).
+Eigen::Matrix2d quartic2d_bending_stiffness(double EI, double L, double F);
+
+/// The quartic element's chord law, with the trial and committed mid-side displacement.
+class Quartic2d {
+ public:
+  /// Freedoms q4 = (θ1, θ2, Δ, t); forces (M1, M2, F, T).
+  using Vector4d = Eigen::Matrix<double, 4, 1>;
+  using Matrix4d = Eigen::Matrix<double, 4, 4>;
+
+  /// `L` is the initial chord length. Throws std::invalid_argument for EA, EI or L <= 0.
+  Quartic2d(BeamSection2d section, double L, QuarticShape2d imperfection = {});
+
+  /// Chord forces and condensed tangent at q = (θ1, θ2, Δ): t is found by Newton
+  /// iteration on T = 0 (eq. 2.26) from the committed t, then condensed (eq. 2.29).
+  /// Sets the trial t; throws SolutionError when the iteration fails.
+  ChordResponse2d compute(const Eigen::Vector3d& q, bool want_tangent = true);
+  void commit() { committed_t_ = trial_t_; }
+  void revert() { trial_t_ = committed_t_; }
+  double trial_t() const { return trial_t_; }
+  double committed_t() const { return committed_t_; }
+  /// Committed mid-side displacement "t" for element output.
+  void append_report(std::vector<std::pair<std::string, double>>& out) const {
+    out.emplace_back("t", committed_t_);
+  }
+
+  /// Axial strain ε (eq. 2.18, 2.20).
+  double axial_strain(const Vector4d& q4) const;
+  /// (M1, M2, F, T) of eq. 2.25 at given t (T ≠ 0 unless t is the solution).
+  Vector4d forces(const Vector4d& q4) const;
+  /// Uncondensed 4x4 tangent of forces() (eq. 2.28).
+  Matrix4d tangent(const Vector4d& q4) const;
+
+  const BeamSection2d& section() const { return section_; }
+  double length() const { return length_; }
+  const QuarticShape2d& imperfection() const { return imperfection_; }
+
+  /// ∂ε/∂q4 (eq. 2.28.c up to the factor L).
+  Vector4d strain_gradient(const Vector4d& q4) const;
+  /// Hessian of ½EI∫v''² over q4 (zero Δ row/column; eq. 2.28.b, EI part).
+  Matrix4d bending_stiffness() const;
+  /// Constant ∂²ε/∂q4² (eq. 2.28.b, F part divided by F·L).
+  Matrix4d strain_hessian() const;
+
+ private:
+  double solve_t(const Eigen::Vector3d& q) const;
+
+  BeamSection2d section_;
+  double length_;
+  QuarticShape2d imperfection_;
+  double trial_t_ = 0.0;
+  double committed_t_ = 0.0;
+};
+
+}  // namespace chord::beam

@@ -1,0 +1,26 @@
+#pragma once
+/// \file types.hpp
+/// Fixed-size types shared by the 2D beam formulations.
+
+#include <Eigen/Core>
+
+namespace chord::beam {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Matrix63d = Eigen::Matrix<double, 6, 3>;
+
+/// Elastic rigidities of a 2D section (bending about local z).
+struct BeamSection2d {
+  double EA = 0.0;
+  double EI = 0.0;
+};
+
+/// Chord forces (M1, M2, F) and the 3x3 chord tangent, both over the basic chord
+/// displacements (θ1, θ2, Δ) of thesis eq. 2.1.
+struct ChordResponse2d {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d tangent = Eigen::Matrix3d::Zero();
+};
+
+}  // namespace chord::beam

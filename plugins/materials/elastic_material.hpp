@@ -1,0 +1,65 @@
+#pragma once
+/// \file elastic_material.hpp
+/// Linear elastic uniaxial material: stress = E·strain. Class, schema and factory are
+/// header-only so unit tests can use them without loading the plugin.
+
+#include <chord/material.hpp>
+#include <chord/params.hpp>
+#include <memory>
+
+namespace chord::materials {
+
+/// Shear modulus from Young's modulus and Poisson's ratio, G = E / (2 (1 + nu)).
+inline double shear_modulus_from_poisson(double E, double nu) { return E / (2.0 * (1.0 + nu)); }
+
+class ElasticMaterial final : public UniaxialMaterial {
+ public:
+  ElasticMaterial(double E, double G) : E_(E), G_(G) {}
+
+  MaterialResponse trial(double strain_increment) override {
+    trial_strain_ = committed_strain_ + strain_increment;
+    return {E_ * trial_strain_, E_};
+  }
+  void commit() override { committed_strain_ = trial_strain_; }
+  void revert() override { trial_strain_ = committed_strain_; }
+  double young_modulus() const override { return E_; }
+  double shear_modulus() const override { return G_; }
+  std::unique_ptr<UniaxialMaterial> fresh_copy() const override {
+    return std::make_unique<ElasticMaterial>(E_, G_);
+  }
+
+  double committed_strain() const { return committed_strain_; }
+
+ private:
+  double E_;
+  double G_;
+  double committed_strain_ = 0.0;
+  double trial_strain_ = 0.0;
+};
+
+inline ParamSchema elastic_material_schema() {
+  ParamSchema schema;
+  schema.required("E", ParamType::real, "Young's modulus")
+      .positive()
+      .optional("nu", ParamType::real, "0.3",
+                "Poisson's ratio, gives the shear modulus G = E/(2(1+nu)) when G is not given")
+      .range(-1.0, 0.5)
+      .optional_no_default("G", ParamType::real, "shear modulus (torsion); overrides nu when given")
+      .positive();
+  return schema;
+}
+
+inline std::unique_ptr<UniaxialMaterial> make_elastic_material(const ParamSet& params) {
+  const double E = params.real("E");
+  double G = 0.0;
+  if (params.has("G")) {
+    G = params.real("G");
+  } else {
+    const double nu = params.real("nu");
+    if (!(nu > -1.0)) params.fail("nu", "must be > -1");
+    G = shear_modulus_from_poisson(E, nu);
+  }
+  return std::make_unique<ElasticMaterial>(E, G);
+}
+
+}  // namespace chord::materials

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: one executable of all tests/unit/*.cpp, linked to the kernel and the beam
+# helper library (plugin internals are tested directly, end-to-end runs through `chord`).
+file(GLOB CHORD_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(chord_unit_tests ${CHORD_UNIT_TESTS})
+target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_beam chord_warnings GTest::gtest_main)
+target_compile_definitions(chord_unit_tests PRIVATE
+  CHORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(chord_unit_tests DISCOVERY_TIMEOUT 60)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt")
+  add_subdirectory(integration)
+endif()
+
+# The out-of-tree plugin proof (tests/plugin_sdk): install, build a user plugin, run it.
+add_test(NAME plugin_sdk.out_of_tree_plugin
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_sdk/run_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/plugin_sdk_work)

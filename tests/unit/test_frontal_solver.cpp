@@ -1,0 +1,497 @@
+// The frontal solver (thesis 7.3.2) with row replacement at supports (7.4), checked against
+// dense solutions of the same row-replaced system.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "chord/element_ordering.hpp"
+#include "chord/frontal_solver.hpp"
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::Vector2d;
+using Order = std::vector<std::size_t>;
+constexpr int kDofs = 3;  // u, v, theta
+
+// Plane Euler-Bernoulli beam, global axes (u, v, theta at both ends). ei = 0: pin-ended bar.
+MatrixXd beam_stiffness(const Vector2d& a, const Vector2d& b, double ea, double ei) {
+  const Vector2d d = b - a;
+  const double l = d.norm();
+  const double c = d.x() / l;
+  const double s = d.y() / l;
+  MatrixXd k = MatrixXd::Zero(6, 6);
+  k(0, 0) = k(3, 3) = ea / l;
+  k(0, 3) = k(3, 0) = -ea / l;
+  k(1, 1) = k(4, 4) = 12 * ei / (l * l * l);
+  k(1, 4) = k(4, 1) = -12 * ei / (l * l * l);
+  k(1, 2) = k(2, 1) = k(1, 5) = k(5, 1) = 6 * ei / (l * l);
+  k(2, 4) = k(4, 2) = k(4, 5) = k(5, 4) = -6 * ei / (l * l);
+  k(2, 2) = k(5, 5) = 4 * ei / l;
+  k(2, 5) = k(5, 2) = 2 * ei / l;
+  MatrixXd t = MatrixXd::Zero(6, 6);
+  for (int n = 0; n < 2; ++n) {
+    t(3 * n, 3 * n) = c;
+    t(3 * n, 3 * n + 1) = s;
+    t(3 * n + 1, 3 * n) = -s;
+    t(3 * n + 1, 3 * n + 1) = c;
+    t(3 * n + 2, 3 * n + 2) = 1;
+  }
+  return t.transpose() * k * t;
+}
+
+struct Model {
+  int num_nodes = 0;
+  std::vector<Vector2d> xy;
+  std::vector<std::vector<int>> element_nodes;
+  std::vector<MatrixXd> matrices;
+  std::vector<bool> fixed;
+};
+
+// Portable uniform numbers from the raw mt19937 stream.
+double uniform(std::mt19937& rng, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
+}
+
+Order identity(std::size_t n) {
+  Order o(n);
+  for (std::size_t i = 0; i < n; ++i) o[i] = i;
+  return o;
+}
+
+Order random_order(std::size_t n, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  Order p = identity(n);
+  for (std::size_t i = n; i > 1; --i) std::swap(p[i - 1], p[rng() % i]);
+  return p;
+}
+
+// Random plane frame: nodes on a jittered nx x ny grid (row 0 on the ground), beams between
+// grid neighbours and on about a third of the bay diagonals, random EA and EI (EA/EI ~ 50-400
+// per unit length squared, bay size ~1). With `supports`, each ground node is fixed, pinned
+// (u, v) or on a roller (v) at random, node 0 always fixed.
+Model random_frame(int nx, int ny, std::uint32_t seed, bool supports = true) {
+  std::mt19937 rng(seed);
+  Model m;
+  m.num_nodes = nx * ny;
+  const auto id = [nx](int i, int j) { return j * nx + i; };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      m.xy.emplace_back(i + uniform(rng, -0.2, 0.2), j + uniform(rng, -0.2, 0.2));
+    }
+  }
+  const auto add_beam = [&](int a, int b) {
+    m.element_nodes.push_back({a, b});
+    const auto ua = static_cast<std::size_t>(a);
+    const auto ub = static_cast<std::size_t>(b);
+    m.matrices.push_back(
+        beam_stiffness(m.xy[ua], m.xy[ub], uniform(rng, 1e3, 4e3), uniform(rng, 10.0, 20.0)));
+  };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (i + 1 < nx) add_beam(id(i, j), id(i + 1, j));
+      if (j + 1 < ny) add_beam(id(i, j), id(i, j + 1));
+      if (i + 1 < nx && j + 1 < ny && rng() % 3 == 0) add_beam(id(i, j), id(i + 1, j + 1));
+    }
+  }
+  m.fixed.assign(static_cast<std::size_t>(m.num_nodes * kDofs), false);
+  if (supports) {
+    for (int i = 0; i < nx; ++i) {
+      const auto g = static_cast<std::size_t>(id(i, 0) * kDofs);
+      const unsigned kind = i == 0 ? 0 : rng() % 3;
+      m.fixed[g + 1] = true;
+      if (kind <= 1) m.fixed[g] = true;
+      if (kind == 0) m.fixed[g + 2] = true;
+    }
+  }
+  return m;
+}
+
+// Nodes without elements: `count` more nodes, the first fully fixed, the others free.
+void add_unconnected_nodes(Model& m, int count) {
+  for (int k = 0; k < count; ++k) {
+    m.xy.emplace_back(-5.0, -5.0 - k);
+    for (int j = 0; j < kDofs; ++j) m.fixed.push_back(k == 0);
+  }
+  m.num_nodes += count;
+}
+
+MatrixXd assemble_dense(const Model& m) {
+  const int n = m.num_nodes * kDofs;
+  MatrixXd k = MatrixXd::Zero(n, n);
+  for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
+    const auto& nodes = m.element_nodes[e];
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      for (std::size_t b = 0; b < nodes.size(); ++b) {
+        k.block(nodes[a] * kDofs, nodes[b] * kDofs, kDofs, kDofs) +=
+            m.matrices[e].block(static_cast<Eigen::Index>(a) * kDofs,
+                                static_cast<Eigen::Index>(b) * kDofs, kDofs, kDofs);
+      }
+    }
+  }
+  return k;
+}
+
+std::vector<bool> in_system(const Model& m) {
+  std::vector<bool> used(static_cast<std::size_t>(m.num_nodes * kDofs), false);
+  for (const auto& nodes : m.element_nodes) {
+    for (const int v : nodes) {
+      for (int j = 0; j < kDofs; ++j) used[static_cast<std::size_t>(v * kDofs + j)] = true;
+    }
+  }
+  return used;
+}
+
+// Dense reference: rows of fixed freedoms (and of freedoms outside the system) replaced by
+// unit rows (7.4); right-hand side: the prescribed value, or zero outside the system.
+MatrixXd dense_solve(const Model& m, const MatrixXd& rhs) {
+  MatrixXd k = assemble_dense(m);
+  MatrixXd b = rhs;
+  const std::vector<bool> used = in_system(m);
+  for (Eigen::Index g = 0; g < k.rows(); ++g) {
+    const auto ug = static_cast<std::size_t>(g);
+    if (m.fixed[ug] || !used[ug]) {
+      k.row(g).setZero();
+      k(g, g) = 1.0;
+      if (!m.fixed[ug]) b.row(g).setZero();
+    }
+  }
+  return k.fullPivLu().solve(b);
+}
+
+// Free-free part of the assembled matrix (freedoms in the system only).
+MatrixXd free_free(const Model& m) {
+  const MatrixXd k = assemble_dense(m);
+  const std::vector<bool> used = in_system(m);
+  std::vector<Eigen::Index> free;
+  for (Eigen::Index g = 0; g < k.rows(); ++g) {
+    const auto ug = static_cast<std::size_t>(g);
+    if (used[ug] && !m.fixed[ug]) free.push_back(g);
+  }
+  MatrixXd kff(free.size(), free.size());
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    for (std::size_t j = 0; j < free.size(); ++j) kff(i, j) = k(free[i], free[j]);
+  }
+  return kff;
+}
+
+// Forces at free freedoms, prescribed values at fixed ones (column 0: zero values).
+MatrixXd random_rhs(const Model& m, int columns, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  MatrixXd b(m.num_nodes * kDofs, columns);
+  for (Eigen::Index g = 0; g < b.rows(); ++g) {
+    for (Eigen::Index c = 0; c < columns; ++c) {
+      b(g, c) = m.fixed[static_cast<std::size_t>(g)] ? (c == 0 ? 0.0 : uniform(rng, -0.01, 0.01))
+                                                     : uniform(rng, -10.0, 10.0);
+    }
+  }
+  return b;
+}
+
+struct FrontalRun {
+  MatrixXd x;
+  chord::FrontalStatistics statistics;
+};
+
+FrontalRun frontal_solve(const Model& m, const Order& order, const MatrixXd& rhs) {
+  chord::FrontalSolver solver;
+  solver.set_topology({kDofs, m.num_nodes, m.element_nodes, order});
+  solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+  EXPECT_TRUE(solver.factorized());
+  FrontalRun run{rhs, solver.statistics()};
+  solver.solve(run.x);
+  return run;
+}
+
+double relative_error(const MatrixXd& x, const MatrixXd& reference) {
+  return (x - reference).norm() / reference.norm();
+}
+
+int negative_eigenvalues(const MatrixXd& symmetric) {
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(symmetric, Eigen::EigenvaluesOnly);
+  return static_cast<int>((eig.eigenvalues().array() < 0.0).count());
+}
+
+TEST(FrontalSolver, CantileverTipLoadAndPrescribedTipDeflection) {
+  // One beam, node 0 clamped. Tip load P: v = P L^3 / 3EI, theta = P L^2 / 2EI.
+  const double l = 2.0;
+  const double ea = 5e3;
+  const double ei = 30.0;
+  Model m;
+  m.num_nodes = 2;
+  m.element_nodes = {{0, 1}};
+  m.matrices = {beam_stiffness({0, 0}, {l, 0}, ea, ei)};
+  m.fixed = {true, true, true, false, false, false};
+  chord::FrontalSolver solver;
+  solver.set_topology({kDofs, 2, m.element_nodes, {0}});
+  solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+  MatrixXd b = MatrixXd::Zero(6, 1);
+  const double p = 3.0;
+  b(3, 0) = 7.0;  // axial force
+  b(4, 0) = p;
+  solver.solve(b);
+  EXPECT_NEAR(b(3, 0), 7.0 * l / ea, 1e-14);
+  EXPECT_NEAR(b(4, 0), p * l * l * l / (3 * ei), 1e-12);
+  EXPECT_NEAR(b(5, 0), p * l * l / (2 * ei), 1e-12);
+  EXPECT_EQ(b(0, 0), 0.0);
+  EXPECT_EQ(solver.statistics().negative_pivots, 0);
+  EXPECT_EQ(solver.statistics().max_front_nodes, 2);
+  EXPECT_EQ(solver.statistics().max_front_freedoms, 6);
+
+  // Prescribed tip deflection delta (row replacement), rotation free: theta = 3 delta / 2L.
+  m.fixed[4] = true;
+  solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+  b.setZero();
+  const double delta = 0.04;
+  b(4, 0) = delta;
+  solver.solve(b);
+  EXPECT_EQ(b(4, 0), delta);
+  EXPECT_NEAR(b(5, 0), 1.5 * delta / l, 1e-14);
+  EXPECT_NEAR(b(3, 0), 0.0, 1e-16);
+}
+
+TEST(FrontalSolver, RandomFramesMatchDenseSolve) {
+  for (const std::uint32_t seed : {11u, 12u, 13u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    Model m = random_frame(16, 14, seed);  // 224 nodes, ~500 beams
+    add_unconnected_nodes(m, 2);
+    const MatrixXd rhs = random_rhs(m, 3, seed + 100);
+    const MatrixXd reference = dense_solve(m, rhs);
+    const Order shuffled = random_order(m.element_nodes.size(), seed + 200);
+    const chord::ElementOrder automatic = chord::automatic_order(m.element_nodes, m.num_nodes);
+    int fronts[2] = {0, 0};
+    int run_index = 0;
+    for (const Order* order : {&shuffled, &automatic.order}) {
+      const FrontalRun run = frontal_solve(m, *order, rhs);
+      for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
+        EXPECT_LE(relative_error(run.x.col(c), reference.col(c)), 1e-10) << "column " << c;
+      }
+      for (Eigen::Index g = 0; g < rhs.rows(); ++g) {  // prescribed values kept exactly
+        if (m.fixed[static_cast<std::size_t>(g)]) {
+          EXPECT_EQ(run.x.row(g), rhs.row(g));
+        }
+      }
+      const Eigen::Index lone = (m.num_nodes - 1) * kDofs;  // free node without elements
+      EXPECT_EQ(run.x.row(lone).norm(), 0.0);
+      const int front = chord::max_front(m.element_nodes, m.num_nodes, *order);
+      EXPECT_EQ(run.statistics.max_front_nodes, front);
+      EXPECT_EQ(run.statistics.max_front_freedoms, kDofs * front);
+      EXPECT_EQ(run.statistics.negative_pivots, 0);  // positive definite
+      fronts[run_index++] = front;
+    }
+    EXPECT_EQ(fronts[1], automatic.max_front);
+    EXPECT_LT(3 * fronts[1], fronts[0]);  // the ordering pays
+  }
+}
+
+TEST(FrontalSolver, IndefiniteTangentMatchesDenseAndCountsNegativeEigenvalues) {
+  // K - sigma I (a shifted tangent, as past limit points): one-node elements -sigma I at
+  // every node, sigma between consecutive eigenvalues of the free-free K.
+  const Model base = random_frame(12, 10, 21);
+  const MatrixXd kff = free_free(base);
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(kff, Eigen::EigenvaluesOnly);
+  const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+  for (const int below : {1, 6, 25}) {
+    SCOPED_TRACE(testing::Message() << below << " eigenvalues below the shift");
+    const double sigma = 0.5 * (lambda(below - 1) + lambda(below));
+    Model m = base;
+    for (int v = 0; v < m.num_nodes; ++v) {
+      m.element_nodes.push_back({v});
+      m.matrices.push_back(-sigma * MatrixXd::Identity(kDofs, kDofs));
+    }
+    const int expected_negative = negative_eigenvalues(free_free(m));
+    ASSERT_EQ(expected_negative, below);
+    const MatrixXd rhs = random_rhs(m, 2, 31);
+    const MatrixXd reference = dense_solve(m, rhs);
+    const Order shuffled = random_order(m.element_nodes.size(), 41);
+    const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+    for (const Order* order : {&shuffled, &automatic}) {
+      const FrontalRun run = frontal_solve(m, *order, rhs);
+      EXPECT_LE(relative_error(run.x, reference), 1e-10);
+      EXPECT_EQ(run.statistics.negative_pivots, expected_negative);
+    }
+  }
+}
+
+TEST(FrontalSolver, UnsymmetricTangentMatchesDense) {
+  // Unsymmetric element matrices (as with follower loads): 5% random unsymmetric part.
+  Model m = random_frame(10, 12, 51);
+  std::mt19937 rng(52);
+  for (MatrixXd& k : m.matrices) {
+    MatrixXd r(k.rows(), k.cols());
+    for (Eigen::Index i = 0; i < r.size(); ++i) r(i) = uniform(rng, -1.0, 1.0);
+    k += 0.05 * k.norm() / r.norm() * r;
+  }
+  const MatrixXd rhs = random_rhs(m, 2, 53);
+  const MatrixXd reference = dense_solve(m, rhs);
+  const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+  EXPECT_LE(relative_error(frontal_solve(m, automatic, rhs).x, reference), 1e-10);
+  const Order shuffled = random_order(m.element_nodes.size(), 54);
+  EXPECT_LE(relative_error(frontal_solve(m, shuffled, rhs).x, reference), 1e-10);
+}
+
+TEST(FrontalSolver, OneAndThreeNodeElements) {
+  // Springs to ground (one node) and pairs of consecutive beams along a floor joined into
+  // one three-node element (9 x 9).
+  Model m = random_frame(9, 8, 61);
+  Model mixed = m;
+  mixed.element_nodes.clear();
+  mixed.matrices.clear();
+  std::vector<bool> merged(m.element_nodes.size(), false);
+  for (std::size_t e = 0; e + 2 < m.element_nodes.size(); ++e) {
+    const auto& a = m.element_nodes[e];
+    if (merged[e] || a[1] != a[0] + 1 || a[0] % 9 == 8) continue;
+    for (std::size_t f = e + 1; f < m.element_nodes.size(); ++f) {  // next beam along the row
+      const auto& b = m.element_nodes[f];
+      if (merged[f] || b[0] != a[1] || b[1] != b[0] + 1 || b[0] % 9 == 8) continue;
+      MatrixXd k = MatrixXd::Zero(9, 9);
+      k.topLeftCorner(6, 6) += m.matrices[e];
+      k.bottomRightCorner(6, 6) += m.matrices[f];
+      mixed.element_nodes.push_back({a[0], a[1], b[1]});
+      mixed.matrices.push_back(k);
+      merged[e] = merged[f] = true;
+      break;
+    }
+  }
+  for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
+    if (merged[e]) continue;
+    mixed.element_nodes.push_back(m.element_nodes[e]);
+    mixed.matrices.push_back(m.matrices[e]);
+  }
+  ASSERT_LT(mixed.element_nodes.size() + 10, m.element_nodes.size());  // >= 10 joined
+  for (int v = 3; v < mixed.num_nodes; v += 7) {
+    mixed.element_nodes.push_back({v});
+    mixed.matrices.push_back(Eigen::Vector3d(50.0, 80.0, 5.0).asDiagonal());
+  }
+  const MatrixXd rhs = random_rhs(mixed, 2, 62);
+  const MatrixXd reference = dense_solve(mixed, rhs);
+  const Order automatic = chord::automatic_order(mixed.element_nodes, mixed.num_nodes).order;
+  const FrontalRun run = frontal_solve(mixed, automatic, rhs);
+  EXPECT_LE(relative_error(run.x, reference), 1e-10);
+  EXPECT_EQ(run.statistics.negative_pivots, 0);
+}
+
+TEST(FrontalSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
+  // A frame in which node q is connected by pin-ended bars only: its rotation has no
+  // stiffness at all (pivot exactly 0), whatever the order.
+  Model m = random_frame(8, 7, 71);
+  const int q = 3 * 8 + 4;
+  for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
+    const auto& nodes = m.element_nodes[e];
+    if (nodes[0] == q || nodes[1] == q) {
+      m.matrices[e] = beam_stiffness(m.xy[static_cast<std::size_t>(nodes[0])],
+                                     m.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
+    }
+  }
+  const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+  const Order shuffled = random_order(m.element_nodes.size(), 72);
+  for (const Order* order : {&automatic, &shuffled}) {
+    chord::FrontalSolver solver;
+    solver.set_topology({kDofs, m.num_nodes, m.element_nodes, *order});
+    try {
+      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; },
+                       m.fixed);
+      ADD_FAILURE() << "no SingularPivot";
+    } catch (const chord::SingularPivot& e) {
+      EXPECT_EQ(e.node(), q);
+      EXPECT_EQ(e.freedom(), 2);
+      EXPECT_NE(std::string(e.what()).find("node " + std::to_string(q)), std::string::npos);
+    }
+    EXPECT_FALSE(solver.factorized());
+    MatrixXd b = MatrixXd::Zero(m.num_nodes * kDofs, 1);
+    EXPECT_THROW(solver.solve(b), std::logic_error);
+  }
+}
+
+TEST(FrontalSolver, FloatingFrameIsASingularPivotAtTheLastNode) {
+  // No supports: three rigid-body modes. Every Schur complement keeps them until only the
+  // last node is left, whose 3x3 pivot block is then zero up to rounding.
+  const Model m = random_frame(10, 9, 81, /*supports=*/false);
+  const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+  const Order shuffled = random_order(m.element_nodes.size(), 82);
+  for (const Order* order : {&automatic, &shuffled}) {
+    chord::FrontalSolver solver;
+    solver.set_topology({kDofs, m.num_nodes, m.element_nodes, *order});
+    const int last_node = m.element_nodes[order->back()].back();  // eliminated last
+    try {
+      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; },
+                       m.fixed);
+      ADD_FAILURE() << "no SingularPivot";
+    } catch (const chord::SingularPivot& e) {
+      EXPECT_EQ(e.node(), last_node);
+    }
+  }
+  // Supported (clamped at three ground nodes) it is fine again, and positive definite.
+  Model supported = m;
+  for (const int v : {0, 4, 9}) {
+    for (int j = 0; j < kDofs; ++j) supported.fixed[static_cast<std::size_t>(v * kDofs + j)] = true;
+  }
+  const MatrixXd rhs = random_rhs(supported, 1, 83);
+  const FrontalRun run = frontal_solve(supported, automatic, rhs);
+  EXPECT_LE(relative_error(run.x, dense_solve(supported, rhs)), 1e-10);
+  EXPECT_EQ(run.statistics.negative_pivots, 0);
+}
+
+TEST(FrontalSolver, RefactorizeKeepsTheTopology) {
+  // Newton iterations: new element matrices and supports on the same topology.
+  Model m = random_frame(7, 6, 91);
+  chord::FrontalSolver solver;
+  const Order order = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+  solver.set_topology({kDofs, m.num_nodes, m.element_nodes, order});
+  const auto matrices = [&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; };
+  for (int pass = 0; pass < 3; ++pass) {
+    SCOPED_TRACE(testing::Message() << "pass " << pass);
+    if (pass == 1) {
+      for (MatrixXd& k : m.matrices) k *= 1.7;
+    }
+    if (pass == 2) m.fixed[static_cast<std::size_t>(kDofs * 30 + 1)] = true;  // a new support
+    solver.factorize(matrices, m.fixed);
+    const MatrixXd rhs = random_rhs(m, 2, 92 + static_cast<std::uint32_t>(pass));
+    MatrixXd x = rhs;
+    solver.solve(x);
+    EXPECT_LE(relative_error(x, dense_solve(m, rhs)), 1e-10);
+    MatrixXd again = rhs;  // the factors are not consumed by a solve
+    solver.solve(again);
+    EXPECT_EQ(again, x);
+  }
+  chord::FrontalSolver moved = std::move(solver);
+  EXPECT_TRUE(moved.factorized());
+  EXPECT_EQ(moved.statistics().max_front_nodes,
+            chord::max_front(m.element_nodes, m.num_nodes, order));
+}
+
+TEST(FrontalSolver, InvalidInputThrows) {
+  const Model m = random_frame(3, 3, 101);
+  const auto matrices = [&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; };
+  chord::FrontalSolver solver;
+  Order order = identity(m.element_nodes.size());
+  order.back() = 0;
+  EXPECT_THROW(solver.set_topology({kDofs, m.num_nodes, m.element_nodes, order}),
+               std::invalid_argument);
+  EXPECT_THROW(solver.set_topology({kDofs, m.num_nodes, m.element_nodes, {}}),
+               std::invalid_argument);
+  EXPECT_THROW(solver.set_topology({kDofs, 4, m.element_nodes, identity(m.element_nodes.size())}),
+               std::invalid_argument);
+  solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
+  MatrixXd b = MatrixXd::Zero(m.num_nodes * kDofs, 1);
+  EXPECT_THROW(solver.solve(b), std::logic_error);
+  EXPECT_THROW(solver.factorize(matrices, std::vector<bool>(5, false)), std::invalid_argument);
+  const MatrixXd wrong = MatrixXd::Identity(3, 3);
+  EXPECT_THROW(solver.factorize([&wrong](std::size_t) -> const MatrixXd& { return wrong; },
+                                m.fixed),
+               std::invalid_argument);
+  solver.factorize(matrices, m.fixed);
+  MatrixXd short_rhs = MatrixXd::Zero(4, 1);
+  EXPECT_THROW(solver.solve(short_rhs), std::invalid_argument);
+}
+
+}  // namespace
