@@ -15,7 +15,7 @@ nodes:
   3: [24, 120]
   4: [120, 120]
   5: [0, 60]
-  6: [12, 120]
+  6: [72, 120]   # the OCR reads 12.0000; 72 (mid-span of 24–120) is the only consistent value
 elements:
   - {id: 1, type: quartic, section: bar, nodes: [1, 5]}
   - {id: 2, type: quartic, section: bar, nodes: [5, 2]}

@@ -27,7 +27,8 @@ void usage(std::ostream& out) {
          "  chord check FILE.yaml                       read and validate only\n"
          "  chord plugins                               list registered names\n"
          "  chord describe NAME                         parameters of NAME (also: phase, "
-         "solution, output)\n\n"
+         "solution, output)\n"
+         "  chord reference                             every name's parameters as Markdown\n\n"
          "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
          "4 internal error\n";
 }
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
   options.command = positional[0];
   const bool needs_file = options.command == "run" || options.command == "check";
   const bool needs_name = options.command == "describe";
-  if (!needs_file && !needs_name && options.command != "plugins") {
+  if (!needs_file && !needs_name && options.command != "plugins" &&
+      options.command != "reference") {
     std::cerr << "chord: unknown command '" << options.command << "'\n";
     usage(std::cerr);
     return exit_bad_input;
@@ -162,6 +164,10 @@ int main(int argc, char** argv) {
   try {
     libraries.load_standard(registry);
     if (options.command == "plugins") return list_plugins(registry);
+    if (options.command == "reference") {
+      reference_markdown(std::cout, registry);
+      return exit_success;
+    }
     if (options.command == "describe") {
       if (!describe(std::cout, registry, positional[1])) {
         std::cerr << "chord describe: nothing is registered as '" << positional[1] << "'\n";

@@ -2,6 +2,7 @@
 #include <chord/run_settings.hpp>
 
 #include <iomanip>
+#include <sstream>
 
 namespace chord {
 
@@ -25,6 +26,66 @@ void describe_schema(std::ostream& out, const ParamSchema& schema) {
       out << "      one of:";
       for (const auto& a : s.allowed) out << ' ' << a;
       out << "\n";
+    }
+  }
+}
+
+namespace {
+
+std::string markdown_cell(std::string text) {
+  for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
+    text.replace(at, 1, "\\|");
+  return text;
+}
+
+void schema_table(std::ostream& out, const ParamSchema& schema) {
+  if (schema.specs().empty()) {
+    out << "No parameters.\n\n";
+    return;
+  }
+  out << "| key | type | default | meaning |\n| --- | --- | --- | --- |\n";
+  for (const ParamSpec& s : schema.specs()) {
+    std::string type = to_string(s.type);
+    if (s.min) type += std::string(s.min_exclusive ? ", > " : ", >= ") + markdown_cell([&] {
+      std::ostringstream os;
+      os << *s.min;
+      return os.str();
+    }());
+    std::string def = s.required ? "required" : s.default_text ? "`" + *s.default_text + "`" : "—";
+    std::string meaning = s.description;
+    if (!s.allowed.empty()) {
+      meaning += " (one of:";
+      for (const auto& a : s.allowed) meaning += " `" + a + "`";
+      meaning += ")";
+    }
+    out << "| `" << s.name << "` | " << type << " | " << def << " | " << markdown_cell(meaning)
+        << " |\n";
+  }
+  out << "\n";
+}
+
+}  // namespace
+
+void reference_markdown(std::ostream& out, const Registry& registry) {
+  out << "## Kernel blocks\n\n";
+  const std::pair<const char*, const ParamSchema*> blocks[] = {
+      {"phase", &phase_schema()}, {"solution", &solution_schema()}, {"output", &output_schema()}};
+  for (const auto& [block, schema] : blocks) {
+    out << "### `" << block << "`\n\n";
+    schema_table(out, *schema);
+  }
+  for (PluginKind kind : {PluginKind::element, PluginKind::material, PluginKind::section,
+                          PluginKind::integrator}) {
+    const auto names = registry.names(kind);
+    if (names.empty()) continue;
+    out << "## " << to_string(kind) << " types\n\n";
+    for (const std::string& name : names) {
+      const RegistryEntry* e = registry.find(kind, name);
+      out << "### `" << name << "` (" << to_string(kind) << ")\n\n" << e->description << "\n\n";
+      if (kind == PluginKind::element)
+        out << "Nodes: " << e->shape.nodes << (e->shape.nodes == 1 ? " (`node: id`)" : " (`nodes: [...]` or `connect: [[...], ...]`)")
+            << "; also `id`, `type`.\n\n";
+      schema_table(out, e->schema);
     }
   }
 }
