@@ -81,8 +81,8 @@ Incidence build_incidence(const std::vector<std::vector<int>>& element_nodes, in
 /// A ranked unassembled element (ranks 1-4). Smaller is assembled first.
 struct Candidate {
   int rank = 0;
-  int entry = 0;              // entry time of its earliest active node
-  std::int64_t fewest = 0;    // unassembled elements on its inactive nodes
+  int entry = 0;            // entry time of its earliest active node
+  std::int64_t fewest = 0;  // unassembled elements on its inactive nodes
   std::size_t element = 0;
   std::uint32_t version = 0;  // stale when the element was re-ranked since
 
@@ -109,7 +109,7 @@ ElementOrder automatic_order(const std::vector<std::vector<int>>& element_nodes,
 
   std::vector<NodeState> state(nn, NodeState::untouched);
   std::vector<int> entry_time(nn, 0);
-  std::vector<std::size_t> remaining(nn);     // unassembled elements on the node
+  std::vector<std::size_t> remaining(nn);      // unassembled elements on the node
   std::vector<std::size_t> remaining_xor(nn);  // XOR of their indices: the last one, when 1
   for (std::size_t v = 0; v < nn; ++v) {
     remaining[v] = inc.degree(static_cast<int>(v));

@@ -42,7 +42,6 @@
 #include "chord/frontal_solver.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -194,8 +193,8 @@ int symmetric_negative_count(double* s, int m) {
 /// number of eigenvalues with negative real part (unsymmetric tangents; parity exact).
 int count_negative_eigenvalues(const double* lu, int d, int first) {
   const int m = d - first;
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> b(
-      lu + first * d + first, m, m, Eigen::OuterStride<>(d));
+  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> b(lu + first * d + first, m, m,
+                                                                     Eigen::OuterStride<>(d));
   const double size = b.cwiseAbs().maxCoeff();
   if ((b - b.transpose()).cwiseAbs().maxCoeff() <= 1e-8 * size) {
     constexpr int kSmall = 8;  // usual node blocks: no heap allocation
@@ -240,7 +239,6 @@ FrontalSolver::FrontalSolver(FrontalSolver&&) noexcept = default;
 FrontalSolver& FrontalSolver::operator=(FrontalSolver&&) noexcept = default;
 
 void FrontalSolver::set_topology(FrontalTopology topology) {
-  factorized_ = false;
   if (topology.dofs_per_node < 1) {
     throw std::invalid_argument("frontal solver: dofs_per_node must be positive");
   }
@@ -295,6 +293,7 @@ void FrontalSolver::set_topology(FrontalTopology topology) {
       }
     }
   }
+  factorized_ = false;
   last_step_ = std::move(last);
   front_nodes_bound_ = widest;
   topology_ = std::move(topology);
@@ -304,8 +303,7 @@ void FrontalSolver::set_topology(FrontalTopology topology) {
   statistics_.max_front_freedoms = widest * topology_.dofs_per_node;
 }
 
-void FrontalSolver::factorize(const ElementMatrix& element_matrix,
-                              const std::vector<bool>& fixed) {
+void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::vector<bool>& fixed) {
   factorized_ = false;
   const FrontalTopology& topo = topology_;
   const int d = topo.dofs_per_node;
@@ -313,8 +311,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix,
   const auto ud = static_cast<std::size_t>(d);
   if (fixed.size() != nn * ud) {
     throw std::invalid_argument("frontal solver: `fixed` has " + std::to_string(fixed.size()) +
-                                " entries, the system " + std::to_string(nn * ud) +
-                                " freedoms");
+                                " entries, the system " + std::to_string(nn * ud) + " freedoms");
   }
   fixed_ = fixed;
   blocks_.clear();
@@ -418,7 +415,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix,
     const int bad = factor_block(lu, d, nc, perm, kZeroPivot * scale, &pivot);
     if (bad >= 0) throw SingularPivot(v, local[bad], pivot);
     if (m > 0 && a > 0) {
-      solve_block(lu, d, perm, nc, w.data(), m, a);          // W = B^-1 F_fA
+      solve_block(lu, d, perm, nc, w.data(), m, a);                  // W = B^-1 F_fA
       front.topLeftCorner(a, a).noalias() -= f_ap.rightCols(m) * w;  // F_AA -= F_Af W
     }
     blocks_.push_back(block);
@@ -440,8 +437,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix,
     if (ke.rows() != ne || ke.cols() != ne) {
       throw std::invalid_argument("frontal solver: element " + std::to_string(e) + " matrix is " +
                                   std::to_string(ke.rows()) + "x" + std::to_string(ke.cols()) +
-                                  ", expected " + std::to_string(ne) + "x" +
-                                  std::to_string(ne));
+                                  ", expected " + std::to_string(ne) + "x" + std::to_string(ne));
     }
     for (std::size_t bj = 0; bj < nodes.size(); ++bj) {
       const Index col = static_cast<Index>(slot_of[static_cast<std::size_t>(nodes[bj])]) * d;

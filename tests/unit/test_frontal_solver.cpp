@@ -5,7 +5,6 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -259,6 +258,41 @@ TEST(FrontalSolver, CantileverTipLoadAndPrescribedTipDeflection) {
   EXPECT_NEAR(b(3, 0), 0.0, 1e-16);
 }
 
+TEST(FrontalSolver, IndefinitePivotBlocksWithZeroDiagonal) {
+  // A single node of d freedoms carrying one element: the whole system is one pivot block.
+  // Random symmetric blocks, half of them with zero diagonal (e.g. [0 1; 1 0]), which need
+  // interchanges in the LU and 2x2 pivots in the inertia count.
+  std::mt19937 rng(5);
+  for (const int d : {1, 2, 3, 6}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      MatrixXd k(d, d);
+      for (int j = 0; j < d; ++j) {
+        for (int i = j; i < d; ++i) k(i, j) = k(j, i) = uniform(rng, -1.0, 1.0);
+      }
+      if (trial % 2 == 1 && d > 1) k.diagonal().setZero();
+      chord::FrontalSolver solver;
+      solver.set_topology({d, 1, {{0}}, {0}});
+      solver.factorize([&k](std::size_t) -> const MatrixXd& { return k; },
+                       std::vector<bool>(static_cast<std::size_t>(d), false));
+      EXPECT_EQ(solver.statistics().negative_pivots, negative_eigenvalues(k));
+      MatrixXd b = MatrixXd::Ones(d, 1);
+      solver.solve(b);
+      EXPECT_LE((k * b - MatrixXd::Ones(d, 1)).norm(), 1e-12 * (k.norm() * b.norm() + 1.0));
+    }
+  }
+}
+
+TEST(FrontalSolver, ModelWithoutElements) {
+  chord::FrontalSolver solver;
+  solver.set_topology({kDofs, 2, {}, {}});
+  solver.factorize([](std::size_t) -> const MatrixXd& { throw std::logic_error("no elements"); },
+                   {true, false, false, false, false, true});
+  MatrixXd b = MatrixXd::Constant(6, 1, 2.5);
+  solver.solve(b);
+  EXPECT_EQ(b, (MatrixXd(6, 1) << 2.5, 0, 0, 0, 0, 2.5).finished());
+  EXPECT_EQ(solver.statistics().max_front_nodes, 0);
+}
+
 TEST(FrontalSolver, RandomFramesMatchDenseSolve) {
   for (const std::uint32_t seed : {11u, 12u, 13u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
@@ -398,8 +432,7 @@ TEST(FrontalSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
     chord::FrontalSolver solver;
     solver.set_topology({kDofs, m.num_nodes, m.element_nodes, *order});
     try {
-      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; },
-                       m.fixed);
+      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
       ADD_FAILURE() << "no SingularPivot";
     } catch (const chord::SingularPivot& e) {
       EXPECT_EQ(e.node(), q);
@@ -423,8 +456,7 @@ TEST(FrontalSolver, FloatingFrameIsASingularPivotAtTheLastNode) {
     solver.set_topology({kDofs, m.num_nodes, m.element_nodes, *order});
     const int last_node = m.element_nodes[order->back()].back();  // eliminated last
     try {
-      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; },
-                       m.fixed);
+      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
       ADD_FAILURE() << "no SingularPivot";
     } catch (const chord::SingularPivot& e) {
       EXPECT_EQ(e.node(), last_node);
@@ -486,9 +518,9 @@ TEST(FrontalSolver, InvalidInputThrows) {
   EXPECT_THROW(solver.solve(b), std::logic_error);
   EXPECT_THROW(solver.factorize(matrices, std::vector<bool>(5, false)), std::invalid_argument);
   const MatrixXd wrong = MatrixXd::Identity(3, 3);
-  EXPECT_THROW(solver.factorize([&wrong](std::size_t) -> const MatrixXd& { return wrong; },
-                                m.fixed),
-               std::invalid_argument);
+  EXPECT_THROW(
+      solver.factorize([&wrong](std::size_t) -> const MatrixXd& { return wrong; }, m.fixed),
+      std::invalid_argument);
   solver.factorize(matrices, m.fixed);
   MatrixXd short_rhs = MatrixXd::Zero(4, 1);
   EXPECT_THROW(solver.solve(short_rhs), std::invalid_argument);

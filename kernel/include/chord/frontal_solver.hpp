@@ -26,12 +26,18 @@ struct FrontalTopology {
 
 struct FrontalStatistics {
   int max_front_nodes = 0;     ///< largest number of nodes in the front
-  int max_front_freedoms = 0;  ///< largest number of freedoms in the front
+  int max_front_freedoms = 0;  ///< largest number of freedoms in the front (fixed ones too:
+                               ///< their unit rows occupy the front) = nodes x dofs_per_node
   int negative_pivots = 0;     ///< among free freedoms: the number of negative eigenvalues
-                               ///< of the tangent (Sylvester), used for stability checks
+                               ///< of the tangent (Sylvester), used for stability checks.
+                               ///< Exact for a symmetric free-free tangent (the inertia of
+                               ///< each node's pivot block, summed); for an unsymmetric one,
+                               ///< the blocks' eigenvalues with negative real part.
 };
 
 /// Thrown when a pivot is (numerically) zero: a mechanism. Names node and local freedom.
+/// Zero means |pivot| <= 1e-13 x the largest free diagonal term of the element matrices
+/// assembled so far.
 class SingularPivot : public std::runtime_error {
  public:
   SingularPivot(int node, int freedom, double pivot);
@@ -50,11 +56,15 @@ class FrontalSolver {
 
   /// Set or change the topology (after subdivision). Freedoms of nodes without elements
   /// are left out of the system: their solution is the prescribed value (or zero).
+  /// `order` must be a permutation of the elements (std::invalid_argument otherwise).
   void set_topology(FrontalTopology topology);
   const FrontalTopology& topology() const { return topology_; }
 
   /// Assemble and reduce. `fixed[g]` marks restrained/prescribed global freedoms
-  /// (row replacement). Throws SingularPivot on a zero pivot.
+  /// (row replacement); its size is num_nodes x dofs_per_node. Element matrices must be
+  /// square of size (nodes of e) x dofs_per_node, any symmetry or definiteness. Throws
+  /// SingularPivot on a zero pivot (factorized() is then false), std::invalid_argument on
+  /// wrong sizes. May be called again with new matrices/supports on the same topology.
   void factorize(const ElementMatrix& element_matrix, const std::vector<bool>& fixed);
 
   /// Solve with the stored factors, in place: each column of `rhs` (global freedom order)
