@@ -2,11 +2,13 @@
 // Command line (config-format.md): run | check | plugins | describe, with documented exit codes.
 
 #include <chord/describe.hpp>
+#include <chord/eigen_analysis.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plugin_loader.hpp>
 #include <chord/results.hpp>
 #include <chord/run_settings.hpp>
 #include <chord/static_analysis.hpp>
+#include <chord/time_history.hpp>
 #include <chord/version.hpp>
 #include <chord/yaml_reader.hpp>
 
@@ -63,11 +65,13 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   const Value root = read_yaml_file(options.file);
   load_run_file_plugins(root, options.file, libraries, registry);
   Model model = build_model(root, registry);
-  const RunSettings settings = read_run_settings(root, model);
+  const RunSettings settings = read_run_settings(root, model, registry);
   if (options.command == "check") {
     std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
-              << model.elements().size() << " elements, " << settings.phases.size()
-              << " phase(s)\n";
+              << model.elements().size() << " elements, " << settings.type << " analysis";
+    if (settings.type == "static") std::cout << ", " << settings.phases.size() << " phase(s)";
+    if (!settings.stages.empty()) std::cout << ", " << settings.stages.size() << " stage(s)";
+    std::cout << "\n";
     return exit_success;
   }
   std::filesystem::path directory = options.out;
@@ -95,7 +99,12 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
     results.write_summary(summary);
   };
   try {
-    run_static_analysis(model, settings, results, summary);
+    if (settings.type == "static")
+      run_static_analysis(model, settings, results, summary);
+    else if (settings.type == "eigen")
+      run_eigen_analysis(model, settings, results, summary);
+    else
+      run_time_history(model, settings, results, summary);
   } catch (const std::exception& e) {
     summary.status = "failed";
     summary.message = e.what();

@@ -1,5 +1,6 @@
 #include <chord/assembler.hpp>
 
+#include <optional>
 #include <string>
 
 namespace chord {
@@ -25,38 +26,87 @@ std::string Assembler::describe(std::size_t e) const {
   return "element " + std::to_string(m.id) + " (" + m.type + ")";
 }
 
-void Assembler::evaluate(const Vector& U, const Vector& Uc, bool want_tangent, Vector& resistance) {
-  resistance.setZero(model_.num_freedoms());
+void ForceFamilies::zero(int n) {
+  internal.setZero(n);
+  damping.setZero(n);
+  inertia.setZero(n);
+}
+
+namespace {
+
+/// Check a returned force/matrix pair; empty means no contribution.
+bool present(const Vector& f, const Matrix& k, Eigen::Index m, bool want_tangent,
+             const std::string& who, const char* what) {
+  if (f.size() == 0) return false;
+  if (f.size() != m || (want_tangent && (k.rows() != m || k.cols() != m)))
+    throw SolutionError(who + ": the plugin returned " + what + " of the wrong size");
+  if (!f.allFinite() || (want_tangent && !k.allFinite()))
+    throw SolutionError(who + ": NaN or Inf in the element " + what);
+  return true;
+}
+
+}  // namespace
+
+void Assembler::evaluate(const Vector& U, const Vector& Uc, const GlobalKinematics* kinematics,
+                         bool want_tangent, ForceFamilies& forces) {
+  forces.zero(model_.num_freedoms());
   for (std::size_t e = 0; e < freedoms_.size(); ++e) {
     const std::vector<int>& dofs = freedoms_[e];
     const Eigen::Index m = static_cast<Eigen::Index>(dofs.size());
-    total_.resize(m);
-    increment_.resize(m);
-    for (Eigen::Index i = 0; i < m; ++i) {
-      total_[i] = U[dofs[static_cast<std::size_t>(i)]];
-      increment_[i] = total_[i] - Uc[dofs[static_cast<std::size_t>(i)]];
-    }
-    response_.clear();
-    ElementTrial trial{total_, increment_, nullptr, want_tangent};
     Element& element = *model_.elements()[e].element;
-    if (!element.is_structural()) {
+    if (!kinematics && !element.is_structural()) {
       if (want_tangent) tangents_[e].setZero(m, m);
       continue;
     }
+    total_.resize(m);
+    increment_.resize(m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const int g = dofs[static_cast<std::size_t>(i)];
+      total_[i] = U[g];
+      increment_[i] = U[g] - Uc[g];
+    }
+    std::optional<ElementKinematics> element_kinematics;
+    if (kinematics) {
+      velocity_.resize(m);
+      acceleration_.resize(m);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const int g = dofs[static_cast<std::size_t>(i)];
+        velocity_[i] = (*kinematics->velocity)[g];
+        acceleration_[i] = (*kinematics->acceleration)[g];
+      }
+      element_kinematics.emplace(ElementKinematics{velocity_, acceleration_});
+    }
+    response_.clear();
+    ElementTrial trial{total_, increment_, element_kinematics ? &*element_kinematics : nullptr,
+                       want_tangent};
     try {
       element.compute(trial, response_);
-    } catch (const SolutionError&) {
-      throw;
+    } catch (const SolutionError& ex) {
+      throw SolutionError(describe(e) + ": " + ex.what());
     } catch (const std::exception& ex) {
       throw SolutionError(describe(e) + ": " + ex.what());
     }
-    if (response_.force.size() != m || (want_tangent && (response_.stiffness.rows() != m ||
-                                                         response_.stiffness.cols() != m)))
-      throw SolutionError(describe(e) + ": the plugin returned forces or tangent of the wrong size");
-    if (!response_.force.allFinite() || (want_tangent && !response_.stiffness.allFinite()))
-      throw SolutionError(describe(e) + ": NaN or Inf in the element forces or tangent");
-    for (Eigen::Index i = 0; i < m; ++i) resistance[dofs[static_cast<std::size_t>(i)]] += response_.force[i];
-    if (want_tangent) tangents_[e] = response_.stiffness;
+    const std::string who = describe(e);
+    if (want_tangent) tangents_[e].setZero(m, m);
+    const EffectiveFactors factors = kinematics ? kinematics->factors : EffectiveFactors{};
+    auto scatter = [&](const Vector& f, Vector& global) {
+      for (Eigen::Index i = 0; i < m; ++i) global[dofs[static_cast<std::size_t>(i)]] += f[i];
+    };
+    if (present(response_.force, response_.stiffness, m, want_tangent, who, "forces")) {
+      scatter(response_.force, forces.internal);
+      if (want_tangent) tangents_[e] += factors.stiffness * response_.stiffness;
+    } else if (element.is_structural()) {
+      throw SolutionError(who + ": the plugin returned no forces");
+    }
+    if (!kinematics) continue;
+    if (present(response_.damping_force, response_.damping, m, want_tangent, who, "damping forces")) {
+      scatter(response_.damping_force, forces.damping);
+      if (want_tangent) tangents_[e] += factors.damping * response_.damping;
+    }
+    if (present(response_.inertia_force, response_.mass, m, want_tangent, who, "inertia forces")) {
+      scatter(response_.inertia_force, forces.inertia);
+      if (want_tangent) tangents_[e] += factors.mass * response_.mass;
+    }
   }
 }
 

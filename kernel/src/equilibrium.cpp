@@ -21,7 +21,9 @@ Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
   rotation_.resize(static_cast<std::size_t>(n));
   for (int g = 0; g < n; ++g)
     rotation_[static_cast<std::size_t>(g)] = model.is_rotation(g % model.freedoms_per_node());
-  U_ = Uc_ = F_ = Fc_ = Vector::Zero(n);
+  U_ = Uc_ = Fc_ = V_ = A_ = Vc_ = Ac_ = Vector::Zero(n);
+  families_.zero(n);
+  families_c_.zero(n);
   load_.base_force = load_.base_displacement = Vector::Zero(n);
   load_.nominal_force = load_.nominal_displacement = Vector::Zero(n);
   rhs_.resize(n, 2);
@@ -90,8 +92,21 @@ std::string pivot_message(const SingularPivot& p, const Model& model) {
 }
 }  // namespace
 
+void Equilibrium::start_dynamic_step(double dt) {
+  integrator_->start_step(dt, Uc_, Vc_, Ac_);
+}
+
+void Equilibrium::set_kinematics(const Vector& velocity, const Vector& acceleration) {
+  Vc_ = V_ = velocity;
+  Ac_ = A_ = acceleration;
+}
+
+void Equilibrium::kinematics_for(const Vector& du, Vector& velocity, Vector& acceleration) const {
+  integrator_->kinematics(du, velocity, acceleration);
+}
+
 Vector Equilibrium::nominal_response(int& negative_pivots) {
-  assembler_.evaluate(Uc_, Uc_, true, F_);
+  assembler_.evaluate(Uc_, Uc_, nullptr, true, families_);
   factorize();
   negative_pivots = frontal_.statistics().negative_pivots;
   for (Eigen::Index g = 0; g < rhs_.rows(); ++g)
@@ -112,20 +127,42 @@ StepResult Equilibrium::try_step(const StepControl& control) {
   double previous_norm = std::numeric_limits<double>::infinity();
   const bool force_norm_used = settings_.norm == SolutionSettings::Norm::force;
   const int reformations = std::max(1, settings_.reformations);
+  const ResidualWeights w = integrator_ ? integrator_->weights() : ResidualWeights{};
+  GlobalKinematics kinematics;
+  if (integrator_) {
+    kinematics.velocity = &V_;
+    kinematics.acceleration = &A_;
+    kinematics.factors = integrator_->factors();
+  }
+  Vector step_increment(n);
 
   for (int i = 0;; ++i) {  // i: iterations (solves) done so far in this step
     const bool reform = i < reformations;
     try {
-      assembler_.evaluate(U_, Uc_, reform, F_);
+      if (integrator_) {
+        // Kinematic update from the step's displacement increment; at i = 0 this is the
+        // predictor, whose inertia and damping forces update the resistance (eq. 7.17–7.19).
+        step_increment = U_ - Uc_;
+        integrator_->kinematics(step_increment, V_, A_);
+      }
+      assembler_.evaluate(U_, Uc_, integrator_ ? &kinematics : nullptr, reform, families_);
     } catch (const SolutionError& e) {
       result.reason = e.what();
       return result;
     }
-    // Out-of-balance forces G = base + λ·P0 − F at free freedoms (eq. 7.2).
-    for (int g = 0; g < n; ++g)
-      residual[g] = fixed_[static_cast<std::size_t>(g)]
-                        ? 0.0
-                        : load_.base_force[g] + lambda_ * load_.nominal_force[g] - F_[g];
+    // Out-of-balance forces G = P − F at free freedoms (eq. 7.2, 7.11): each force family
+    // weighted on its new and old values by the integrator (Newmark: 1 and 0).
+    for (int g = 0; g < n; ++g) {
+      if (fixed_[static_cast<std::size_t>(g)]) {
+        residual[g] = 0.0;
+        continue;
+      }
+      const double resistance =
+          w.internal_new * families_.internal[g] + w.internal_old * families_c_.internal[g] +
+          w.damping_new * families_.damping[g] + w.damping_old * families_c_.damping[g] +
+          w.inertia_new * families_.inertia[g] + w.inertia_old * families_c_.inertia[g];
+      residual[g] = load_.base_force[g] + w.load_time * lambda_ * load_.nominal_force[g] - resistance;
+    }
     if (i > 0) {
       const double norm = force_norm_used ? force_norm(residual) : displacement_norm(du);
       result.norm = norm;
@@ -210,14 +247,19 @@ StepResult Equilibrium::try_step(const StepControl& control) {
 void Equilibrium::commit() {
   assembler_.commit();
   Uc_ = U_;
-  Fc_ = F_;
+  families_c_ = families_;
+  Fc_ = families_.total();
   lambda_c_ = lambda_;
+  Vc_ = V_;
+  Ac_ = A_;
 }
 
 void Equilibrium::revert() {
   assembler_.revert();
   U_ = Uc_;
   lambda_ = lambda_c_;
+  V_ = Vc_;
+  A_ = Ac_;
 }
 
 }  // namespace chord

@@ -352,16 +352,58 @@ void read_load_list(const Value* list, const std::string& group, Model& model, N
   }
 }
 
+void read_varying_loads(const Value* list, Model& model) {
+  if (!list || list->is_null()) return;
+  if (!list->is_sequence())
+    throw InputError(list->mark(), "loads.varying", "expected a list of varying loads");
+  for (const Value& item : list->items()) {
+    const std::string entity = "varying load";
+    check_keys(item, {"node", "nodes", "dof", "force", "displacement", "acceleration", "curve"},
+               entity);
+    const std::vector<int> nodes = nodes_of(item, model, entity);
+    const int local = local_of(require(item, "dof", entity), model, entity);
+    const Value& curve = require(item, "curve", entity);
+    int given = 0;
+    VaryingLoad load;
+    const Value* amount = nullptr;
+    for (const auto& [key, kind] : {std::pair{"force", VaryingLoad::Kind::force},
+                                    std::pair{"displacement", VaryingLoad::Kind::displacement},
+                                    std::pair{"acceleration", VaryingLoad::Kind::acceleration}})
+      if (const Value* v = item.find(key)) {
+        ++given;
+        load.kind = kind;
+        amount = v;
+      }
+    if (given != 1)
+      throw InputError(item.mark(), entity,
+                       "give exactly one of 'force', 'displacement' or 'acceleration'");
+    load.value = amount->as_real(entity);
+    load.curve = curve.as_string(entity);
+    load.mark = item.mark();
+    for (int n : nodes) {
+      load.freedom = model.freedom(n, local);
+      const bool fixed = model.restrained()[static_cast<std::size_t>(load.freedom)];
+      const std::string where = "node " + id_text(model.node(n).id) + " " +
+                                model.freedom_names()[static_cast<std::size_t>(local)];
+      if (load.kind == VaryingLoad::Kind::force && fixed)
+        throw InputError(amount->mark(), entity + " on " + where,
+                         "a force on a restrained freedom (remove the restraint)");
+      if (load.kind != VaryingLoad::Kind::force && !fixed)
+        throw InputError(amount->mark(), entity + " on " + where,
+                         "a support displacement or acceleration needs a restrained freedom "
+                         "(add it to 'restraints')");
+      model.varying_loads().push_back(load);
+    }
+  }
+}
+
 void read_loads(const Value& root, Model& model) {
   const Value* loads = root.find("loads");
   if (!loads || loads->is_null()) return;
   check_keys(*loads, {"initial", "reference", "varying"}, "loads");
   read_load_list(loads->find("initial"), "initial", model, model.initial_loads());
   read_load_list(loads->find("reference"), "reference", model, model.nominal_loads());
-  if (const Value* varying = loads->find("varying"); varying && !varying->is_null())
-    throw InputError(varying->mark(), "loads.varying",
-                     "time-varying loads need analysis type time_history or dynamic, which this "
-                     "version of chord does not provide yet");
+  read_varying_loads(loads->find("varying"), model);
 }
 
 }  // namespace

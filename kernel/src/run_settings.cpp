@@ -2,6 +2,7 @@
 #include <chord/run_settings.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 namespace chord {
 
@@ -81,6 +82,33 @@ const ParamSchema& output_schema() {
     s.optional_no_default("track", ParamType::any,
                           "history.csv columns: {node, dof} displacements and "
                           "{reaction: {node, dof}} reactions");
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema& stage_schema() {
+  static const ParamSchema schema = [] {
+    ParamSchema s;
+    s.required("end", ParamType::real, "time at the end of the stage");
+    s.required("steps", ParamType::integer, "number of equal time steps in the stage").positive();
+    return s;
+  }();
+  return schema;
+}
+
+const ParamSchema& curve_schema() {
+  static const ParamSchema schema = [] {
+    ParamSchema s;
+    s.optional_no_default("points", ParamType::any,
+                          "[[t, factor], ...] with increasing t; linear between points, the "
+                          "end values outside");
+    s.optional_no_default("file", ParamType::string,
+                          "a ground-motion record, path relative to the run file");
+    s.optional("format", ParamType::string, "peer_at2",
+               "peer_at2 (PEER strong-motion AT2 record) or two_column (time value per line)")
+        .allowed({"peer_at2", "two_column"});
+    s.optional("scale", ParamType::real, "1.0", "factor on the curve's values (e.g. 9.81: g to m/s²)");
     return s;
   }();
   return schema;
@@ -265,9 +293,101 @@ OutputSettings read_output(const Value* v, const Model& model) {
   return out;
 }
 
+Curve read_curve(const std::string& name, const Value& v, const std::string& run_file) {
+  const std::string entity = "curve '" + name + "'";
+  const ParamSet p = validate(curve_schema(), entity, v);
+  if (p.has("points") == p.has("file"))
+    p.fail("", "give either 'points' or 'file'");
+  const double scale = p.real("scale");
+  if (p.has("points")) {
+    const Value& points = p.value("points");
+    if (!points.is_sequence() || points.items().empty())
+      p.fail("points", "expected a list of [t, factor] pairs");
+    std::vector<double> t, f;
+    for (const Value& point : points.items()) {
+      const std::vector<double> tf = point.as_reals(entity);
+      if (tf.size() != 2) throw InputError(point.mark(), entity, "each point is [t, factor]");
+      if (!t.empty() && !(tf[0] > t.back()))
+        throw InputError(point.mark(), entity,
+                         "time goes back: t = " + point.items()[0].text() + " after " +
+                             std::to_string(t.back()));
+      t.push_back(tf[0]);
+      f.push_back(tf[1] * scale);
+    }
+    return Curve(std::move(t), std::move(f));
+  }
+  std::filesystem::path path = p.string("file");
+  if (path.is_relative()) path = std::filesystem::path(run_file).parent_path() / path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    p.fail("file", "ground-motion file '" + path.string() + "' does not exist");
+  return p.string("format") == "peer_at2" ? read_peer_at2(path.string(), scale)
+                                          : read_two_column(path.string(), scale);
+}
+
+void read_time_history(const Value& analysis, const Model& model, const Registry& registry,
+                       RunSettings& s) {
+  const bool dynamic = s.type == "dynamic";
+  if (const Value* curves = analysis.find("curves")) {
+    if (!curves->is_map()) throw InputError(curves->mark(), "analysis", "'curves' is a map name -> curve");
+    for (const auto& [name, v] : curves->entries())
+      s.curves.emplace(name, read_curve(name, v, analysis.mark().file));
+  }
+  if (const Value* t = analysis.find("start_time")) s.start_time = t->as_real("analysis.start_time");
+  const Value* stages = analysis.find("stages");
+  if (!stages || !stages->is_sequence() || stages->items().empty())
+    throw InputError(stages ? stages->mark() : analysis.mark(), "analysis",
+                     "time-history analysis needs a non-empty list of 'stages' ({end, steps})");
+  double previous = s.start_time;
+  int number = 1;
+  for (const Value& v : stages->items()) {
+    const std::string entity = "stage " + std::to_string(number++);
+    const ParamSet p = validate(stage_schema(), entity, v);
+    Stage stage{p.real("end"), static_cast<int>(p.integer("steps")), v.mark()};
+    if (!(stage.end > previous))
+      p.fail("end", "must be later than the previous stage's end (or start_time), " +
+                        std::to_string(previous));
+    previous = stage.end;
+    s.stages.push_back(stage);
+  }
+  for (const VaryingLoad& load : model.varying_loads()) {
+    if (!s.curves.count(load.curve)) {
+      std::vector<std::string> names;
+      for (const auto& [n, c] : s.curves) names.push_back(n);
+      const std::string hint = nearest_name(load.curve, names);
+      throw InputError(load.mark, "varying load",
+                       "curve '" + load.curve + "' is not defined in analysis.curves" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+    if (!dynamic && load.kind == VaryingLoad::Kind::acceleration)
+      throw InputError(load.mark, "varying load",
+                       "support accelerations need analysis type dynamic (time_history is static)");
+  }
+  if (dynamic) {
+    const Value* integrator = analysis.find("integrator");
+    const Value fallback = Value::map({{"type", Value::scalar("newmark", analysis.mark())}}, analysis.mark());
+    const Value& spec = integrator ? *integrator : fallback;
+    if (!spec.is_map()) throw InputError(spec.mark(), "analysis.integrator", "expected {type: ...}");
+    const Value* type = spec.find("type");
+    if (!type) throw InputError(spec.mark(), "analysis.integrator", "'type' is required");
+    const std::string& name = type->as_string("analysis.integrator");
+    s.integrator.entry = registry.find(PluginKind::integrator, name);
+    if (!s.integrator.entry) {
+      const std::string hint = nearest_name(name, registry.names(PluginKind::integrator));
+      throw InputError(type->mark(), "analysis.integrator",
+                       "unknown integrator '" + name + "'" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+    s.integrator.params =
+        validate(s.integrator.entry->schema, "integrator '" + name + "'", spec, {"type"});
+  } else if (const Value* integrator = analysis.find("integrator")) {
+    throw InputError(integrator->mark(), "analysis", "'integrator' is used by dynamic analysis only");
+  }
+}
+
 }  // namespace
 
-RunSettings read_run_settings(const Value& root, const Model& model) {
+RunSettings read_run_settings(const Value& root, const Model& model, const Registry& registry) {
   RunSettings s;
   if (const Value* t = root.find("title")) s.title = t->as_string("title");
   const Value* analysis = root.find("analysis");
@@ -285,22 +405,47 @@ RunSettings read_run_settings(const Value& root, const Model& model) {
   const Value* type = analysis->find("type");
   if (!type) throw InputError(analysis->mark(), "analysis", "'type' is required");
   s.type = type->as_string("analysis");
-  if (s.type != "static") {
-    if (s.type == "time_history" || s.type == "dynamic" || s.type == "eigen")
-      throw InputError(type->mark(), "analysis",
-                       "analysis type '" + s.type + "' is not available in this version of chord yet");
+  if (s.type != "static" && s.type != "time_history" && s.type != "dynamic" && s.type != "eigen")
     throw InputError(type->mark(), "analysis",
                      "unknown analysis type '" + s.type + "' (static, time_history, dynamic, eigen)");
+  auto only_for = [&](const char* key, std::initializer_list<const char*> types) {
+    const Value* v = analysis->find(key);
+    if (!v) return;
+    for (const char* t : types)
+      if (s.type == t) return;
+    throw InputError(analysis->key_mark(key), "analysis",
+                     std::string("'") + key + "' is not used by " + s.type + " analysis");
+  };
+  only_for("phases", {"static"});
+  only_for("curves", {"time_history", "dynamic"});
+  only_for("stages", {"time_history", "dynamic"});
+  only_for("start_time", {"time_history", "dynamic"});
+  only_for("integrator", {"dynamic"});
+  only_for("modes", {"eigen"});
+  const bool proportional = s.type == "static";
+  const bool has_reference = model.nominal_loads().force.cwiseAbs().sum() > 0.0 ||
+                             model.nominal_loads().displacement.cwiseAbs().sum() > 0.0;
+  if (!proportional && has_reference)
+    throw InputError(root.key_mark("loads"), "loads",
+                     "'reference' loads belong to static proportional loading; in " + s.type +
+                         " analysis use 'varying' loads with a curve (and 'initial' loads)");
+  if (s.type != "time_history" && s.type != "dynamic" && !model.varying_loads().empty())
+    throw InputError(model.varying_loads().front().mark, "varying load",
+                     "varying loads need analysis type time_history or dynamic");
+  if (proportional) {
+    const Value* phases = analysis->find("phases");
+    if (!phases || !phases->is_sequence() || phases->items().empty())
+      throw InputError(phases ? phases->mark() : analysis->mark(), "analysis",
+                       "static analysis needs a non-empty list of 'phases'");
+    int number = 1;
+    for (const Value& v : phases->items()) s.phases.push_back(read_phase(v, number++, model));
+  } else if (s.type == "eigen") {
+    const Value* modes = analysis->find("modes");
+    s.modes = modes ? static_cast<int>(modes->as_integer("analysis.modes")) : 3;
+    if (s.modes < 1) throw InputError(modes->mark(), "analysis", "'modes' must be at least 1");
+  } else {
+    read_time_history(*analysis, model, registry, s);
   }
-  for (const char* k : {"integrator", "curves", "start_time", "stages", "modes"})
-    if (const Value* v = analysis->find(k))
-      throw InputError(v->mark(), "analysis", std::string("'") + k + "' is not used by static analysis");
-  const Value* phases = analysis->find("phases");
-  if (!phases || !phases->is_sequence() || phases->items().empty())
-    throw InputError(phases ? phases->mark() : analysis->mark(), "analysis",
-                     "static analysis needs a non-empty list of 'phases'");
-  int number = 1;
-  for (const Value& v : phases->items()) s.phases.push_back(read_phase(v, number++, model));
   const Value* solution = analysis->find("solution");
   s.solution = read_solution(solution ? *solution : Value::map({}, analysis->mark()));
   s.output = read_output(root.find("output"), model);

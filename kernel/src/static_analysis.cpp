@@ -1,5 +1,6 @@
-#include <chord/element_ordering.hpp>
 #include <chord/equilibrium.hpp>
+#include <chord/initial_loads.hpp>
+#include <chord/step_reduction.hpp>
 #include <chord/static_analysis.hpp>
 
 #include <algorithm>
@@ -10,46 +11,7 @@
 namespace chord {
 namespace {
 
-constexpr int max_reduction_level = 3;  // thesis 7.3.1.2
-
 enum class PhaseEnd { steps_done, stop_condition, terminated };
-
-/// Step reduction (7.3.1.2): a failed step is re-applied as n_R sub-steps, up to three
-/// levels; after n_R good sub-steps the solution returns to the level above.
-class ReductionLevels {
- public:
-  explicit ReductionLevels(int sub_steps) : sub_steps_(sub_steps) {}
-  int level() const { return level_; }
-  double scale() const { return std::pow(static_cast<double>(sub_steps_), -level_); }
-  /// After a failed step: false when already at the last level.
-  bool reduce() {
-    if (level_ == max_reduction_level) return false;
-    done_[++level_] = 0;
-    return true;
-  }
-  /// After a converged step: true when it completed a level-0 step.
-  bool converged() {
-    if (level_ == 0) return true;
-    ++done_[level_];
-    while (level_ > 0 && done_[level_] == sub_steps_) {
-      done_[level_] = 0;
-      if (--level_ == 0) return true;
-      ++done_[level_];
-    }
-    return false;
-  }
-  void reset() {
-    level_ = 0;
-    done_[1] = done_[2] = done_[3] = 0;
-  }
-  /// True at the start of a fresh level-0 step.
-  bool at_level0_start() const { return level_ == 0; }
-
- private:
-  int sub_steps_;
-  int level_ = 0;
-  int done_[max_reduction_level + 1] = {0, 0, 0, 0};
-};
 
 std::string fmt(double x, int precision = 6) {
   std::ostringstream os;
@@ -71,7 +33,6 @@ class ProportionalLoading {
 
  private:
   PhaseEnd run_phase(const Phase& phase, int number);
-  bool apply_initial_loads();
   void record(int phase, int level, const StepResult& step);
   bool stop_reached(const Phase& phase, std::string& which) const;
   std::string freedom_label(int g) const;
@@ -141,40 +102,6 @@ bool ProportionalLoading::stop_reached(const Phase& phase, std::string& which) c
   return false;
 }
 
-bool ProportionalLoading::apply_initial_loads() {
-  const NodalLoads& initial = model_.initial_loads();
-  if (initial.force.cwiseAbs().maxCoeff() == 0.0 && initial.displacement.cwiseAbs().maxCoeff() == 0.0)
-    return true;
-  // The initial loads as a load-control stage 0 → 1 with step reduction.
-  LoadPattern& load = equilibrium_.load();
-  load.nominal_force = initial.force;
-  load.nominal_displacement = initial.displacement;
-  equilibrium_.default_references();
-  results_.log("initial loads: applied in full before the phases");
-  ReductionLevels levels(settings_.solution.step_reduction);
-  double applied = 0.0;
-  while (applied < 1.0 - 1e-12) {
-    StepControl control;
-    control.load_increment = std::min(levels.scale(), 1.0 - applied);
-    const StepResult r = equilibrium_.try_step(control);
-    if (!r.converged) {
-      equilibrium_.revert();
-      ++summary_.step_reductions;
-      if (!levels.reduce()) {
-        summary_.message = "the initial loads could not be applied: " + r.reason;
-        return false;
-      }
-      continue;
-    }
-    equilibrium_.commit();
-    applied = equilibrium_.load_factor();
-    levels.converged();
-  }
-  load.base_force = initial.force;
-  load.base_displacement = initial.displacement;
-  equilibrium_.set_load_factor(0.0);
-  return true;
-}
 
 bool ProportionalLoading::choose_automatic(const Phase& phase, double dlambda_equivalent,
                                            const std::vector<int>& exclude, StepControl& control) {
@@ -356,7 +283,7 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
 }
 
 void ProportionalLoading::run() {
-  if (!apply_initial_loads()) {
+  if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
     summary_.status = "stopped";
     return;
   }
@@ -383,19 +310,8 @@ void ProportionalLoading::run() {
 
 void run_static_analysis(Model& model, const RunSettings& settings, ResultsWriter& results,
                          RunSummary& summary) {
-  std::vector<std::vector<int>> element_nodes;
-  for (const ModelElement& e : model.elements()) element_nodes.push_back(e.element->nodes());
-  const ElementOrder order = automatic_order(element_nodes, model.num_nodes());
-  std::ostringstream line;
-  line << "element assembly order (thesis 7.3.2.1):";
-  for (std::size_t i = 0; i < order.order.size(); ++i) {
-    const ModelElement& e = model.elements()[order.order[i]];
-    line << (i % 10 == 0 ? "\n  " : " ") << e.id;
-  }
-  results.log_file_only(line.str());
-  results.log("maximum nodal front: " + std::to_string(order.max_front) + " nodes");
-  summary.max_front = order.max_front;
-  ProportionalLoading loading(model, settings, results, summary, order.order);
+  ProportionalLoading loading(model, settings, results, summary,
+                              plan_assembly_order(model, results, summary));
   loading.run();
 }
 

@@ -5,11 +5,29 @@
 /// kept per element for the frontal solver, which assembles them in the element order.
 
 #include <chord/element.hpp>
+#include <chord/integrator.hpp>
 #include <chord/model.hpp>
 
 #include <vector>
 
 namespace chord {
+
+/// Global forces by family (thesis eq. 7.23; dynamic families of chapter 6).
+struct ForceFamilies {
+  Vector internal;  ///< resistance of the structural elements
+  Vector damping;   ///< C·v of damping elements
+  Vector inertia;   ///< M·a of mass elements
+  void zero(int n);
+  Vector total() const { return internal + damping + inertia; }
+};
+
+/// Global velocities and accelerations at the trial, with the effective-stiffness factors
+/// (dynamic analysis only).
+struct GlobalKinematics {
+  const Vector* velocity = nullptr;
+  const Vector* acceleration = nullptr;
+  EffectiveFactors factors;
+};
 
 class Assembler {
  public:
@@ -18,10 +36,13 @@ class Assembler {
   /// Re-read the model's elements and freedoms (after elements are added or replaced).
   void refresh();
 
-  /// Evaluate every element at trial displacements U (committed: Uc). Fills `resistance`
-  /// (size num_freedoms) and, when want_tangent, the element tangents.
+  /// Evaluate every element at trial displacements U (committed: Uc). Fills the force
+  /// families (size num_freedoms) and, when want_tangent, the element tangents: K in static
+  /// analysis (kinematics null, mass and damping elements left out), the effective
+  /// k·K + c·C + m·M in dynamic analysis.
   /// Throws SolutionError naming the element on NaN/Inf or on a plugin exception.
-  void evaluate(const Vector& U, const Vector& Uc, bool want_tangent, Vector& resistance);
+  void evaluate(const Vector& U, const Vector& Uc, const GlobalKinematics* kinematics,
+                bool want_tangent, ForceFamilies& forces);
 
   /// The tangent of element e from the last evaluate() with want_tangent.
   const Matrix& tangent(std::size_t e) const { return tangents_[e]; }
@@ -42,7 +63,7 @@ class Assembler {
   std::vector<std::vector<int>> freedoms_;
   std::vector<Matrix> tangents_;
   ElementResponse response_;
-  Vector total_, increment_;
+  Vector total_, increment_, velocity_, acceleration_;
 };
 
 }  // namespace chord

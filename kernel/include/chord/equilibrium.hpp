@@ -45,6 +45,17 @@ class Equilibrium {
   void commit();
   void revert();
 
+  /// Dynamic analysis (thesis 6, 7.2): steps are integrated by `integrator` (nullptr: static).
+  void set_integrator(TimeIntegrator* integrator) { integrator_ = integrator; }
+  /// Begin a dynamic step of length dt from the committed state.
+  void start_dynamic_step(double dt);
+  /// Velocities and accelerations of the committed state; set them for the initial state.
+  const Vector& velocities() const { return Vc_; }
+  const Vector& accelerations() const { return Ac_; }
+  void set_kinematics(const Vector& velocity, const Vector& acceleration);
+  /// Trial accelerations for a displacement increment (integrator's map; dynamic only).
+  void kinematics_for(const Vector& du, Vector& velocity, Vector& acceleration) const;
+
   /// Tangential response pU = K⁻¹·nominal at the committed state (eq. 7.4), with the
   /// number of negative pivots of K (its stability sign).
   Vector nominal_response(int& negative_pivots);
@@ -55,6 +66,7 @@ class Equilibrium {
   const Vector& displacements() const { return Uc_; }
   /// Resistance forces at the committed state (reactions at restrained freedoms).
   const Vector& resistance() const { return Fc_; }
+  const ForceFamilies& committed_forces() const { return families_c_; }
   const FrontalStatistics& front() const { return frontal_.statistics(); }
   /// Fill reference values of the norm left at 0 from the loads and the model size.
   void default_references();
@@ -72,7 +84,10 @@ class Equilibrium {
   LoadPattern load_;
   std::vector<bool> fixed_;
   std::vector<bool> rotation_;
-  Vector U_, Uc_, F_, Fc_;
+  Vector U_, Uc_, Fc_;
+  ForceFamilies families_, families_c_;
+  TimeIntegrator* integrator_ = nullptr;
+  Vector V_, A_, Vc_, Ac_;
   double lambda_ = 0.0, lambda_c_ = 0.0;
   Eigen::MatrixXd rhs_;
 };

@@ -41,6 +41,17 @@ struct NodalLoads {
   void resize(int n);
 };
 
+/// A load that varies with time through a named curve (time-history analysis, 7.2):
+/// a force at a free freedom, or a displacement (static) or acceleration (dynamic, ground
+/// motion) at a restrained one.
+struct VaryingLoad {
+  enum class Kind { force, displacement, acceleration } kind = Kind::force;
+  int freedom = -1;
+  double value = 0.0;  ///< multiplies the curve's value
+  std::string curve;
+  SourceMark mark;
+};
+
 class Model {
  public:
   explicit Model(int dimension = 2);
@@ -91,6 +102,8 @@ class Model {
   const NodalLoads& initial_loads() const { return initial_; }
   NodalLoads& nominal_loads() { return nominal_; }
   const NodalLoads& nominal_loads() const { return nominal_; }
+  std::vector<VaryingLoad>& varying_loads() { return varying_; }
+  const std::vector<VaryingLoad>& varying_loads() const { return varying_; }
 
   /// Mark nodes carrying freedoms (those connected to elements) and size the freedom
   /// arrays. Call after the elements are in place and again after nodes are added.
@@ -107,6 +120,7 @@ class Model {
   std::vector<bool> restrained_;
   NodalLoads initial_;
   NodalLoads nominal_;
+  std::vector<VaryingLoad> varying_;
 };
 
 }  // namespace chord

@@ -2,11 +2,14 @@
 /// \file run_settings.hpp
 /// The analysis and output parts of a run file, validated against the model.
 
+#include <chord/curve.hpp>
 #include <chord/errors.hpp>
 #include <chord/model.hpp>
 #include <chord/params.hpp>
+#include <chord/registry.hpp>
 #include <chord/value.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,20 +71,41 @@ struct OutputSettings {
   std::vector<Track> track;
 };
 
+/// An equilibrium stage of time-history analysis (B.1.12.2): up to `end` in `steps` steps.
+struct Stage {
+  double end = 0.0;
+  int steps = 1;
+  SourceMark mark;
+};
+
+/// The time integrator chosen by name (dynamic analysis).
+struct IntegratorChoice {
+  const RegistryEntry* entry = nullptr;
+  ParamSet params;
+};
+
 struct RunSettings {
   std::string title;
   std::string type = "static";  ///< static | time_history | dynamic | eigen
-  std::vector<Phase> phases;
+  std::vector<Phase> phases;    ///< static
+  std::map<std::string, Curve> curves;  ///< time_history, dynamic
+  double start_time = 0.0;
+  std::vector<Stage> stages;
+  IntegratorChoice integrator;  ///< dynamic
+  int modes = 0;                ///< eigen
   SolutionSettings solution;
   OutputSettings output;
 };
 
-/// Validate the `analysis:` and `output:` parts of a run file against the model.
-RunSettings read_run_settings(const Value& root, const Model& model);
+/// Validate the `analysis:` and `output:` parts of a run file against the model (and the
+/// registry, for the integrator).
+RunSettings read_run_settings(const Value& root, const Model& model, const Registry& registry);
 
 /// The kernel's own schemas for run-file blocks (for `chord describe` and the reference).
 const ParamSchema& phase_schema();
 const ParamSchema& solution_schema();
 const ParamSchema& output_schema();
+const ParamSchema& stage_schema();
+const ParamSchema& curve_schema();
 
 }  // namespace chord

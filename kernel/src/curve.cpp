@@ -1,0 +1,117 @@
+#include <chord/curve.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace chord {
+
+Curve::Curve(std::vector<double> times, std::vector<double> values)
+    : times_(std::move(times)), values_(std::move(values)) {
+  if (times_.empty() || times_.size() != values_.size())
+    throw std::invalid_argument("a curve needs at least one point");
+  for (std::size_t i = 1; i < times_.size(); ++i)
+    if (!(times_[i] > times_[i - 1]))
+      throw std::invalid_argument("curve times must increase: t = " + std::to_string(times_[i]) +
+                                  " after t = " + std::to_string(times_[i - 1]));
+}
+
+double Curve::value(double time) const {
+  if (time <= times_.front()) return values_.front();
+  if (time >= times_.back()) return values_.back();
+  const auto it = std::upper_bound(times_.begin(), times_.end(), time);
+  const std::size_t i = static_cast<std::size_t>(it - times_.begin());
+  const double w = (time - times_[i - 1]) / (times_[i] - times_[i - 1]);
+  return values_[i - 1] + w * (values_[i] - values_[i - 1]);
+}
+
+namespace {
+
+std::ifstream open(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceMark{path, 0, 0}, "ground motion", "cannot open the file");
+  return in;
+}
+
+}  // namespace
+
+Curve read_peer_at2(const std::string& path, double scale) {
+  std::ifstream in = open(path);
+  std::string line;
+  int line_number = 0;
+  long npts = -1;
+  double dt = 0.0;
+  static const std::regex header(R"(NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([0-9.eE+-]+))",
+                                 std::regex::icase);
+  while (line_number < 4 && std::getline(in, line)) {
+    ++line_number;
+    std::smatch m;
+    if (std::regex_search(line, m, header)) {
+      npts = std::stol(m[1].str());
+      dt = std::stod(m[2].str());
+      break;
+    }
+  }
+  if (npts < 0)
+    throw InputError(SourceMark{path, std::max(line_number, 1), 1}, "ground motion",
+                     "not a PEER AT2 record: no 'NPTS= n, DT= dt' line among the first four");
+  if (npts < 2 || !(dt > 0.0))
+    throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                     "NPTS must be at least 2 and DT positive");
+  std::vector<double> times, values;
+  times.reserve(static_cast<std::size_t>(npts));
+  values.reserve(static_cast<std::size_t>(npts));
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream ss(line);
+    std::string token;
+    while (ss >> token) {
+      char* end = nullptr;
+      const double x = std::strtod(token.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(x))
+        throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                         "'" + token + "' is not a number");
+      if (static_cast<long>(values.size()) == npts)
+        throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                         "more values than NPTS = " + std::to_string(npts));
+      times.push_back(dt * static_cast<double>(values.size()));
+      values.push_back(x * scale);
+    }
+  }
+  if (static_cast<long>(values.size()) != npts)
+    throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                     "the header says NPTS = " + std::to_string(npts) + " but the file has " +
+                         std::to_string(values.size()) + " values");
+  return Curve(std::move(times), std::move(values));
+}
+
+Curve read_two_column(const std::string& path, double scale) {
+  std::ifstream in = open(path);
+  std::string line;
+  int line_number = 0;
+  std::vector<double> times, values;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream ss(line);
+    double t = 0.0, v = 0.0;
+    if (!(ss >> t >> v))
+      throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                       "expected two numbers (time, value)");
+    if (!times.empty() && !(t > times.back()))
+      throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                       "time goes back: " + std::to_string(t) + " after " +
+                           std::to_string(times.back()));
+    times.push_back(t);
+    values.push_back(v * scale);
+  }
+  if (times.size() < 2)
+    throw InputError(SourceMark{path, line_number, 1}, "ground motion", "fewer than two points");
+  return Curve(std::move(times), std::move(values));
+}
+
+}  // namespace chord

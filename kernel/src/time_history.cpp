@@ -1,0 +1,205 @@
+#include <chord/equilibrium.hpp>
+#include <chord/initial_loads.hpp>
+#include <chord/step_reduction.hpp>
+#include <chord/time_history.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+namespace chord {
+namespace {
+
+std::string fmt(double x, int precision = 6) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << x;
+  return os.str();
+}
+
+class TimeStepping {
+ public:
+  TimeStepping(Model& model, const RunSettings& settings, ResultsWriter& results,
+               RunSummary& summary)
+      : model_(model),
+        settings_(settings),
+        results_(results),
+        summary_(summary),
+        dynamic_(settings.type == "dynamic"),
+        equilibrium_(model, settings.solution, plan_assembly_order(model, results, summary)) {}
+
+  void run();
+
+ private:
+  /// Applied forces at free freedoms and displacement targets at restrained ones at time t
+  /// (initial loads plus every varying load times its curve).
+  void loads_at(double t, Vector& force, Vector& displacement) const;
+  /// Set up the load pattern of a step t → t + h (thesis 7.2: eq. 7.10–7.11).
+  void prepare_step(double t, double h);
+  void record(int stage, int level, double time, const StepResult& step);
+
+  Model& model_;
+  const RunSettings& settings_;
+  ResultsWriter& results_;
+  RunSummary& summary_;
+  bool dynamic_;
+  Equilibrium equilibrium_;
+  std::unique_ptr<TimeIntegrator> integrator_;
+  long step_ = 0;
+};
+
+void TimeStepping::loads_at(double t, Vector& force, Vector& displacement) const {
+  force = model_.initial_loads().force;
+  displacement = model_.initial_loads().displacement;
+  for (const VaryingLoad& load : model_.varying_loads()) {
+    const double value = load.value * settings_.curves.at(load.curve).value(t);
+    if (load.kind == VaryingLoad::Kind::force) force[load.freedom] += value;
+    if (load.kind == VaryingLoad::Kind::displacement) displacement[load.freedom] += value;
+  }
+}
+
+void TimeStepping::prepare_step(double t, double h) {
+  LoadPattern& load = equilibrium_.load();
+  Vector force_t, force_h, displacement_t, displacement_h;
+  loads_at(t, force_t, displacement_t);
+  loads_at(t + h, force_h, displacement_h);
+  const Vector& U = equilibrium_.displacements();
+  load.base_force = force_t;
+  load.nominal_force = force_h - force_t;
+  // Restrained freedoms: move from where they are to their target at t + h.
+  load.base_displacement = U;
+  load.nominal_displacement = Vector::Zero(U.size());
+  for (int g = 0; g < model_.num_freedoms(); ++g)
+    if (model_.restrained()[static_cast<std::size_t>(g)])
+      load.nominal_displacement[g] = displacement_h[g] - displacement_t[g];
+  if (!dynamic_) return;
+  // Support accelerations (ground motion): the displacement increment that gives the target
+  // acceleration at t + h, from the integrator's (affine) kinematic map.
+  equilibrium_.start_dynamic_step(h);
+  const Vector zero = Vector::Zero(U.size());
+  const Vector ones = Vector::Ones(U.size());
+  Vector v0, a0, v1, a1;
+  equilibrium_.kinematics_for(zero, v0, a0);
+  equilibrium_.kinematics_for(ones, v1, a1);
+  Vector target = Vector::Zero(U.size());
+  std::vector<bool> accelerated(static_cast<std::size_t>(U.size()), false);
+  for (const VaryingLoad& l : model_.varying_loads())
+    if (l.kind == VaryingLoad::Kind::acceleration) {
+      target[l.freedom] += l.value * settings_.curves.at(l.curve).value(t + h);
+      accelerated[static_cast<std::size_t>(l.freedom)] = true;
+    }
+  for (int g = 0; g < model_.num_freedoms(); ++g)
+    if (accelerated[static_cast<std::size_t>(g)]) {
+      const double slope = a1[g] - a0[g];
+      load.nominal_displacement[g] += (target[g] - a0[g]) / slope;
+    }
+}
+
+void TimeStepping::record(int stage, int level, double time, const StepResult& step) {
+  ++step_;
+  summary_.steps = step_;
+  summary_.iterations += step.iterations;
+  std::ostringstream line;
+  line << "step " << std::setw(6) << step_ << "  stage " << stage << "  level " << level
+       << "  time " << std::setw(12) << fmt(time, 8) << "  iterations " << std::setw(2)
+       << step.iterations << "  norm " << fmt(step.norm, 3);
+  results_.log_file_only(line.str());
+  if (step_ % settings_.output.every != 0) return;
+  HistoryRow row;
+  row.step = step_;
+  row.phase = stage;
+  row.time = time;
+  row.has_load_factor = false;
+  row.level = level;
+  row.iterations = step.iterations;
+  row.norm = step.norm;
+  for (const Track& t : settings_.output.track)
+    row.tracked.push_back(t.kind == Track::Kind::displacement
+                              ? equilibrium_.displacements()[t.freedom]
+                              : equilibrium_.resistance()[t.freedom]);
+  results_.write_step(row);
+}
+
+void TimeStepping::run() {
+  if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
+    summary_.status = "stopped";
+    return;
+  }
+  equilibrium_.default_references();
+  if (dynamic_) {
+    integrator_ = std::get<IntegratorFactory>(settings_.integrator.entry->factory)(
+        settings_.integrator.params);
+    equilibrium_.set_integrator(integrator_.get());
+    // Start from rest, supports at the ground acceleration of the start time.
+    Vector velocity = Vector::Zero(model_.num_freedoms());
+    Vector acceleration = Vector::Zero(model_.num_freedoms());
+    for (const VaryingLoad& l : model_.varying_loads())
+      if (l.kind == VaryingLoad::Kind::acceleration)
+        acceleration[l.freedom] += l.value * settings_.curves.at(l.curve).value(settings_.start_time);
+    equilibrium_.set_kinematics(velocity, acceleration);
+    results_.log("dynamic analysis, integrator " + settings_.integrator.entry->name);
+  } else {
+    results_.log("static time-history analysis");
+  }
+
+  double time = settings_.start_time;
+  const int nR = settings_.solution.step_reduction;
+  for (std::size_t s = 0; s < settings_.stages.size(); ++s) {
+    const Stage& stage = settings_.stages[s];
+    const int number = static_cast<int>(s) + 1;
+    const double dt = (stage.end - time) / stage.steps;
+    results_.log("stage " + std::to_string(number) + ": to t = " + fmt(stage.end) + " in " +
+                 std::to_string(stage.steps) + " steps of " + fmt(dt));
+    ReductionLevels levels(nR);
+    int steps_done = 0;
+    while (steps_done < stage.steps) {
+      const double h = dt * levels.scale();
+      prepare_step(time, h);
+      equilibrium_.set_load_factor(0.0);
+      StepControl control;
+      control.load_increment = 1.0;
+      const StepResult r = equilibrium_.try_step(control);
+      if (!r.converged) {
+        equilibrium_.revert();
+        ++summary_.step_reductions;
+        results_.log_file_only("  step terminated at level " + std::to_string(levels.level()) +
+                               ": " + r.reason);
+        if (levels.reduce()) continue;
+        summary_.status = "stopped";
+        summary_.message = "stage " + std::to_string(number) +
+                           ": no convergence at reduction level 3 at t = " + fmt(time) + " (" +
+                           r.reason + ")" +
+                           (dynamic_ ? "" : "; a static time history cannot pass a limit point");
+        results_.log(summary_.message);
+        return;
+      }
+      const int level = levels.level();
+      equilibrium_.commit();
+      time += h;
+      record(number, level, time, r);
+      if (!dynamic_ && equilibrium_.front().negative_pivots > 0) {
+        summary_.status = "stopped";
+        summary_.message = "static limit point passed at t = " + fmt(time) +
+                           " (the tangent has a negative pivot); a static time history cannot "
+                           "follow it: use proportional loading with automatic control, or "
+                           "dynamic analysis";
+        results_.log(summary_.message);
+        return;
+      }
+      if (levels.converged()) ++steps_done;
+    }
+    time = stage.end;  // no drift from summing sub-steps
+  }
+  summary_.status = "completed";
+  summary_.message = "all stages completed at t = " + fmt(time);
+}
+
+}  // namespace
+
+void run_time_history(Model& model, const RunSettings& settings, ResultsWriter& results,
+                      RunSummary& summary) {
+  TimeStepping stepping(model, settings, results, summary);
+  stepping.run();
+}
+
+}  // namespace chord
