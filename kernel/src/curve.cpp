@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
+#include <cctype>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -36,6 +37,28 @@ std::ifstream open(const std::string& path) {
   return in;
 }
 
+/// The value after "KEY=" (case-insensitive), or nullptr.
+const char* value_after(const std::string& upper, const std::string& line, const char* key) {
+  const auto at = upper.find(key);
+  if (at == std::string::npos) return nullptr;
+  const auto equals = upper.find('=', at);
+  return equals == std::string::npos ? nullptr : line.c_str() + equals + 1;
+}
+
+/// "NPTS= 1559, DT= .02000 SEC" or "NPTS=  12000, dt=  .00500".
+bool header_values(const std::string& line, long& npts, double& dt) {
+  std::string upper = line;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const char* n = value_after(upper, line, "NPTS");
+  const char* d = value_after(upper, line, "DT");
+  if (!n || !d) return false;
+  char* end = nullptr;
+  npts = std::strtol(n, &end, 10);
+  if (end == n) return false;
+  dt = std::strtod(d, &end);
+  return end != d;
+}
+
 }  // namespace
 
 Curve read_peer_at2(const std::string& path, double scale) {
@@ -44,16 +67,9 @@ Curve read_peer_at2(const std::string& path, double scale) {
   int line_number = 0;
   long npts = -1;
   double dt = 0.0;
-  static const std::regex header(R"(NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([0-9.eE+-]+))",
-                                 std::regex::icase);
   while (line_number < 4 && std::getline(in, line)) {
     ++line_number;
-    std::smatch m;
-    if (std::regex_search(line, m, header)) {
-      npts = std::stol(m[1].str());
-      dt = std::stod(m[2].str());
-      break;
-    }
+    if (header_values(line, npts, dt)) break;
   }
   if (npts < 0)
     throw InputError(SourceMark{path, std::max(line_number, 1), 1}, "ground motion",
