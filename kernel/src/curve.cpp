@@ -20,7 +20,16 @@ Curve::Curve(std::vector<double> times, std::vector<double> values)
                                   " after t = " + std::to_string(times_[i - 1]));
 }
 
+Curve Curve::harmonic(double amplitude, double omega, double phase) {
+  Curve c;
+  c.amplitude_ = amplitude;
+  c.omega_ = omega;
+  c.phase_ = phase;
+  return c;
+}
+
 double Curve::value(double time) const {
+  if (times_.empty()) return amplitude_ * std::sin(omega_ * time + phase_);
   if (time <= times_.front()) return values_.front();
   if (time >= times_.back()) return values_.back();
   const auto it = std::upper_bound(times_.begin(), times_.end(), time);

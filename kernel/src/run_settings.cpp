@@ -109,6 +109,8 @@ const ParamSchema& curve_schema() {
                "peer_at2 (PEER strong-motion AT2 record) or two_column (time value per line)")
         .allowed({"peer_at2", "two_column"});
     s.optional("scale", ParamType::real, "1.0", "factor on the curve's values (e.g. 9.81: g to m/s²)");
+    s.optional_no_default("sine", ParamType::any,
+                          "a harmonic curve {omega, phase (default 0)}: scale·sin(omega·t + phase)");
     return s;
   }();
   return schema;
@@ -296,9 +298,19 @@ OutputSettings read_output(const Value* v, const Model& model) {
 Curve read_curve(const std::string& name, const Value& v, const std::string& run_file) {
   const std::string entity = "curve '" + name + "'";
   const ParamSet p = validate(curve_schema(), entity, v);
-  if (p.has("points") == p.has("file"))
-    p.fail("", "give either 'points' or 'file'");
+  if (p.has("points") + p.has("file") + p.has("sine") != 1)
+    p.fail("", "give one of 'points', 'file' or 'sine'");
   const double scale = p.real("scale");
+  if (p.has("sine")) {
+    const Value& sine = p.value("sine");
+    const Value* omega = sine.is_map() ? sine.find("omega") : nullptr;
+    if (!omega) p.fail("sine", "expected {omega: ..., phase: ...}");
+    for (const auto& [k, x] : sine.entries())
+      if (k != "omega" && k != "phase")
+        throw InputError(sine.key_mark(k), entity, "unknown key '" + k + "' in 'sine' (omega, phase)");
+    const Value* phase = sine.find("phase");
+    return Curve::harmonic(scale, omega->as_real(entity), phase ? phase->as_real(entity) : 0.0);
+  }
   if (p.has("points")) {
     const Value& points = p.value("points");
     if (!points.is_sequence() || points.items().empty())

@@ -16,16 +16,18 @@ class Curve {
   Curve() = default;
   /// Times must increase strictly; throws std::invalid_argument otherwise.
   Curve(std::vector<double> times, std::vector<double> values);
+  /// A harmonic curve amplitude·sin(omega·t + phase) (times/values empty).
+  static Curve harmonic(double amplitude, double omega, double phase);
   /// Linear interpolation; before the first point the first value, after the last the last.
   double value(double time) const;
-  double start() const { return times_.front(); }
-  double end() const { return times_.back(); }
+  bool is_harmonic() const { return times_.empty(); }
   std::size_t size() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<double>& values() const { return values_; }
 
  private:
   std::vector<double> times_, values_;
+  double amplitude_ = 0.0, omega_ = 0.0, phase_ = 0.0;
 };
 
 /// A PEER AT2 record: four header lines, the fourth "NPTS= n, DT= dt [SEC]" (either case),
