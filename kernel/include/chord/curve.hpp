@@ -21,6 +21,9 @@ class Curve {
   /// Linear interpolation; before the first point the first value, after the last the last.
   double value(double time) const;
   bool is_harmonic() const { return times_.empty(); }
+  /// First and last times of a sampled curve (0 for a harmonic one).
+  double start() const { return times_.empty() ? 0.0 : times_.front(); }
+  double end() const { return times_.empty() ? 0.0 : times_.back(); }
   std::size_t size() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<double>& values() const { return values_; }
