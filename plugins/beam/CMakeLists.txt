@@ -6,6 +6,7 @@ add_library(chord_beam STATIC
   src/chord2d.cpp
   src/cubic2d.cpp
   src/quartic2d.cpp)
+target_sources(chord_beam PRIVATE src/chord3d.cpp src/quartic3d.cpp)  # 3D chord + quartic (issue 4)
 target_include_directories(chord_beam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(chord_beam PUBLIC chord_kernel PRIVATE chord_warnings)
 set_target_properties(chord_beam PROPERTIES POSITION_INDEPENDENT_CODE ON)
