@@ -37,10 +37,9 @@ class ElasticMaterial final : public UniaxialMaterial {
   double trial_strain_ = 0.0;
 };
 
-inline ParamSchema elastic_material_schema() {
-  ParamSchema schema;
-  schema.required("E", ParamType::real, "Young's modulus")
-      .positive()
+/// Declares `nu` and `G` (shared by every material: the shear modulus is elastic).
+inline ParamSchema& add_shear_modulus_params(ParamSchema& schema) {
+  schema
       .optional("nu", ParamType::real, "0.3",
                 "Poisson's ratio, gives the shear modulus G = E/(2(1+nu)) when G is not given")
       .range(-1.0, 0.5)
@@ -49,17 +48,23 @@ inline ParamSchema elastic_material_schema() {
   return schema;
 }
 
+/// G from `G` when given, else from `nu` (see add_shear_modulus_params).
+inline double shear_modulus_from_params(const ParamSet& params, double E) {
+  if (params.has("G")) return params.real("G");
+  const double nu = params.real("nu");
+  if (!(nu > -1.0)) params.fail("nu", "must be > -1");
+  return shear_modulus_from_poisson(E, nu);
+}
+
+inline ParamSchema elastic_material_schema() {
+  ParamSchema schema;
+  schema.required("E", ParamType::real, "Young's modulus").positive();
+  return add_shear_modulus_params(schema);
+}
+
 inline std::unique_ptr<UniaxialMaterial> make_elastic_material(const ParamSet& params) {
   const double E = params.real("E");
-  double G = 0.0;
-  if (params.has("G")) {
-    G = params.real("G");
-  } else {
-    const double nu = params.real("nu");
-    if (!(nu > -1.0)) params.fail("nu", "must be > -1");
-    G = shear_modulus_from_poisson(E, nu);
-  }
-  return std::make_unique<ElasticMaterial>(E, G);
+  return std::make_unique<ElasticMaterial>(E, shear_modulus_from_params(params, E));
 }
 
 }  // namespace chord::materials
