@@ -200,7 +200,7 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         rhs_(g, 0) = load_.nominal_displacement[g];
         rhs_(g, 1) = load_.base_displacement[g] + lambda_ * load_.nominal_displacement[g] - U_[g];
       } else {
-        rhs_(g, 0) = load_.nominal_force[g];
+        rhs_(g, 0) = w.load_time * load_.nominal_force[g];  // the load as the residual weights it
         rhs_(g, 1) = residual[g];
       }
     }
