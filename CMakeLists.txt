@@ -41,8 +41,9 @@ target_compile_options(chord_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(CHORD_WERROR)
   target_compile_options(chord_warnings INTERFACE -Werror)
 endif()
+set(CHORD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 if(CHORD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${CHORD_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 

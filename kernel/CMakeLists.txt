@@ -9,6 +9,11 @@ target_include_directories(chord_kernel PUBLIC
 target_link_libraries(chord_kernel PUBLIC Eigen3::Eigen PRIVATE chord_warnings Boost::headers yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_definitions(chord_kernel PRIVATE BOOST_DLL_USE_STD_FS
   CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
+if(CHORD_SANITIZE)
+  # Plugins built against an installed sanitizer kernel get the same flags (same ABI).
+  target_compile_options(chord_kernel INTERFACE $<INSTALL_INTERFACE:${CHORD_SANITIZE_FLAGS}>)
+  target_link_options(chord_kernel INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
 set_target_properties(chord_kernel PROPERTIES OUTPUT_NAME chord_kernel EXPORT_NAME kernel
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -38,10 +38,12 @@ void PluginLibraries::load_file(const std::filesystem::path& path, Registry& reg
                       "' is not a chord plugin (no chord_plugin_abi_version / "
                       "chord_plugin_register; use CHORD_PLUGIN(...) from <chord/plugin.hpp>)");
   const int abi = library.get<int()>("chord_plugin_abi_version")();
-  if (abi != CHORD_ABI_VERSION) {
+  if (abi != CHORD_ABI_TAG) {
     std::ostringstream os;
-    os << "plugin '" << path.string() << "' was built for chord ABI version " << abi
-       << ", this chord has ABI version " << CHORD_ABI_VERSION << ": rebuild the plugin";
+    os << "plugin '" << path.string() << "' was built for chord ABI version " << abi / 2
+       << (abi % 2 ? " (sanitizer build)" : "") << ", this chord has ABI version "
+       << CHORD_ABI_VERSION << (CHORD_ABI_SANITIZED ? " (sanitizer build)" : "")
+       << ": rebuild the plugin against this chord";
     throw PluginError(os.str());
   }
   registry.set_current_library(canonical.string());

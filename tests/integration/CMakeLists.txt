@@ -9,3 +9,15 @@ target_compile_definitions(chord_integration_tests PRIVATE
   CHORD_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
 add_dependencies(chord_integration_tests chord)
 gtest_discover_tests(chord_integration_tests DISCOVERY_TIMEOUT 60)
+
+# Faulty plugins for the loader's error paths (not installed, not in the built-in folder).
+foreach(kind 1 2)
+  add_library(chord_bad_plugin_${kind} MODULE bad_plugins.cpp)
+  target_link_libraries(chord_bad_plugin_${kind} PRIVATE chord_kernel)
+  target_compile_definitions(chord_bad_plugin_${kind} PRIVATE BAD_PLUGIN_KIND=${kind})
+  set_target_properties(chord_bad_plugin_${kind} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                        "${CMAKE_CURRENT_BINARY_DIR}/bad_plugins" CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(chord_integration_tests chord_bad_plugin_${kind})
+endforeach()
+target_compile_definitions(chord_integration_tests PRIVATE
+  CHORD_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")

@@ -15,7 +15,7 @@
 #define CHORD_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
 #define CHORD_PLUGIN(register_function)                                                  \
-  CHORD_PLUGIN_EXPORT int chord_plugin_abi_version() { return CHORD_ABI_VERSION; }       \
+  CHORD_PLUGIN_EXPORT int chord_plugin_abi_version() { return CHORD_ABI_TAG; }       \
   CHORD_PLUGIN_EXPORT void chord_plugin_register(chord::Registry& registry) {          \
     register_function(registry);                                                         \
   }
