@@ -80,8 +80,9 @@ const ParamSchema& output_schema() {
                           "results folder (default results/<run file stem>; --out overrides)");
     s.optional("every", ParamType::integer, "1", "write every n-th converged step").positive();
     s.optional_no_default("track", ParamType::any,
-                          "history.csv columns: {node, dof} displacements and "
-                          "{reaction: {node, dof}} reactions");
+                          "history.csv columns: {node, dof} displacements, "
+                          "{reaction: {node, dof}} reactions, and in dynamic analysis "
+                          "{velocity: {node, dof}} and {acceleration: {node, dof}}");
     return s;
   }();
   return schema;
@@ -261,7 +262,7 @@ SolutionSettings read_solution(const Value& v) {
   return s;
 }
 
-OutputSettings read_output(const Value* v, const Model& model) {
+OutputSettings read_output(const Value* v, const Model& model, const std::string& type) {
   OutputSettings out;
   if (!v || v->is_null()) return out;
   const ParamSet p = validate(output_schema(), "output", *v);
@@ -273,22 +274,36 @@ OutputSettings read_output(const Value* v, const Model& model) {
     for (const Value& item : list.items()) {
       Track t;
       if (!item.is_map()) throw InputError(item.mark(), "output.track", "expected a map");
-      const Value* reaction = item.find("reaction");
-      const Value& where = reaction ? *reaction : item;
-      if (reaction && item.entries().size() != 1)
-        throw InputError(item.mark(), "output.track", "a reaction track takes only 'reaction'");
+      // {node, dof} or {reaction|velocity|acceleration: {node, dof}}
+      const char* wrapped = nullptr;
+      for (const char* key : {"reaction", "velocity", "acceleration"})
+        if (item.find(key)) wrapped = key;
+      const Value& where = wrapped ? *item.find(wrapped) : item;
+      if (wrapped && item.entries().size() != 1)
+        throw InputError(item.mark(), "output.track",
+                         std::string("a ") + wrapped + " track takes only '" + wrapped + "'");
+      if (!where.is_map())
+        throw InputError(where.mark(), "output.track", "expected {node, dof}");
       for (const auto& [k, x] : where.entries())
         if (k != "node" && k != "dof")
           throw InputError(where.key_mark(k), "output.track", "unknown key '" + k + "' (node, dof)");
-      t.kind = reaction ? Track::Kind::reaction : Track::Kind::displacement;
+      const std::string prefix = wrapped ? std::string(wrapped) + "." : std::string();
+      t.kind = !wrapped                          ? Track::Kind::displacement
+               : prefix == "reaction."           ? Track::Kind::reaction
+               : prefix == "velocity."           ? Track::Kind::velocity
+                                                 : Track::Kind::acceleration;
       t.freedom = read_freedom(where, model, "output.track");
       const int n = t.freedom / model.freedoms_per_node();
       const int k = t.freedom % model.freedoms_per_node();
-      t.name = std::string(reaction ? "reaction." : "") + "node" + std::to_string(model.node(n).id) +
-               "." + model.freedom_names()[static_cast<std::size_t>(k)];
-      if (reaction && !model.restrained()[static_cast<std::size_t>(t.freedom)])
+      t.name = prefix + "node" + std::to_string(model.node(n).id) + "." +
+               model.freedom_names()[static_cast<std::size_t>(k)];
+      if (t.kind == Track::Kind::reaction && !model.restrained()[static_cast<std::size_t>(t.freedom)])
         throw InputError(where.mark(), "output.track",
                          "a reaction needs a restrained freedom: " + t.name.substr(9) + " is free");
+      if ((t.kind == Track::Kind::velocity || t.kind == Track::Kind::acceleration) &&
+          type != "dynamic")
+        throw InputError(item.mark(), "output.track",
+                         "velocities and accelerations are tracked in dynamic analysis only");
       out.track.push_back(t);
     }
   }
@@ -460,7 +475,7 @@ RunSettings read_run_settings(const Value& root, const Model& model, const Regis
   }
   const Value* solution = analysis->find("solution");
   s.solution = read_solution(solution ? *solution : Value::map({}, analysis->mark()));
-  s.output = read_output(root.find("output"), model);
+  s.output = read_output(root.find("output"), model, s.type);
   return s;
 }
 

@@ -60,9 +60,9 @@ struct SolutionSettings {
 };
 
 struct Track {
-  enum class Kind { displacement, reaction } kind = Kind::displacement;
+  enum class Kind { displacement, reaction, velocity, acceleration } kind = Kind::displacement;
   int freedom = -1;
-  std::string name;  ///< column name: node3.uy, reaction.node1.uy
+  std::string name;  ///< column name: node3.uy, reaction.node1.uy, velocity.node2.ux
 };
 
 struct OutputSettings {

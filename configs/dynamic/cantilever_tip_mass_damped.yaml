@@ -1,0 +1,34 @@
+title: Cantilever with tip mass and a 5 % dashpot under a harmonic tip force (thesis 6.5.1)
+# L = 3 m, 0.1 x 0.1 m section, E = 210 GPa, massless member with M = 1000 kg at the tip,
+# P = P' sin(10 t) with P' = 1 kN, Newmark (0.25, 0.5), dt = 0.009 s; dashpot c = 1394 N s/m
+# = 5 % of critical (2 xi sqrt(k M)).
+# Linear SDOF theory: k = 3EI/L^3 = 194444 N/m, omega = sqrt(k/M) = 13.944 rad/s; from rest
+# steady state u = (P'/k) sin(10t - phi) / sqrt((1 - r^2)^2 + (2 xi r)^2), tan phi = 2 xi r/(1 - r^2).
+dimension: 2
+materials:
+  steel: {type: elastic, E: 210.0e9}
+sections:
+  square: {type: rectangular, material: steel, width: 0.1, depth: 0.1}
+nodes:
+  1: [0, 0]
+  2: [3, 0]
+elements:
+  - {id: 1, type: quartic, section: square, nodes: [1, 2]}
+  - {id: 2, type: lumped_mass, node: 2, mass: 1000}
+  - {id: 3, type: dashpot, node: 2, c: [0, 1394, 0]}
+restraints:
+  - {node: 1, dofs: all}
+loads:
+  varying:
+    - {node: 2, dof: uy, force: 1000.0, curve: harmonic}
+analysis:
+  type: dynamic
+  integrator: {type: newmark, beta: 0.25, gamma: 0.5}
+  curves:
+    harmonic: {sine: {omega: 10.0}}
+  stages:
+    - {end: 20.007, steps: 2223}
+output:
+  track:
+    - {node: 2, dof: uy}
+    - {velocity: {node: 2, dof: uy}}
