@@ -244,6 +244,16 @@ StepResult Equilibrium::try_step(const StepControl& control) {
   }
 }
 
+double Equilibrium::tracked(const Track& track) const {
+  switch (track.kind) {
+    case Track::Kind::displacement: return Uc_[track.freedom];
+    case Track::Kind::reaction: return Fc_[track.freedom];
+    case Track::Kind::velocity: return Vc_[track.freedom];
+    case Track::Kind::acceleration: return Ac_[track.freedom];
+  }
+  return 0.0;
+}
+
 void Equilibrium::commit() {
   assembler_.commit();
   Uc_ = U_;

@@ -83,9 +83,7 @@ void ProportionalLoading::record(int phase, int level, const StepResult& step) {
   row.level = level;
   row.iterations = step.iterations;
   row.norm = step.norm;
-  for (const Track& t : settings_.output.track)
-    row.tracked.push_back(t.kind == Track::Kind::displacement ? equilibrium_.displacements()[t.freedom]
-                                                              : equilibrium_.resistance()[t.freedom]);
+  for (const Track& t : settings_.output.track) row.tracked.push_back(equilibrium_.tracked(t));
   results_.write_step(row);
 }
 

@@ -113,22 +113,7 @@ void TimeStepping::record(int stage, int level, double time, const StepResult& s
   row.level = level;
   row.iterations = step.iterations;
   row.norm = step.norm;
-  for (const Track& t : settings_.output.track) {
-    switch (t.kind) {
-      case Track::Kind::displacement:
-        row.tracked.push_back(equilibrium_.displacements()[t.freedom]);
-        break;
-      case Track::Kind::reaction:
-        row.tracked.push_back(equilibrium_.resistance()[t.freedom]);
-        break;
-      case Track::Kind::velocity:
-        row.tracked.push_back(equilibrium_.velocities()[t.freedom]);
-        break;
-      case Track::Kind::acceleration:
-        row.tracked.push_back(equilibrium_.accelerations()[t.freedom]);
-        break;
-    }
-  }
+  for (const Track& t : settings_.output.track) row.tracked.push_back(equilibrium_.tracked(t));
   results_.write_step(row);
 }
 

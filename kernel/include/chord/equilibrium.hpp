@@ -68,6 +68,8 @@ class Equilibrium {
   const Vector& resistance() const { return Fc_; }
   const ForceFamilies& committed_forces() const { return families_c_; }
   const FrontalStatistics& front() const { return frontal_.statistics(); }
+  /// The committed value of a tracked quantity (history.csv column).
+  double tracked(const Track& track) const;
   /// Fill reference values of the norm left at 0 from the loads and the model size.
   void default_references();
   const SolutionSettings& settings() const { return settings_; }
