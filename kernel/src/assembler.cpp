@@ -110,8 +110,14 @@ void Assembler::evaluate(const Vector& U, const Vector& Uc, const GlobalKinemati
   }
 }
 
-void Assembler::commit() {
-  for (auto& e : model_.elements()) e.element->commit();
+std::vector<std::string> Assembler::commit() {
+  std::vector<std::string> events;
+  for (std::size_t e = 0; e < model_.elements().size(); ++e) {
+    Element& element = *model_.elements()[e].element;
+    element.commit();
+    for (std::string& event : element.take_events()) events.push_back(describe(e) + ": " + event);
+  }
+  return events;
 }
 
 void Assembler::revert() {

@@ -28,6 +28,12 @@ Curve Curve::harmonic(double amplitude, double omega, double phase) {
   return c;
 }
 
+double Curve::peak() const {
+  double peak = std::abs(amplitude_);
+  for (double v : values_) peak = std::max(peak, std::abs(v));
+  return peak;
+}
+
 double Curve::value(double time) const {
   if (times_.empty()) return amplitude_ * std::sin(omega_ * time + phase_);
   if (time <= times_.front()) return values_.front();

@@ -29,8 +29,8 @@ Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
   rhs_.resize(n, 2);
 }
 
-void Equilibrium::default_references() {
-  double fmax = 0.0, mmax = 0.0;
+void Equilibrium::default_references(double largest_force, double largest_moment) {
+  double fmax = largest_force, mmax = largest_moment;
   for (const Vector* v : {&load_.nominal_force, &load_.base_force, &model_.initial_loads().force,
                           &model_.nominal_loads().force})
     for (Eigen::Index g = 0; g < v->size(); ++g) {
@@ -254,14 +254,15 @@ double Equilibrium::tracked(const Track& track) const {
   return 0.0;
 }
 
-void Equilibrium::commit() {
-  assembler_.commit();
+std::vector<std::string> Equilibrium::commit() {
+  std::vector<std::string> events = assembler_.commit();
   Uc_ = U_;
   families_c_ = families_;
   Fc_ = families_.total();
   lambda_c_ = lambda_;
   Vc_ = V_;
   Ac_ = A_;
+  return events;
 }
 
 void Equilibrium::revert() {

@@ -34,7 +34,7 @@ bool apply_initial_loads(Equilibrium& equilibrium, const Model& model,
       }
       continue;
     }
-    equilibrium.commit();
+    for (const std::string& event : equilibrium.commit()) results.log_file_only("  " + event);
     applied = equilibrium.load_factor();
     levels.converged();
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 namespace chord {
 namespace {
@@ -75,10 +76,19 @@ class BuilderSectionContext final : public SectionContext {
   const Model& model_;
 };
 
+/// Elements connected to each node (filled before any element is built).
+using ConnectionMap = std::unordered_map<int, std::vector<NodeConnection>>;
+
 class BuilderElementContext final : public ElementContext {
  public:
-  BuilderElementContext(const Model& model, std::vector<int> nodes)
-      : model_(model), nodes_(std::move(nodes)) {}
+  BuilderElementContext(const Model& model, std::vector<int> nodes, long id,
+                        const ConnectionMap& connections)
+      : model_(model), nodes_(std::move(nodes)), id_(id), connections_(connections) {}
+  long element_id() const override { return id_; }
+  std::vector<NodeConnection> connections(int node) const override {
+    auto it = connections_.find(node);
+    return it == connections_.end() ? std::vector<NodeConnection>{} : it->second;
+  }
   int dimension() const override { return model_.dimension(); }
   const std::vector<int>& nodes() const override { return nodes_; }
   Eigen::Vector3d coordinates(int node) const override { return model_.node(node).position; }
@@ -95,6 +105,8 @@ class BuilderElementContext final : public ElementContext {
  private:
   const Model& model_;
   std::vector<int> nodes_;
+  long id_;
+  const ConnectionMap& connections_;
 };
 
 void read_materials(const Value& root, const Registry& registry, Model& model) {
@@ -172,16 +184,27 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
   }
   ++next_id;
 
+  // Pass 1: every element's type, parameters and connectivity (ids assigned in order), so
+  // that factories can see what else meets at their nodes.
+  struct Planned {
+    const RegistryEntry* entry;
+    const Value* item;
+    ParamSet params;
+    const Value* where;
+    std::vector<int> nodes;
+    long id;
+  };
+  std::vector<Planned> planned;
+  ConnectionMap connections;
   for (const Value& item : elements.items()) {
     const Value* id_value = item.find("id");
     std::string entity = id_value ? "element " + id_value->text() : "element";
     const RegistryEntry& e = entry_for(item, PluginKind::element, entity, registry);
     entity += " (" + e.name + ")";
-    const ParamSet params = validate(e.schema, entity, item, {"id", "type", "nodes", "node", "connect"});
+    const ParamSet params =
+        validate(e.schema, entity, item, {"id", "type", "nodes", "node", "connect"});
     check_references(e.schema, params, model);
 
-    // Connectivity lists: one, or several for a `connect` group.
-    std::vector<std::pair<const Value*, std::vector<int>>> connectivity;
     auto read_list = [&](const Value& list, const std::string& what) {
       std::vector<int> nodes;
       if (e.shape.nodes == 1 && list.is_scalar()) {
@@ -197,6 +220,7 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                              " node(s), found " + std::to_string(nodes.size()));
       return nodes;
     };
+    std::vector<std::pair<const Value*, std::vector<int>>> connectivity;
     if (const Value* c = item.find("connect")) {
       if (!c->is_sequence()) throw InputError(c->mark(), entity, "'connect' takes a list of node lists");
       for (const Value& list : c->items()) connectivity.emplace_back(&list, read_list(list, entity));
@@ -207,7 +231,6 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     } else {
       throw InputError(item.mark(), entity, "'nodes' is required (the element's connectivity)");
     }
-
     for (auto& [where, nodes] : connectivity) {
       const long id = id_value ? id_value->as_integer(entity) : next_id++;
       const std::string this_entity = "element " + id_text(id) + " (" + e.name + ")";
@@ -225,26 +248,28 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                                    " coincide (only joint elements may connect coincident nodes)");
           }
       }
-      BuilderElementContext context(model, nodes);
-      ParamSet element_params(this_entity, item.mark(), {});
       // Re-stamp the entity so plugin messages name this element.
-      {
-        std::vector<std::pair<std::string, Value>> values;
-        for (const ParamSpec& spec : e.schema.specs())
-          if (params.has(spec.name)) values.emplace_back(spec.name, params.value(spec.name));
-        element_params = ParamSet(this_entity, item.mark(), std::move(values));
-      }
-      std::unique_ptr<Element> element;
-      try {
-        element = std::get<ElementFactory>(e.factory)(context, element_params);
-      } catch (const InputError&) {
-        throw;
-      } catch (const std::exception& ex) {
-        throw InputError(item.mark(), this_entity, ex.what());
-      }
-      if (!element) throw InputError(item.mark(), this_entity, "the plugin created no element");
-      model.add_element(ModelElement{id, e.name, item.mark(), std::move(element)});
+      std::vector<std::pair<std::string, Value>> values;
+      for (const ParamSpec& spec : e.schema.specs())
+        if (params.has(spec.name)) values.emplace_back(spec.name, params.value(spec.name));
+      for (int n : nodes) connections[n].push_back(NodeConnection{id, e.name});
+      planned.push_back(Planned{&e, &item, ParamSet(this_entity, item.mark(), std::move(values)),
+                                where, nodes, id});
     }
+  }
+  // Pass 2: build.
+  for (Planned& p : planned) {
+    BuilderElementContext context(model, p.nodes, p.id, connections);
+    std::unique_ptr<Element> element;
+    try {
+      element = std::get<ElementFactory>(p.entry->factory)(context, p.params);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& ex) {
+      throw InputError(p.item->mark(), p.params.entity(), ex.what());
+    }
+    if (!element) throw InputError(p.item->mark(), p.params.entity(), "the plugin created no element");
+    model.add_element(ModelElement{p.id, p.entry->name, p.item->mark(), std::move(element)});
   }
 }
 

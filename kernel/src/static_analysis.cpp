@@ -253,7 +253,7 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
       return PhaseEnd::terminated;
     }
     const double before = equilibrium_.load_factor();
-    equilibrium_.commit();
+    for (const std::string& event : equilibrium_.commit()) results_.log_file_only("  " + event);
     failed_controls.clear();
     time_ += scale;
     last_dlambda_ = equilibrium_.load_factor() - before;  // λ(s−1) − λ(s−2), eq. 7.8.b

@@ -122,7 +122,17 @@ void TimeStepping::run() {
     summary_.status = "stopped";
     return;
   }
-  equilibrium_.default_references();
+  // Norm references from the peaks of the varying forces (and, for ground motions, of the
+  // support reactions they cause: unknown before the run, so the mass-free fallback is 1).
+  double largest_force = 0.0, largest_moment = 0.0;
+  for (const VaryingLoad& l : model_.varying_loads()) {
+    if (l.kind != VaryingLoad::Kind::force) continue;
+    const double peak = settings_.curves.at(l.curve).peak();
+    double& target = model_.is_rotation(l.freedom % model_.freedoms_per_node()) ? largest_moment
+                                                                                : largest_force;
+    target = std::max(target, std::abs(l.value) * peak);
+  }
+  equilibrium_.default_references(largest_force, largest_moment);
   if (dynamic_) {
     integrator_ = std::get<IntegratorFactory>(settings_.integrator.entry->factory)(
         settings_.integrator.params);
@@ -171,7 +181,7 @@ void TimeStepping::run() {
         return;
       }
       const int level = levels.level();
-      equilibrium_.commit();
+      for (const std::string& event : equilibrium_.commit()) results_.log_file_only("  " + event);
       time += h;
       record(number, level, time, r);
       if (!dynamic_ && equilibrium_.front().negative_pivots > 0) {

@@ -51,7 +51,8 @@ class Assembler {
   /// Global freedoms of element e.
   const std::vector<int>& element_freedoms(std::size_t e) const { return freedoms_[e]; }
 
-  void commit();
+  /// Commit every element; returns their events, each prefixed with the element named.
+  std::vector<std::string> commit();
   void revert();
 
   /// "element 7 (quartic)"

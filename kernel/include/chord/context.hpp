@@ -14,6 +14,12 @@
 
 namespace chord {
 
+/// An element connected to a node (from the run file's connectivity).
+struct NodeConnection {
+  long element_id = 0;
+  std::string type;
+};
+
 /// Given to element factories.
 class ElementContext {
  public:
@@ -23,6 +29,11 @@ class ElementContext {
   virtual const std::vector<int>& nodes() const = 0;
   /// Initial coordinates of a model node (z = 0 in 2D).
   virtual Eigen::Vector3d coordinates(int node) const = 0;
+  /// Id of the element being built.
+  virtual long element_id() const { return 0; }
+  /// Every element of the run file connected to a node, this one included (e.g. to find
+  /// nodes where exactly two plastic-hinge elements meet, thesis 3.2.4.3).
+  virtual std::vector<NodeConnection> connections(int /*node*/) const { return {}; }
   /// Model node index of a node_ref parameter (validated by the kernel).
   virtual int node_parameter(const ParamSet& params, const std::string& name) const = 0;
   /// Sections and materials by name (validated by the kernel for *_ref parameters).

@@ -21,6 +21,8 @@ class Curve {
   /// Linear interpolation; before the first point the first value, after the last the last.
   double value(double time) const;
   bool is_harmonic() const { return times_.empty(); }
+  /// The largest |value| the curve takes.
+  double peak() const;
   /// First and last times of a sampled curve (0 for a harmonic one).
   double start() const { return times_.empty() ? 0.0 : times_.front(); }
   double end() const { return times_.empty() ? 0.0 : times_.back(); }

@@ -69,6 +69,11 @@ class Element {
   /// True for mass/damping elements: they never take part in subdivision and
   /// contribute nothing in static analysis.
   virtual bool is_structural() const { return true; }
+
+  /// Events of the last commit, in the engineer's words (e.g. "plastic hinge formed at
+  /// end 1"): the kernel writes them to progress.log with the element named, then they are
+  /// cleared. Called once after each commit.
+  virtual std::vector<std::string> take_events() { return {}; }
 };
 
 }  // namespace chord

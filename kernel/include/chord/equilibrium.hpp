@@ -42,7 +42,8 @@ class Equilibrium {
   /// Iterate one step from the committed state. On failure the trial state is left as it
   /// was: call revert().
   StepResult try_step(const StepControl& control);
-  void commit();
+  /// Accept the trial state; returns the elements' events (for progress.log).
+  std::vector<std::string> commit();
   void revert();
 
   /// Dynamic analysis (thesis 6, 7.2): steps are integrated by `integrator` (nullptr: static).
@@ -70,8 +71,10 @@ class Equilibrium {
   const FrontalStatistics& front() const { return frontal_.statistics(); }
   /// The committed value of a tracked quantity (history.csv column).
   double tracked(const Track& track) const;
-  /// Fill reference values of the norm left at 0 from the loads and the model size.
-  void default_references();
+  /// Fill reference values of the norm left at 0 from the loads and the model size;
+  /// `largest_force` / `largest_moment` add loads the patterns do not show yet (the peaks of
+  /// time-varying loads).
+  void default_references(double largest_force = 0.0, double largest_moment = 0.0);
   const SolutionSettings& settings() const { return settings_; }
 
  private:
