@@ -21,3 +21,8 @@ foreach(kind 1 2)
 endforeach()
 target_compile_definitions(chord_integration_tests PRIVATE
   CHORD_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
+
+# Integrators swapped by name in a run file on the INSTALLED chord (no rebuild).
+add_test(NAME integration.integrator_swap_installed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integrator_swap_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/integrator_swap_work ${PROJECT_SOURCE_DIR})
