@@ -250,6 +250,11 @@ double Equilibrium::tracked(const Track& track) const {
     case Track::Kind::reaction: return Fc_[track.freedom];
     case Track::Kind::velocity: return Vc_[track.freedom];
     case Track::Kind::acceleration: return Ac_[track.freedom];
+    case Track::Kind::element:
+      for (const auto& [name, value] :
+           model_.elements()[static_cast<std::size_t>(track.element)].element->report())
+        if (name == track.quantity) return value;
+      return std::numeric_limits<double>::quiet_NaN();
   }
   return 0.0;
 }

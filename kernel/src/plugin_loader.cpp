@@ -5,6 +5,8 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <set>
@@ -30,9 +32,17 @@ void PluginLibraries::load_file(const std::filesystem::path& path, Registry& reg
   boost::dll::shared_library library;
   boost::dll::fs::error_code load_error;
   library.load(canonical, load_error, boost::dll::load_mode::rtld_now);
-  if (load_error)
-    throw PluginError("cannot load plugin library '" + path.string() + "': " +
-                      load_error.message());
+  if (load_error) {
+    // Boost.DLL's message is the errno text; dlerror() says what really failed (e.g. an
+    // undefined symbol).
+    std::string reason = load_error.message();
+    if (void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+      dlclose(handle);
+    } else if (const char* text = dlerror()) {
+      reason = text;
+    }
+    throw PluginError("cannot load plugin library '" + path.string() + "': " + reason);
+  }
   if (!library.has("chord_plugin_abi_version") || !library.has("chord_plugin_register"))
     throw PluginError("'" + path.string() +
                       "' is not a chord plugin (no chord_plugin_abi_version / "

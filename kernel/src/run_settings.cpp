@@ -1,6 +1,7 @@
 #include <chord/model_builder.hpp>
 #include <chord/run_settings.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -81,8 +82,10 @@ const ParamSchema& output_schema() {
     s.optional("every", ParamType::integer, "1", "write every n-th converged step").positive();
     s.optional_no_default("track", ParamType::any,
                           "history.csv columns: {node, dof} displacements, "
-                          "{reaction: {node, dof}} reactions, and in dynamic analysis "
-                          "{velocity: {node, dof}} and {acceleration: {node, dof}}");
+                          "{reaction: {node, dof}} reactions, {element: id, quantity: name} a "
+                          "quantity an element reports (chord forces, hinge state, yielded "
+                          "fraction...), and in dynamic analysis {velocity: {node, dof}} and "
+                          "{acceleration: {node, dof}}");
     return s;
   }();
   return schema;
@@ -274,6 +277,37 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
     for (const Value& item : list.items()) {
       Track t;
       if (!item.is_map()) throw InputError(item.mark(), "output.track", "expected a map");
+      if (const Value* element = item.find("element")) {
+        // {element: id, quantity: name}: a quantity the element reports (committed state).
+        for (const auto& [k2, x2] : item.entries())
+          if (k2 != "element" && k2 != "quantity")
+            throw InputError(item.key_mark(k2), "output.track",
+                             "unknown key '" + k2 + "' (element, quantity)");
+        const long id = element->as_integer("output.track");
+        t.kind = Track::Kind::element;
+        t.element = model.element_index(id);
+        if (t.element < 0)
+          throw InputError(element->mark(), "output.track", "element " + std::to_string(id) + " does not exist");
+        const Value* quantity = item.find("quantity");
+        if (!quantity) throw InputError(item.mark(), "output.track", "'quantity' is required");
+        t.quantity = quantity->as_string("output.track");
+        const ElementReport report =
+            model.elements()[static_cast<std::size_t>(t.element)].element->report();
+        std::vector<std::string> names;
+        for (const auto& [name, value] : report) names.push_back(name);
+        if (std::find(names.begin(), names.end(), t.quantity) == names.end()) {
+          std::string reported;
+          for (const auto& n : names) reported += (reported.empty() ? "" : ", ") + n;
+          const std::string hint = nearest_name(t.quantity, names);
+          throw InputError(quantity->mark(), "output.track",
+                           "element " + std::to_string(id) + " does not report '" + t.quantity + "'" +
+                               (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                               "; it reports: " + (reported.empty() ? "nothing" : reported));
+        }
+        t.name = "element" + std::to_string(id) + "." + t.quantity;
+        out.track.push_back(t);
+        continue;
+      }
       // {node, dof} or {reaction|velocity|acceleration: {node, dof}}
       const char* wrapped = nullptr;
       for (const char* key : {"reaction", "velocity", "acceleration"})

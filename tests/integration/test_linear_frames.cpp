@@ -64,3 +64,29 @@ TEST(LinearFrames, SpaceFrameUnderTorsion) {
   expect_exact(h.at("reaction.node1.ry").back(), -3.0e7, "moment reaction -P a");
   expect_exact(h.at("reaction.node1.rz").back(), 2.0e6, "moment reaction Q b");
 }
+
+TEST(LinearFrames, ElementQuantitiesAreTracked) {
+  // {element: id, quantity: name} columns: the fixed-end moment of the cantilever's first
+  // element equals the support's reaction moment (statics, exact to round-off).
+  std::string text = read_text(source_path("configs/linear/cantilever_2d.yaml"));
+  const std::string anchor = "    - {reaction: {node: 1, dof: rz}}";
+  text.replace(text.find(anchor), anchor.size(), anchor + "\n    - {element: 1, quantity: M1}");
+  const std::string path = write_file("cantilever_element_track.yaml", text);
+  const std::string out = output_path("cantilever_element_track");
+  const RunResult r = run_chord("run '" + path + "' --out '" + out + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto h = read_history(out);
+  ASSERT_TRUE(h.count("element1.M1"));
+  EXPECT_NEAR(std::abs(h.at("element1.M1").back()), std::abs(h.at("reaction.node1.rz").back()),
+              1e-9 * 100000.0);
+}
+
+TEST(LinearFrames, UnknownElementQuantityIsBadInput) {
+  std::string text = read_text(source_path("configs/linear/cantilever_2d.yaml"));
+  const std::string anchor = "    - {reaction: {node: 1, dof: rz}}";
+  text.replace(text.find(anchor), anchor.size(), anchor + "\n    - {element: 1, quantity: M9}");
+  const RunResult r = run_chord("check '" + write_file("bad_quantity.yaml", text) + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("does not report 'M9'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad_quantity.yaml:"), std::string::npos) << r.output;
+}

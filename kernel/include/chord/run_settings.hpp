@@ -60,8 +60,11 @@ struct SolutionSettings {
 };
 
 struct Track {
-  enum class Kind { displacement, reaction, velocity, acceleration } kind = Kind::displacement;
+  enum class Kind { displacement, reaction, velocity, acceleration, element } kind =
+      Kind::displacement;
   int freedom = -1;
+  int element = -1;      ///< element tracks: index in the model's elements
+  std::string quantity;  ///< element tracks: a name the element reports (e.g. M1, yielded)
   std::string name;  ///< column name: node3.uy, reaction.node1.uy, velocity.node2.ux
 };
 
