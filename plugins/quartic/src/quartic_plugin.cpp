@@ -1,22 +1,27 @@
 /// The `quartic` element: elastic quartic beam-column with initial imperfections,
-/// one element per member (thesis 2.3; element types 3 and 33). 2D only for now.
+/// one element per member (thesis 2.3; element types 3 and 33). The model's dimension
+/// selects the 2D element (chord2d, total displacements) or the 3D one (chord3d,
+/// incremental rotations, thesis 2.2.2; docs/space-frames.md).
 
 #include <chord/plugin.hpp>
 #include <chord_beam/beam_element2d.hpp>
+#include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/beam_params.hpp>
+#include <chord_beam/beam_params3d.hpp>
 #include <chord_beam/quartic2d.hpp>
+#include <chord_beam/quartic3d.hpp>
 
 #include <memory>
 
 namespace {
 
 using chord::beam::BeamElement2d;
+using chord::beam::BeamElement3d;
 using chord::beam::Quartic2d;
+using chord::beam::Quartic3d;
 
-std::unique_ptr<chord::Element> make_quartic(const chord::ElementContext& ctx,
-                                             const chord::ParamSet& params) {
-  if (ctx.dimension() == 3) params.fail("", "3D quartic is not available yet (use dimension: 2)");
-  if (ctx.dimension() != 2) params.fail("", "the quartic element needs dimension 2");
+std::unique_ptr<chord::Element> make_quartic_2d(const chord::ElementContext& ctx,
+                                                const chord::ParamSet& params) {
   chord::beam::reject_orientation_in_2d(params, "quartic");
   const chord::beam::BeamSection2d section = chord::beam::section_2d(ctx, params, "quartic");
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
@@ -28,10 +33,34 @@ std::unique_ptr<chord::Element> make_quartic(const chord::ElementContext& ctx,
       ctx.nodes(), chord, Quartic2d(section, chord.length(), imperfection));
 }
 
+// 3D (element type 33): E·Iz bends the local x–y plane (imperfection y), E·Iy the x–z
+// plane (imperfection z), torsion GJ/L (eq. 2.15–2.29).
+std::unique_ptr<chord::Element> make_quartic_3d(const chord::ElementContext& ctx,
+                                                const chord::ParamSet& params) {
+  const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, "quartic");
+  const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
+  const double L = chord.initial_length();
+  chord::beam::QuarticImperfection3d imperfection;
+  if (params.has("imperfection")) {
+    const chord::beam::ImperfectionOffsets3d o =
+        chord::beam::imperfection_offsets_3d(params, "imperfection");
+    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
+  }
+  return std::make_unique<BeamElement3d<Quartic3d>>(ctx.nodes(), chord,
+                                                    Quartic3d(section, L, imperfection));
+}
+
+std::unique_ptr<chord::Element> make_quartic(const chord::ElementContext& ctx,
+                                             const chord::ParamSet& params) {
+  if (ctx.dimension() == 3) return make_quartic_3d(ctx, params);
+  if (ctx.dimension() != 2) params.fail("", "the quartic element needs dimension 2 or 3");
+  return make_quartic_2d(ctx, params);
+}
+
 chord::ParamSchema quartic_schema() {
   chord::ParamSchema schema;
   schema.required("section", chord::ParamType::section_ref,
-                  "cross-section (its elastic E, A and Iz are used)");
+                  "cross-section (its elastic E, A and Iz are used; in 3D also Iy, J and G)");
   schema.optional_no_default(
       "imperfection", chord::ParamType::any,
       "initial transverse offsets from the chord: 2D [v at 0.25L, 0.5L, 0.75L] along the local "
@@ -43,7 +72,8 @@ chord::ParamSchema quartic_schema() {
 void register_quartic(chord::Registry& registry) {
   registry.add_element("quartic",
                        "elastic quartic beam-column with imperfections, one element per member "
-                       "(thesis 2.3; types 3, 33); 2D",
+                       "(thesis 2.3; types 3, 33); 2D and 3D (3D default orientation as "
+                       "elastic_beam: global Z, or global X for a member parallel to Z)",
                        chord::ElementShape{2}, quartic_schema(), make_quartic);
 }
 

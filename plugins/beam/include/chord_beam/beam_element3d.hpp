@@ -1,0 +1,112 @@
+#pragma once
+/// \file beam_element3d.hpp
+/// A 3D two-node chord element: the incremental 3D chord system of thesis 2.2.2
+/// (chord3d.hpp, eq. 2.9–2.14) around a local chord law `Local` (Quartic3d, Cubic3d, ...),
+/// implementing chord::Element with global displacement *increments* from the last
+/// committed state (thesis 7.24; ElementTrial::increment). The 3D counterpart of
+/// beam_element2d.hpp; usage recipe in docs/derivations/chord3d.md section 9. `Local`
+/// provides
+///   ChordResponse3d compute(const Vector6d& q, bool want_tangent);
+///   void commit();  void revert();
+/// and optionally append_report(std::vector<std::pair<std::string, double>>&) const.
+/// Chord displacements q = (θ1y, θ1z, θ2y, θ2z, Δ, φ), forces (M1y, M1z, M2y, M2z, F, T).
+
+#include <chord/element.hpp>
+#include <chord/errors.hpp>
+#include <chord_beam/chord3d.hpp>
+#include <chord_beam/quartic3d.hpp>
+#include <chord_beam/types.hpp>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chord::beam {
+
+template <class Local>
+class BeamElement3d final : public Element {
+ public:
+  BeamElement3d(std::vector<int> nodes, const Chord3d& chord, Local local)
+      : nodes_(std::move(nodes)), chord_(chord), local_(std::move(local)) {}
+
+  const std::vector<int>& nodes() const override { return nodes_; }
+
+  void compute(const ElementTrial& trial, ElementResponse& response) override {
+    if (trial.increment.size() != 12)
+      throw SolutionError("3D beam element: expected 12 freedoms (ux uy uz rx ry rz per node)");
+    Vector12d force;
+    Matrix12d stiffness;
+    compute_increment(trial.increment, trial.want_tangent, force,
+                      trial.want_tangent ? &stiffness : nullptr);
+    response.force = force;
+    if (trial.want_tangent)
+      response.stiffness = stiffness;
+    else
+      response.stiffness.resize(0, 0);
+  }
+
+  /// Global forces (and tangent when `stiffness` is given) at increments u from the
+  /// committed state: eq. 2.9–2.11 → local law → eq. 2.13.c and 2.14. Sets the trial.
+  void compute_increment(const Vector12d& u, bool want_tangent, Vector12d& force,
+                         Matrix12d* stiffness) {
+    const bool tangent = want_tangent && stiffness != nullptr;
+    const Chord3dState& st = chord_.trial(u, tangent);
+    const ChordResponse3d local = local_.compute(st.q, tangent);
+    force = st.global_force(local.force);
+    if (!force.allFinite()) throw SolutionError("3D beam element: forces are not finite");
+    if (tangent) *stiffness = st.global_tangent(local.force, local.tangent);
+    trial_ = {st.q, local.force, force};
+  }
+
+  /// Accepts the last trial (the kernel evaluates the converged state last): the chord
+  /// resets its end vectors (eq. 2.12), the local law keeps its internal state.
+  void commit() override {
+    chord_.commit();
+    local_.commit();
+    committed_ = trial_;
+  }
+  void revert() override {
+    chord_.revert();
+    local_.revert();
+    trial_ = committed_;
+  }
+
+  /// Committed chord forces "M1y", "M1z", "M2y", "M2z", "F", "T", the local law's own
+  /// entries (quartic: "ty", "tz"), and the global end forces "Fx1" … "Mz2" (moments are
+  /// conjugate to the rotation-vector increments of the last step: semi-tangential,
+  /// eq. 2.8).
+  ElementReport report() const override {
+    static constexpr const char* chord_names[6] = {"M1y", "M1z", "M2y", "M2z", "F", "T"};
+    static constexpr const char* global_names[12] = {"Fx1", "Fy1", "Fz1", "Mx1", "My1", "Mz1",
+                                                     "Fx2", "Fy2", "Fz2", "Mx2", "My2", "Mz2"};
+    ElementReport out;
+    for (int i = 0; i < 6; ++i) out.emplace_back(chord_names[i], committed_.chord_force(i));
+    if constexpr (requires(const Local& l, ElementReport& r) { l.append_report(r); })
+      local_.append_report(out);
+    for (int i = 0; i < 12; ++i) out.emplace_back(global_names[i], committed_.global_force(i));
+    return out;
+  }
+
+  const Chord3d& chord() const { return chord_; }
+  const Local& local() const { return local_; }
+  const Vector6d& committed_chord_displacement() const { return committed_.q; }
+  const Vector6d& committed_chord_force() const { return committed_.chord_force; }
+  const Vector12d& committed_global_force() const { return committed_.global_force; }
+
+ private:
+  struct Snapshot {
+    Vector6d q = Vector6d::Zero();
+    Vector6d chord_force = Vector6d::Zero();
+    Vector12d global_force = Vector12d::Zero();
+  };
+
+  std::vector<int> nodes_;
+  Chord3d chord_;
+  Local local_;
+  Snapshot trial_;
+  Snapshot committed_;
+};
+
+}  // namespace chord::beam
