@@ -34,6 +34,7 @@
 
 #include "../linear_elements/beam_matrices.hpp"
 #include "mass_matrices.hpp"
+#include "rayleigh_constants.hpp"
 
 namespace chord::dynamics {
 
@@ -337,6 +338,10 @@ inline ParamSchema rayleigh_schema() {
                 "stiffness-proportional Rayleigh constant a2 in C = a1 M + a2 K (eq. 6.16), "
                 "time")
       .non_negative()
+      .optional_no_default("damping", ParamType::any,
+                           "target damping instead of a1/a2 (eq. 6.19): {ratio: xi, omega: w, "
+                           "proportional: mass|stiffness} at one circular frequency, or "
+                           "{ratios: [xi1, xi2], omegas: [w1, w2]} met at two")
       .optional_no_default("orientation", ParamType::reals,
                            "3D only: vector [vx, vy, vz] in the local x-y plane (default: "
                            "global Z, or global X for a member parallel to Z), as elastic_beam")
@@ -408,7 +413,40 @@ inline std::unique_ptr<Element> make_rayleigh(const ElementContext& ctx, const P
   const Eigen::Vector3d x1 = ctx.coordinates(nodes[0]), x2 = ctx.coordinates(nodes[1]);
   const double L = (x2 - x1).norm();
   if (!(L > 0.0)) p.fail("", "the two nodes coincide (zero length)");
-  const double a1 = p.real("a1"), a2 = p.real("a2"), m = p.real("mass_per_length");
+  double a1 = p.real("a1"), a2 = p.real("a2");
+  const double m = p.real("mass_per_length");
+  if (p.has("damping")) {
+    // Target ratios → constants (eq. 6.19).
+    if (a1 > 0.0 || a2 > 0.0) p.fail("damping", "give either 'damping' or a1/a2, not both");
+    const Value& d = p.value("damping");
+    const std::string entity = p.entity();
+    if (!d.is_map()) p.fail("damping", "expected {ratio, omega, proportional} or {ratios, omegas}");
+    try {
+      RayleighConstants c;
+      if (const Value* ratios = d.find("ratios")) {
+        const Value* omegas = d.find("omegas");
+        if (!omegas) p.fail("damping", "'ratios' needs 'omegas'");
+        const std::vector<double> xi = ratios->as_reals(entity), w = omegas->as_reals(entity);
+        if (xi.size() != 2 || w.size() != 2) p.fail("damping", "two ratios at two omegas");
+        c = rayleigh_constants(xi[0], w[0], xi[1], w[1]);
+      } else {
+        const Value* ratio = d.find("ratio");
+        const Value* omega = d.find("omega");
+        const Value* kind = d.find("proportional");
+        if (!ratio || !omega || !kind)
+          p.fail("damping", "expected {ratio, omega, proportional: mass|stiffness}");
+        const std::string& k = kind->as_string(entity);
+        if (k != "mass" && k != "stiffness")
+          p.fail("damping", "'proportional' is mass or stiffness, found '" + k + "'");
+        c = rayleigh_constants(ratio->as_real(entity), omega->as_real(entity),
+                               k == "mass" ? RayleighProportion::mass : RayleighProportion::stiffness);
+      }
+      a1 = c.a1;
+      a2 = c.a2;
+    } catch (const std::invalid_argument& e) {
+      p.fail("damping", e.what());
+    }
+  }
   if (a1 > 0.0 && !(m > 0.0))
     p.fail("mass_per_length", "a mass-proportional constant a1 > 0 needs mass_per_length > 0");
   if (a2 > 0.0 && !p.has("section"))

@@ -105,3 +105,34 @@ TEST(CantileverTipMass, LargeForceGeometricNonlinearityLowersTheResponse) {
   EXPECT_LT(peak_big, 0.97 * 100.0 * peak_linear) << "peak linear " << peak_linear << " big " << peak_big;
   EXPECT_GT(peak_big, 0.3 * 100.0 * peak_linear);
 }
+
+TEST(RayleighDamping, TargetRatioGivesTheThesisConstants) {
+  // `damping: {ratio, omega, proportional}` on a rayleigh element is eq. 6.19 solved for the
+  // constants: 5 % at 15.47 rad/s stiffness-proportional is a2 = 2ξ/ω = 0.0064641 — the
+  // frame's response must equal the run with a2 given (to the 5 digits of a2 written).
+  const std::string config = "configs/dynamic/rayleigh_frame_force.yaml";
+  std::string text = read_text(source_path(config));
+  for (const char* section : {"column", "beam"}) {
+    const std::string from = std::string("section: ") + section + ", a2: 0.0064641";
+    const std::string to = std::string("section: ") + section +
+                           ", damping: {ratio: 0.05, omega: 15.47, proportional: stiffness}";
+    text.replace(text.find(from), from.size(), to);
+  }
+  const std::string out_a = output_path("rayleigh_given_a2"), out_b = output_path("rayleigh_target");
+  const RunResult a = run_chord("run '" + source_path(config) + "' --out '" + out_a + "' --quiet");
+  const RunResult b = run_chord("run '" + write_file("rayleigh_target.yaml", text) + "' --out '" +
+                                out_b + "' --quiet");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto ha = read_history(out_a), hb = read_history(out_b);
+  double peak = 0.0, worst = 0.0;
+  for (const auto& [name, values] : ha) {
+    if (name.rfind("node", 0) != 0) continue;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      peak = std::max(peak, std::abs(values[i]));
+      worst = std::max(worst, std::abs(values[i] - hb.at(name)[i]));
+    }
+  }
+  ASSERT_GT(peak, 0.0);
+  EXPECT_LT(worst, 1e-4 * peak);  // a2 written to 5 digits: relative difference ~1e-5
+}
