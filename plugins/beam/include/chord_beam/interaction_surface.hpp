@@ -1,0 +1,562 @@
+#pragma once
+/// \file interaction_surface.hpp
+/// Axial–biaxial plastic interaction surface of a section (thesis 3.2.1.1, eq. 3.4–3.6), for
+/// the plastic-hinge quartic element (thesis 3.2). Header-only; computed once per section.
+///
+/// Local axes as in plugins/sections/section_geometry.hpp: y across the depth (web of an
+/// I-section), z across the width (flanges). Mz = ∫σ y dA (bending in the x–y plane),
+/// My = ∫σ z dA. All sections here are doubly symmetric, so the surface is symmetric in the
+/// sign of F, My and Mz and the sign convention of the moments is immaterial.
+///
+/// Reconstruction of eq. 3.4–3.6 (the OCR of the thesis is garbled there):
+///   (3.4)  Mz = f1(F): reduced plastic moment about z;  My = f2(F): about y;
+///          f3(my', mz') = 1: biaxial interaction at F = 0 in non-dimensional moments.
+///   (3.5)  φ = f3( My / f2(F), Mz / f1(F) ) = 1 on the surface (the F = 0 biaxial shape is
+///          kept at every F, scaled by the reduced plastic moments).
+///   (3.6)  f3 = m / ψ(cb),  m = √(my'² + mz'²),  cb = mz'² / m²  ∈ [0, 1],
+///          with my' = My/f2(F), mz' = Mz/f1(F). ψ is three cubics over three adjacent
+///          intervals of cb ("bending direction"); ψ ≡ 1 is the circle. Using the squared
+///          cosine makes ψ(cb) automatically smooth and symmetric about the moment axes.
+/// f1 and f2 are even in F; on |F|/Fp ∈ [0, 1] each is three cubics over three intervals,
+/// written in Hermite form so that values and slopes are continuous at the two joints (and
+/// f'(0) = 0, so also across F = 0). The node values are the exact fully plastic values
+/// (so f(0) = Mp exactly and f(Fp) = 0); the node slopes are least-squares fitted to the
+/// exact curve and the joints are chosen from a grid, keeping only fits with f'' ≤ 0 on
+/// every interval (convexity, thesis 3.2.1.1). ψ is fitted the same way over cb (values exact
+/// at the nodes, including cb = 0 and 1, which are 1 at F = 0; slopes least squares; no
+/// convexity constraint). The thesis fits ψ at F = 0 only; see InteractionSurfaceOptions for
+/// the default extension that fits ψ at several axial levels (needed for 1 % accuracy).
+///
+/// The exact fully plastic resultants come from the rigid-plastic stress block σ = ±fy on
+/// either side of a straight neutral axis, integrated in closed form: rectangles (the I-section
+/// is three) are clipped by the half-plane and integrated as polygons; the circular hollow
+/// section uses the closed-form circular segment.
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+namespace chord::beam {
+
+/// Geometry of a doubly symmetric steel section, as in section_geometry.hpp.
+struct PlasticSectionShape {
+  enum class Kind { rectangular, circular_hollow, i_section };
+  Kind kind = Kind::rectangular;
+  std::array<double, 4> dims{};  ///< rectangular {b, d}; circular_hollow {D, t}; i_section {bf, tf, hw, tw}
+
+  static PlasticSectionShape rectangle(double b, double d) {
+    return {Kind::rectangular, {b, d, 0.0, 0.0}};
+  }
+  static PlasticSectionShape circular_hollow(double D, double t) {
+    return {Kind::circular_hollow, {D, t, 0.0, 0.0}};
+  }
+  static PlasticSectionShape i_section(double bf, double tf, double hw, double tw) {
+    return {Kind::i_section, {bf, tf, hw, tw}};
+  }
+};
+
+namespace plastic {
+
+/// Stress resultants of a fully plastic stress block.
+struct Resultants {
+  double F = 0.0;
+  double My = 0.0;  ///< ∫σ z dA
+  double Mz = 0.0;  ///< ∫σ y dA
+};
+
+namespace detail {
+
+struct Box {
+  double y0, y1, z0, z1;
+};
+
+inline std::vector<Box> boxes(const PlasticSectionShape& s) {
+  const auto& d = s.dims;
+  if (s.kind == PlasticSectionShape::Kind::rectangular)
+    return {{-d[1] / 2, d[1] / 2, -d[0] / 2, d[0] / 2}};
+  // I-section: bf = d[0], tf = d[1], hw = d[2], tw = d[3].
+  const double hw = d[2] / 2, top = hw + d[1];
+  return {{-top, -hw, -d[0] / 2, d[0] / 2},
+          {-hw, hw, -d[3] / 2, d[3] / 2},
+          {hw, top, -d[0] / 2, d[0] / 2}};
+}
+
+/// Area and first moments (∫y, ∫z) of the part of a box where ny·y + nz·z ≥ c
+/// (Sutherland–Hodgman clip of the box, then the polygon (shoelace) formulas).
+inline std::array<double, 3> clipped_box(const Box& b, double ny, double nz, double c) {
+  const std::array<std::array<double, 2>, 4> v{
+      {{b.y0, b.z0}, {b.y1, b.z0}, {b.y1, b.z1}, {b.y0, b.z1}}};
+  std::vector<std::array<double, 2>> poly;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& p = v[i];
+    const auto& q = v[(i + 1) % 4];
+    const double dp = ny * p[0] + nz * p[1] - c;
+    const double dq = ny * q[0] + nz * q[1] - c;
+    if (dp >= 0) poly.push_back(p);
+    if ((dp >= 0) != (dq >= 0)) {
+      const double t = dp / (dp - dq);
+      poly.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+    }
+  }
+  double a2 = 0, sy6 = 0, sz6 = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % poly.size()];
+    const double cr = p[0] * q[1] - q[0] * p[1];
+    a2 += cr;
+    sy6 += (p[0] + q[0]) * cr;
+    sz6 += (p[1] + q[1]) * cr;
+  }
+  return {a2 / 2, sy6 / 6, sz6 / 6};
+}
+
+/// Area and first moment along n of the part of a disc of radius r where n·x ≥ c.
+inline std::array<double, 2> disc_segment(double r, double c) {
+  if (c >= r) return {0.0, 0.0};
+  if (c <= -r) return {std::numbers::pi * r * r, 0.0};
+  const double h = std::sqrt(r * r - c * c);
+  return {r * r * std::acos(c / r) - c * h, 2.0 / 3.0 * h * h * h};
+}
+
+}  // namespace detail
+
+/// Area of the section.
+inline double area(const PlasticSectionShape& s) {
+  if (s.kind == PlasticSectionShape::Kind::circular_hollow) {
+    const double ro = s.dims[0] / 2, ri = ro - s.dims[1];
+    return std::numbers::pi * (ro * ro - ri * ri);
+  }
+  double a = 0;
+  for (const auto& b : detail::boxes(s)) a += (b.y1 - b.y0) * (b.z1 - b.z0);
+  return a;
+}
+
+/// max of n·x over the section for n = (cos θ, sin θ) in the (y, z) plane.
+inline double extent(const PlasticSectionShape& s, double theta) {
+  const double cy = std::abs(std::cos(theta)), sz = std::abs(std::sin(theta));
+  const auto& d = s.dims;
+  switch (s.kind) {
+    case PlasticSectionShape::Kind::rectangular: return cy * d[1] / 2 + sz * d[0] / 2;
+    case PlasticSectionShape::Kind::circular_hollow: return d[0] / 2;
+    case PlasticSectionShape::Kind::i_section: break;
+  }
+  return std::max(cy * (d[2] / 2 + d[1]) + sz * d[0] / 2, cy * d[2] / 2 + sz * d[3] / 2);
+}
+
+/// Fully plastic resultants: σ = +fy where n·x > c, −fy where n·x < c, n = (cos θ, sin θ)
+/// in the (y, z) plane. Exact (closed form).
+inline Resultants stress_block(const PlasticSectionShape& s, double fy, double theta, double c) {
+  const double ny = std::cos(theta), nz = std::sin(theta);
+  double ap = 0, sy = 0, sz = 0;  // area and first moments of the tension (σ = +fy) part
+  if (s.kind == PlasticSectionShape::Kind::circular_hollow) {
+    const double ro = s.dims[0] / 2, ri = ro - s.dims[1];
+    const auto o = detail::disc_segment(ro, c), i = detail::disc_segment(ri, c);
+    ap = o[0] - i[0];
+    sy = (o[1] - i[1]) * ny;
+    sz = (o[1] - i[1]) * nz;
+  } else {
+    for (const auto& b : detail::boxes(s)) {
+      const auto r = detail::clipped_box(b, ny, nz, c);
+      ap += r[0];
+      sy += r[1];
+      sz += r[2];
+    }
+  }
+  // Total first moments vanish (centroidal axes), so ∫σ y = fy (S⁺ − S⁻) = 2 fy S⁺.
+  return {fy * (2 * ap - area(s)), 2 * fy * sz, 2 * fy * sy};
+}
+
+/// Exact plastic moments at F = 0.
+inline double plastic_moment_z(const PlasticSectionShape& s, double fy) {
+  return stress_block(s, fy, 0.0, 0.0).Mz;
+}
+inline double plastic_moment_y(const PlasticSectionShape& s, double fy) {
+  return stress_block(s, fy, std::numbers::pi / 2, 0.0).My;
+}
+
+}  // namespace plastic
+
+/// Three cubics over [x0, x1], [x1, x2], [x2, x3] in Hermite form (values v, slopes s at the
+/// nodes): C¹ by construction.
+struct PiecewiseCubic {
+  std::array<double, 4> x{}, v{}, s{};
+
+  /// Interval index and local coordinate; x outside [x0, x3] is clamped to the end interval
+  /// (the cubic is extrapolated).
+  int interval(double t) const { return t < x[1] ? 0 : (t < x[2] ? 1 : 2); }
+
+  /// Hermite basis weights of (v_i, s_i, v_{i+1}, s_{i+1}) for derivative order `order`.
+  static std::array<double, 4> basis(double t, double h, int order) {
+    switch (order) {
+      case 0:
+        return {2 * t * t * t - 3 * t * t + 1, h * (t * t * t - 2 * t * t + t),
+                -2 * t * t * t + 3 * t * t, h * (t * t * t - t * t)};
+      case 1:
+        return {(6 * t * t - 6 * t) / h, 3 * t * t - 4 * t + 1, (-6 * t * t + 6 * t) / h,
+                3 * t * t - 2 * t};
+      default:
+        return {(12 * t - 6) / (h * h), (6 * t - 4) / h, (-12 * t + 6) / (h * h),
+                (6 * t - 2) / h};
+    }
+  }
+
+  double eval(double t, int order = 0) const {
+    const int i = interval(t);
+    const double h = x[i + 1] - x[i];
+    const auto w = basis((t - x[i]) / h, h, order);
+    return w[0] * v[i] + w[1] * s[i] + w[2] * v[i + 1] + w[3] * s[i + 1];
+  }
+  double operator()(double t) const { return eval(t, 0); }
+  double derivative(double t) const { return eval(t, 1); }
+  double second_derivative(double t) const { return eval(t, 2); }
+};
+
+namespace plastic::detail {
+
+struct Sample {
+  double x, y;
+};
+
+/// Least-squares fit of the node slopes (values fixed at `v`) of a PiecewiseCubic to samples;
+/// slopes flagged in `fixed` keep the value in `s0`.
+inline PiecewiseCubic fit_slopes(const std::array<double, 4>& x, const std::array<double, 4>& v,
+                                 const std::array<double, 4>& s0, const std::array<bool, 4>& fixed,
+                                 const std::vector<Sample>& samples) {
+  PiecewiseCubic pc{x, v, s0};
+  std::array<int, 4> col{-1, -1, -1, -1};
+  int n = 0;
+  for (int k = 0; k < 4; ++k)
+    if (!fixed[static_cast<std::size_t>(k)]) col[static_cast<std::size_t>(k)] = n++;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(samples.size()), n);
+  Eigen::VectorXd r(static_cast<Eigen::Index>(samples.size()));
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    const double t = samples[j].x;
+    const int i = pc.interval(t);
+    const auto ui = static_cast<std::size_t>(i);
+    const double h = x[ui + 1] - x[ui];
+    const auto w = PiecewiseCubic::basis((t - x[ui]) / h, h, 0);
+    const auto je = static_cast<Eigen::Index>(j);
+    double rest = samples[j].y - w[0] * v[ui] - w[2] * v[ui + 1];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::size_t node = ui + k;
+      const double wk = w[1 + 2 * k];
+      if (col[node] >= 0)
+        A(je, col[node]) += wk;
+      else
+        rest -= wk * s0[node];
+    }
+    r(je) = rest;
+  }
+  const Eigen::VectorXd sol = A.colPivHouseholderQr().solve(r);
+  for (std::size_t k = 0; k < 4; ++k)
+    if (col[k] >= 0) pc.s[k] = sol(col[k]);
+  return pc;
+}
+
+inline double max_error(const PiecewiseCubic& pc, const std::vector<Sample>& samples) {
+  double e = 0;
+  for (const auto& s : samples) e = std::max(e, std::abs(pc(s.x) - s.y));
+  return e;
+}
+
+inline bool concave(const PiecewiseCubic& pc) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double h = pc.x[i + 1] - pc.x[i];
+    const auto w0 = PiecewiseCubic::basis(0.0, h, 2), w1 = PiecewiseCubic::basis(1.0, h, 2);
+    const double a = w0[0] * pc.v[i] + w0[1] * pc.s[i] + w0[2] * pc.v[i + 1] + w0[3] * pc.s[i + 1];
+    const double b = w1[0] * pc.v[i] + w1[1] * pc.s[i] + w1[2] * pc.v[i + 1] + w1[3] * pc.s[i + 1];
+    if (a > 1e-12 || b > 1e-12) return false;  // f'' is linear on each interval
+  }
+  return true;
+}
+
+/// Bisection for the root of a monotone function on [lo, hi] (g(lo), g(hi) of opposite sign).
+template <class G>
+double bisect(G g, double lo, double hi) {
+  const double glo = g(lo);
+  for (int k = 0; k < 200 && hi - lo > 1e-15 * (std::abs(lo) + std::abs(hi)); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    if ((g(mid) > 0) == (glo > 0))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace plastic::detail
+
+/// Fitting options. `psi_levels` are the axial levels |F|/Fp (first 0, increasing, < 1) at
+/// which the biaxial function ψ is fitted. {0} is the thesis (eq. 3.5: the F = 0 biaxial shape
+/// at every F). The exact interaction of rectangles and I-sections changes shape with F (the
+/// thesis form is off by up to ≈4 % and ≈11 % there), so the default, an extension, fits ψ at
+/// several levels and blends them C¹ in |F| (cubic Hermite, three-point slopes, zero slope at
+/// F = 0 and beyond the last level, where ψ is held constant).
+struct InteractionSurfaceOptions {
+  std::vector<double> psi_levels{0.0, 0.2, 0.4, 0.55, 0.7, 0.8, 0.88, 0.94, 0.98};
+  static InteractionSurfaceOptions thesis() { return {{0.0}}; }
+};
+
+/// Axial–biaxial interaction surface φ(F, My, Mz) (thesis eq. 3.4–3.6; see the file comment).
+class InteractionSurface {
+ public:
+  /// Fits the surface to the exact fully plastic interaction of `shape` with yield stress fy.
+  static InteractionSurface fit(const PlasticSectionShape& shape, double fy,
+                                const InteractionSurfaceOptions& options = {}) {
+    using namespace plastic;
+    if (!(fy > 0)) throw std::invalid_argument("interaction surface: fy must be positive");
+    InteractionSurface is;
+    is.Fp_ = fy * area(shape);
+    is.Mpy_ = plastic::plastic_moment_y(shape, fy);
+    is.Mpz_ = plastic::plastic_moment_z(shape, fy);
+    if (!(is.Fp_ > 0 && is.Mpy_ > 0 && is.Mpz_ > 0))
+      throw std::invalid_argument("interaction surface: degenerate section");
+    is.f1_ = fit_reduced_moment(shape, fy, 0.0, is.Fp_, is.Mpz_, &is.f1_error_);
+    is.f2_ = fit_reduced_moment(shape, fy, std::numbers::pi / 2, is.Fp_, is.Mpy_, &is.f2_error_);
+    const auto& lv = options.psi_levels;
+    if (lv.empty() || lv.front() != 0.0 || lv.back() >= 1.0 ||
+        !std::is_sorted(lv.begin(), lv.end()) ||
+        std::adjacent_find(lv.begin(), lv.end()) != lv.end())
+      throw std::invalid_argument("interaction surface: psi_levels must rise from 0 to below 1");
+    is.levels_ = lv;
+    for (double p : lv) {
+      double e = 0;
+      is.psis_.push_back(fit_psi(shape, fy, is, p, &e));
+      is.psi_error_ = std::max(is.psi_error_, e);
+    }
+    return is;
+  }
+
+  double squash_load() const { return Fp_; }
+  double plastic_moment_y() const { return Mpy_; }
+  double plastic_moment_z() const { return Mpz_; }
+
+  /// Reduced plastic moment about z, f1(F) (eq. 3.4); 0 for |F| ≥ Fp.
+  double f1(double F) const { return Mpz_ * reduced(f1_, F / Fp_); }
+  /// Reduced plastic moment about y, f2(F) (eq. 3.4); 0 for |F| ≥ Fp.
+  double f2(double F) const { return Mpy_ * reduced(f2_, F / Fp_); }
+  double f1_derivative(double F) const { return Mpz_ / Fp_ * reduced_slope(f1_, F / Fp_); }
+  double f2_derivative(double F) const { return Mpy_ / Fp_ * reduced_slope(f2_, F / Fp_); }
+  double f1_second_derivative(double F) const {
+    return Mpz_ / (Fp_ * Fp_) * f1_.second_derivative(std::min(std::abs(F / Fp_), 1.0));
+  }
+  double f2_second_derivative(double F) const {
+    return Mpy_ / (Fp_ * Fp_) * f2_.second_derivative(std::min(std::abs(F / Fp_), 1.0));
+  }
+  /// ψ(cb) of eq. 3.6 at axial force F, cb ∈ [0, 1] (independent of F with thesis options).
+  double psi(double cb, double F = 0.0) const { return psi_all(cb, F)[0]; }
+  /// {ψ, ∂ψ/∂cb, ∂ψ/∂F}.
+  std::array<double, 3> psi_all(double cb, double F) const {
+    const double c = std::clamp(cb, 0.0, 1.0);
+    const double p = F / Fp_, a = std::min(std::abs(p), 1.0);
+    std::vector<double> v, d;
+    for (const auto& pc : psis_) {
+      v.push_back(pc(c));
+      d.push_back(pc.derivative(c));
+    }
+    const auto bv = blend(a, v), bd = blend(a, d);
+    return {bv[0], bd[0], (p < 0 ? -bv[1] : bv[1]) / Fp_};
+  }
+
+  /// Normalized curves: f1(F)/Mpz and f2(F)/Mpy against |F|/Fp ∈ [0, 1], and ψ against cb.
+  const PiecewiseCubic& f1_curve() const { return f1_; }
+  const PiecewiseCubic& f2_curve() const { return f2_; }
+  /// ψ fitted at axial level psi_levels()[k].
+  const PiecewiseCubic& psi_curve(std::size_t k = 0) const { return psis_.at(k); }
+  const std::vector<double>& psi_levels() const { return levels_; }
+  /// Largest deviation of each fitted curve from its exact samples (normalized).
+  double f1_fit_error() const { return f1_error_; }
+  double f2_fit_error() const { return f2_error_; }
+  double psi_fit_error() const { return psi_error_; }
+
+  /// φ = f3(My/f2(F), Mz/f1(F)) (eq. 3.5, 3.6): < 1 inside, = 1 on the surface. φ is
+  /// homogeneous of degree 1 in the moments; φ(F, 0, 0) = 0 for |F| < Fp. For |F| ≥ Fp it
+  /// returns |F|/Fp when both moments vanish and +∞ otherwise.
+  double value(double F, double My, double Mz) const {
+    const double a = std::abs(F / Fp_);
+    if (a >= 1.0) return (My == 0.0 && Mz == 0.0) ? a : std::numeric_limits<double>::infinity();
+    const double my = My / f2(F), mz = Mz / f1(F);
+    const double m = std::hypot(my, mz);
+    if (m == 0.0) return 0.0;
+    return m / psi(mz * mz / (m * m), F);
+  }
+
+  /// ∂φ/∂(F, My, Mz): the hinge normal N of eq. 3.2. Zero at zero moments (the cone apex of
+  /// φ in the moments), (sign F / Fp, 0, 0) on the axial tips |F| ≥ Fp.
+  Eigen::Vector3d gradient(double F, double My, double Mz) const {
+    const double p = F / Fp_, a = std::abs(p);
+    if (a >= 1.0) return {p > 0 ? 1.0 / Fp_ : -1.0 / Fp_, 0.0, 0.0};
+    const double g1 = f1(F), g2 = f2(F);
+    const double my = My / g2, mz = Mz / g1;
+    const double m2 = my * my + mz * mz;
+    if (m2 == 0.0) return Eigen::Vector3d::Zero();
+    const double m = std::sqrt(m2), cb = mz * mz / m2;
+    const auto pa = psi_all(cb, F);
+    const double ps = pa[0], dps = pa[1];
+    // φ = m/ψ(cb): ∂φ/∂m' = (m'/m)/ψ − (m ψ'/ψ²) ∂cb/∂m'.
+    const double dcb_dmz = 2 * mz * my * my / (m2 * m2);
+    const double dcb_dmy = -2 * mz * mz * my / (m2 * m2);
+    const double k = m * dps / (ps * ps);
+    const double dphi_dmz = mz / (m * ps) - k * dcb_dmz;
+    const double dphi_dmy = my / (m * ps) - k * dcb_dmy;
+    // m' = M/f(F): ∂m'/∂M = 1/f, ∂m'/∂F = −m' f'(F)/f.
+    const double dF = -dphi_dmz * mz * f1_derivative(F) / g1 -
+                      dphi_dmy * my * f2_derivative(F) / g2 - m * pa[2] / (ps * ps);
+    return {dF, dphi_dmy / g2, dphi_dmz / g1};
+  }
+
+  /// Radial ratio ρ: (F, My, Mz)/ρ lies on the surface (the gauge of the fitted surface;
+  /// < 1 inside, = 1 on, > 1 outside, along the ray from the origin).
+  double radial_ratio(double F, double My, double Mz) const {
+    const double a = std::abs(F / Fp_);
+    if (My == 0.0 && Mz == 0.0) return a;
+    // φ(X/λ) decreases with λ: outside (or past the axial tip) for λ ≤ |F|/Fp.
+    auto outside = [&](double lam) { return !(value(F / lam, My / lam, Mz / lam) < 1.0); };
+    double lo = a, hi = std::max(1.0, 2 * a);
+    while (outside(hi)) hi *= 2;
+    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (outside(mid) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+
+ private:
+  static double reduced(const PiecewiseCubic& c, double p) {
+    const double a = std::abs(p);
+    return a >= 1.0 ? 0.0 : c(a);
+  }
+  static double reduced_slope(const PiecewiseCubic& c, double p) {
+    const double a = std::abs(p);
+    if (a >= 1.0) return 0.0;
+    return p < 0 ? -c.derivative(a) : c.derivative(a);
+  }
+
+  /// f(|F|/Fp)/Mp for bending with neutral-axis normal θ (0: about z, π/2: about y).
+  static PiecewiseCubic fit_reduced_moment(const PlasticSectionShape& s, double fy, double theta,
+                                           double Fp, double Mp, double* error) {
+    using namespace plastic;
+    const double rho = extent(s, theta);
+    auto moment = [&](const Resultants& r) { return theta == 0.0 ? r.Mz : r.My; };
+    // Exact samples: the neutral axis swept from the centroid (p = 0) to the edge (p = 1).
+    std::vector<detail::Sample> samples;
+    constexpr int n = 600;
+    for (int k = 0; k <= n; ++k) {
+      const auto r = stress_block(s, fy, theta, -rho * k / n);
+      samples.push_back({r.F / Fp, moment(r) / Mp});
+    }
+    auto exact_at = [&](double p) {
+      const double c = detail::bisect(
+          [&](double cc) { return stress_block(s, fy, theta, cc).F / Fp - p; }, -rho, 0.0);
+      return moment(stress_block(s, fy, theta, c)) / Mp;
+    };
+    // Exact end slopes: dM/dF = −c at the neutral-axis offset (normality), so 0 at p = 0
+    // and −ρ Fp/Mp at p = 1.
+    const double s3 = -rho * Fp / Mp;
+    std::vector<double> grid, gv;
+    for (int k = 1; k < 40; ++k) {
+      grid.push_back(k / 40.0);
+      gv.push_back(exact_at(k / 40.0));
+    }
+    PiecewiseCubic best;
+    double best_err = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      for (std::size_t j = i + 1; j < grid.size(); ++j) {
+        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {1.0, gv[i], gv[j], 0.0},
+                                           {0.0, 0.0, 0.0, s3}, {true, false, false, true}, samples);
+        if (!detail::concave(pc)) continue;
+        const double e = detail::max_error(pc, samples);
+        if (e < best_err) {
+          best_err = e;
+          best = pc;
+        }
+      }
+    if (!std::isfinite(best_err))
+      throw std::runtime_error("interaction surface: no convex fit of the reduced moment");
+    *error = best_err;
+    return best;
+  }
+
+  /// ψ(cb) at F = 0: the exact biaxial interaction, neutral axis through the centroid.
+  /// ψ at axial level p = |F|/Fp: the exact interaction at that F, moments normalized by the
+  /// fitted f2(F), f1(F).
+  static PiecewiseCubic fit_psi(const PlasticSectionShape& s, double fy,
+                                const InteractionSurface& is, double p, double* error) {
+    using namespace plastic;
+    const double F = p * is.Fp_, my0 = is.f2(F), mz0 = is.f1(F);
+    auto point = [&](double theta) {
+      const double rho = extent(s, theta);
+      const double c = p == 0.0 ? 0.0
+                                : detail::bisect(
+                                      [&](double cc) {
+                                        return stress_block(s, fy, theta, cc).F / is.Fp_ - p;
+                                      },
+                                      -rho, 0.0);
+      const auto r = stress_block(s, fy, theta, c);
+      const double my = r.My / my0, mz = r.Mz / mz0;
+      const double m2 = my * my + mz * mz;
+      return detail::Sample{mz * mz / m2, std::sqrt(m2)};
+    };
+    std::vector<detail::Sample> samples;
+    const int n = p == 0.0 ? 1800 : 360;
+    for (int k = 0; k <= n; ++k) samples.push_back(point(std::numbers::pi / 2 * k / n));
+    auto exact_at = [&](double cb) {
+      const double th =
+          detail::bisect([&](double t) { return point(t).x - cb; }, 0.0, std::numbers::pi / 2);
+      return point(th).y;
+    };
+    const std::vector<double> grid{0.01, 0.02, 0.05, 0.1,  0.15,  0.2,   0.25, 0.3, 0.35,
+                                   0.4,  0.45, 0.5,  0.55, 0.6,   0.65,  0.7,  0.75, 0.8,
+                                   0.85, 0.9,  0.95, 0.98, 0.99,  0.995, 0.998};
+    std::vector<double> gv;
+    for (double g : grid) gv.push_back(exact_at(g));
+    const double v0 = samples.back().y, v1 = samples.front().y;  // cb = 0 (θ = π/2), cb = 1
+    PiecewiseCubic best;
+    double best_err = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      for (std::size_t j = i + 1; j < grid.size(); ++j) {
+        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {v0, gv[i], gv[j], v1},
+                                           {0.0, 0.0, 0.0, 0.0}, {false, false, false, false},
+                                           samples);
+        const double e = detail::max_error(pc, samples);
+        if (e < best_err) {
+          best_err = e;
+          best = pc;
+        }
+      }
+    *error = best_err;
+    return best;
+  }
+
+  double Fp_ = 0, Mpy_ = 0, Mpz_ = 0;
+  /// C¹ blend across the levels: {value, d/da} at a = |F|/Fp of the level values y.
+  std::array<double, 2> blend(double a, const std::vector<double>& y) const {
+    const std::size_t n = levels_.size();
+    if (n == 1 || a >= levels_.back()) return {y.back(), 0.0};
+    std::size_t k = 0;
+    while (a >= levels_[k + 1]) ++k;
+    auto slope = [&](std::size_t j) {  // three-point slope; 0 at both ends
+      if (j == 0 || j + 1 == n) return 0.0;
+      const double h0 = levels_[j] - levels_[j - 1], h1 = levels_[j + 1] - levels_[j];
+      const double d0 = (y[j] - y[j - 1]) / h0, d1 = (y[j + 1] - y[j]) / h1;
+      return (h1 * d0 + h0 * d1) / (h0 + h1);
+    };
+    const double h = levels_[k + 1] - levels_[k], t = (a - levels_[k]) / h;
+    const auto w = PiecewiseCubic::basis(t, h, 0), w1 = PiecewiseCubic::basis(t, h, 1);
+    const double s0 = slope(k), s1 = slope(k + 1);
+    return {w[0] * y[k] + w[1] * s0 + w[2] * y[k + 1] + w[3] * s1,
+            w1[0] * y[k] + w1[1] * s0 + w1[2] * y[k + 1] + w1[3] * s1};
+  }
+
+  PiecewiseCubic f1_, f2_;
+  std::vector<double> levels_;
+  std::vector<PiecewiseCubic> psis_;
+  double f1_error_ = 0, f2_error_ = 0, psi_error_ = 0;
+};
+
+}  // namespace chord::beam
