@@ -29,7 +29,7 @@ void usage(std::ostream& out) {
          "  chord check FILE.yaml                       read and validate only\n"
          "  chord plugins                               list registered names\n"
          "  chord describe NAME                         parameters of NAME (also: phase, "
-         "solution, output)\n"
+         "stage, curve, solution, output)\n"
          "  chord reference                             every name's parameters as Markdown\n\n"
          "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
          "4 internal error\n";

@@ -3,6 +3,8 @@
 
 #include <iomanip>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace chord {
 
@@ -31,6 +33,15 @@ void describe_schema(std::ostream& out, const ParamSchema& schema) {
 }
 
 namespace {
+
+/// The run-file blocks the kernel itself reads, with their schemas.
+std::vector<std::pair<const char*, const ParamSchema*>> kernel_blocks() {
+  return {{"phase", &phase_schema()},
+          {"stage", &stage_schema()},
+          {"curve", &curve_schema()},
+          {"solution", &solution_schema()},
+          {"output", &output_schema()}};
+}
 
 std::string markdown_cell(std::string text) {
   for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
@@ -68,9 +79,7 @@ void schema_table(std::ostream& out, const ParamSchema& schema) {
 
 void reference_markdown(std::ostream& out, const Registry& registry) {
   out << "## Kernel blocks\n\n";
-  const std::pair<const char*, const ParamSchema*> blocks[] = {
-      {"phase", &phase_schema()}, {"solution", &solution_schema()}, {"output", &output_schema()}};
-  for (const auto& [block, schema] : blocks) {
+  for (const auto& [block, schema] : kernel_blocks()) {
     out << "### `" << block << "`\n\n";
     schema_table(out, *schema);
   }
@@ -104,9 +113,7 @@ bool describe(std::ostream& out, const Registry& registry, const std::string& na
     describe_schema(out, e->schema);
     out << "\n";
   }
-  const std::pair<const char*, const ParamSchema*> blocks[] = {
-      {"phase", &phase_schema()}, {"solution", &solution_schema()}, {"output", &output_schema()}};
-  for (const auto& [block, schema] : blocks)
+  for (const auto& [block, schema] : kernel_blocks())
     if (name == block) {
       found = true;
       out << block << " (run-file block, kernel)\nparameters:\n";
