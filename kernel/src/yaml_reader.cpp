@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace chord {
 namespace {
@@ -31,14 +32,14 @@ Value convert(const YAML::Node& node, const std::string& file) {
     case YAML::NodeType::Map: {
       std::vector<std::pair<std::string, Value>> entries;
       std::vector<SourceMark> key_marks;
+      std::unordered_map<std::string, int> first_line;  // big maps (nodes) stay linear
       for (const auto& kv : node) {
         const SourceMark key_mark = mark_of(kv.first, file);
         if (!kv.first.IsScalar()) throw InputError(key_mark, "", "map keys must be plain names");
         const std::string key = kv.first.Scalar();
-        for (const auto& [k, v] : entries)
-          if (k == key)
-            throw InputError(key_mark, "", "key '" + key + "' is given twice (first at line " +
-                                               std::to_string(v.mark().line) + ")");
+        if (const auto [at, fresh] = first_line.emplace(key, key_mark.line); !fresh)
+          throw InputError(key_mark, "", "key '" + key + "' is given twice (first at line " +
+                                             std::to_string(at->second) + ")");
         Value v = convert(kv.second, file);
         if (v.is_null()) v = Value::null(key_mark);  // an empty value is placed at its key
         entries.emplace_back(key, std::move(v));

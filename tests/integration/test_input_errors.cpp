@@ -146,3 +146,10 @@ TEST(InputErrors, NameRegisteredTwiceIsRefused) {
   EXPECT_NE(r.output.find("material name 'elastic' is registered twice"), std::string::npos)
       << r.output;
 }
+
+TEST(InputErrors, DuplicateKeyNamesBothPlaces) {
+  const RunResult r = check("duplicate.yaml", replace(good, "  2: [100, 0]", "  2: [100, 0]\n  2: [50, 0]"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("duplicate.yaml:10:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key '2' is given twice (first at line 9)"), std::string::npos) << r.output;
+}
