@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "../linear_elements/beam_matrices.hpp"
+#include "../linear_elements/member_axes.hpp"
 #include "mass_matrices.hpp"
 #include "rayleigh_constants.hpp"
 
@@ -475,33 +476,7 @@ inline std::unique_ptr<Element> make_rayleigh(const ElementContext& ctx, const P
     }
   }
 
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  if (dim == 2) {
-    if (p.has("orientation")) p.fail("orientation", "is only used in 3D models");
-    if (p.has("orient_node")) p.fail("orient_node", "is only used in 3D models");
-    R = linear::rotation_2d(x2.x() - x1.x(), x2.y() - x1.y());
-  } else {
-    std::optional<Eigen::Vector3d> v;
-    std::string key;
-    if (p.has("orientation") && p.has("orient_node"))
-      p.fail("orient_node", "give either orientation or orient_node, not both");
-    if (p.has("orientation")) {
-      key = "orientation";
-      const std::vector<double> c = p.reals("orientation");
-      if (c.size() != 3)
-        p.fail("orientation",
-               "needs 3 components [vx, vy, vz], found " + std::to_string(c.size()));
-      v = Eigen::Vector3d(c[0], c[1], c[2]);
-    } else if (p.has("orient_node")) {
-      key = "orient_node";
-      v = ctx.coordinates(ctx.node_parameter(p, "orient_node")) - x1;
-    }
-    try {
-      R = linear::local_axes_3d(x1, x2, v);
-    } catch (const std::invalid_argument& e) {
-      p.fail(key, e.what());
-    }
-  }
+  const Eigen::Matrix3d R = linear::member_axes(ctx, p, x1, x2);
   return std::make_unique<Rayleigh>(nodes, dim, x1, x2, std::move(c_local), R);
 }
 

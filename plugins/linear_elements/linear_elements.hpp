@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "beam_matrices.hpp"
+#include "member_axes.hpp"
 
 namespace chord::linear {
 
@@ -179,39 +180,16 @@ inline std::unique_ptr<Element> make_elastic_beam(const ElementContext& ctx, con
   if (!(r.A > 0.0)) p.fail("section", where + "has no positive area A");
   if (!(r.Iz > 0.0)) p.fail("section", where + "has no positive I (Iz)");
 
-  if (dim == 2) {
-    if (p.has("orientation")) p.fail("orientation", "is only used in 3D models");
-    if (p.has("orient_node")) p.fail("orient_node", "is only used in 3D models");
-    const Eigen::Matrix3d R = rotation_2d(x2.x() - x1.x(), x2.y() - x1.y());
-    return std::make_unique<ElasticBeam>(nodes, 2, local_stiffness_2d(r.E, r.A, r.Iz, L), R);
-  }
+  if (dim == 2)
+    return std::make_unique<ElasticBeam>(nodes, 2, local_stiffness_2d(r.E, r.A, r.Iz, L),
+                                         member_axes(ctx, p, x1, x2));
   if (dim != 3) p.fail("", "unsupported dimension " + std::to_string(dim));
   if (!(r.Iy > 0.0)) p.fail("section", where + "has no positive Iy (needed in 3D)");
   if (!(r.J > 0.0)) p.fail("section", where + "has no positive torsion constant J (needed in 3D)");
   if (!(r.G > 0.0)) p.fail("section", where + "has no positive shear modulus G (needed in 3D)");
-
-  std::optional<Eigen::Vector3d> v;
-  std::string key;
-  if (p.has("orientation") && p.has("orient_node"))
-    p.fail("orient_node", "give either orientation or orient_node, not both");
-  if (p.has("orientation")) {
-    key = "orientation";
-    const std::vector<double> c = p.reals("orientation");
-    if (c.size() != 3)
-      p.fail("orientation", "needs 3 components [vx, vy, vz], found " + std::to_string(c.size()));
-    v = Eigen::Vector3d(c[0], c[1], c[2]);
-  } else if (p.has("orient_node")) {
-    key = "orient_node";
-    v = ctx.coordinates(ctx.node_parameter(p, "orient_node")) - x1;
-  }
-  Eigen::Matrix3d R;
-  try {
-    R = local_axes_3d(x1, x2, v);
-  } catch (const std::invalid_argument& e) {
-    p.fail(key, e.what());
-  }
   return std::make_unique<ElasticBeam>(nodes, 3,
-                                       local_stiffness_3d(r.E, r.G, r.A, r.Iy, r.Iz, r.J, L), R);
+                                       local_stiffness_3d(r.E, r.G, r.A, r.Iy, r.Iz, r.J, L),
+                                       member_axes(ctx, p, x1, x2));
 }
 
 inline std::unique_ptr<Element> make_spring(const ElementContext& ctx, const ParamSet& p) {
