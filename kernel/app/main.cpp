@@ -3,6 +3,7 @@
 // reference, with documented exit codes.
 
 #include <chord/batch.hpp>
+#include <chord/checkpoint.hpp>
 #include <chord/describe.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
@@ -13,6 +14,8 @@
 #include <chord/yaml_reader.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -24,7 +27,11 @@ using namespace chord;
 void usage(std::ostream& out) {
   out << "chord " CHORD_VERSION_STRING " — nonlinear analysis of framed structures\n\n"
          "usage:\n"
-         "  chord run FILE.yaml [--out DIR] [--quiet]   run an analysis\n"
+         "  chord run FILE.yaml [--out DIR] [--quiet] [--checkpoint-every N]\n"
+         "                                              run an analysis (a checkpoint every N "
+         "steps)\n"
+         "  chord resume RESULTS_DIR [--quiet]          continue a killed run from its last "
+         "checkpoint\n"
          "  chord check FILE.yaml                       read and validate only\n"
          "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
          "RESULTS_DIR/plots\n"
@@ -44,7 +51,28 @@ struct Options {
   std::string out;
   bool quiet = false;
   int jobs = 1;
+  int checkpoint_every = 0;
 };
+
+/// `chord resume DIR`: the run file of DIR's checkpoint, unchanged, continued from it.
+int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
+           Registry& registry) {
+  const Checkpoint checkpoint = read_checkpoint(directory);
+  const std::string& file = checkpoint.header.run_file;
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(SourceMark{file, 0, 0}, "run file",
+                     "the checkpoint's run file cannot be read (moved or deleted?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str() != checkpoint.header.run_file_text)
+    throw InputError(SourceMark{file, 0, 0}, "run file",
+                     "changed since the run started: a checkpoint continues the same run only");
+  const Value root = read_yaml_file(file);
+  load_run_file_plugins(root, file, libraries, registry);
+  return run_analysis(root, file, directory, quiet, registry, nullptr, true,
+                      RunOptions{checkpoint.header.every, &checkpoint});
+}
 
 /// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
 /// failed, nothing to plot), 2 when DIR is not a folder.
@@ -72,7 +100,8 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   const Value root = read_yaml_file(options.file);
   load_run_file_plugins(root, options.file, libraries, registry);
   if (options.command != "check")
-    return run_analysis(root, options.file, options.out, options.quiet, registry);
+    return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
+                        RunOptions{options.checkpoint_every, nullptr});
   const Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
@@ -106,6 +135,15 @@ int main(int argc, char** argv) {
         return exit_bad_input;
       }
       options.jobs = std::stoi(n);
+    } else if (args[i] == "--checkpoint-every" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 8 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1) {
+        std::cerr << "chord: --checkpoint-every expects a positive number of steps, not '" << n
+                  << "'\n";
+        return exit_bad_input;
+      }
+      options.checkpoint_every = std::stoi(n);
     } else if (args[i] == "--quiet" || args[i] == "-q") {
       options.quiet = true;
     } else if (args[i] == "--help" || args[i] == "-h") {
@@ -126,7 +164,7 @@ int main(int argc, char** argv) {
   options.command = positional[0];
   const bool needs_file =
       options.command == "run" || options.command == "check" || options.command == "batch";
-  const bool needs_name = options.command == "describe";
+  const bool needs_name = options.command == "describe" || options.command == "resume";
   if (options.command == "plot") {
     if (positional.size() != 2) {
       std::cerr << "chord plot: expected one RESULTS_DIR\n";
@@ -141,7 +179,9 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
   if ((needs_file || needs_name) && positional.size() != 2) {
-    std::cerr << "chord " << options.command << ": expected one " << (needs_file ? "FILE" : "NAME")
+    std::cerr << "chord " << options.command << ": expected one " << (needs_file                        ? "FILE"
+                                                       : options.command == "resume" ? "RESULTS_DIR"
+                                                                                     : "NAME")
               << "\n";
     return exit_bad_input;
   }
@@ -164,11 +204,15 @@ int main(int argc, char** argv) {
       }
       return exit_success;
     }
+    if (options.command == "resume") return resume(positional[1], options.quiet, libraries, registry);
     if (options.command == "batch")
       return run_batch(BatchOptions{options.file, options.out, options.jobs, options.quiet},
                        libraries, registry);
     return run_or_check(options, libraries, registry);
   } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const CheckpointError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
   } catch (const PluginError& e) {

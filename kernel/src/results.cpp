@@ -57,6 +57,44 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory,
   history_.flush();
 }
 
+ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
+                             const ResultsCheckpoint& at)
+    : directory_(std::move(directory)),
+      quiet_(quiet),
+      display_(std::cout, ProgressDisplay::mode_for_stdout(quiet)),
+      resumed_(at) {
+  auto cut = [&](const char* name, std::uint64_t bytes, std::ofstream& stream) {
+    const std::filesystem::path path = directory_ / name;
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size < bytes)
+      throw std::runtime_error("cannot resume: '" + path.string() +
+                               "' is shorter than at the checkpoint (" + std::to_string(bytes) +
+                               " bytes)");
+    std::filesystem::resize_file(path, bytes, ec);
+    if (ec) throw std::runtime_error("cannot resume: cannot cut back '" + path.string() + "'");
+    stream.open(path, std::ios::app);
+    if (!stream) throw std::runtime_error("cannot write '" + path.string() + "'");
+  };
+  cut("history.csv", at.history_bytes, history_);
+  cut("progress.log", at.progress_bytes, progress_);
+}
+
+ResultsCheckpoint ResultsWriter::checkpoint() {
+  history_.flush();
+  progress_.flush();
+  ResultsCheckpoint at;
+  if (!history_ || !progress_)
+    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
+  at.history_bytes = std::filesystem::file_size(directory_ / "history.csv");
+  at.progress_bytes = std::filesystem::file_size(directory_ / "progress.log");
+  if (vtk_) {
+    at.vtk_collection = vtk_->collection_text();
+    at.vtk_files = vtk_->files();
+  }
+  return at;
+}
+
 void ResultsWriter::write_step(const HistoryRow& row) {
   history_ << row.step << ',' << row.phase << ',' << number(row.time) << ','
            << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level
@@ -69,8 +107,9 @@ void ResultsWriter::write_step(const HistoryRow& row) {
 void ResultsWriter::enable_vtk(int every, int segments) {
   vtk_every_ = std::max(1, every);
   vtk_segments_ = segments;
-  vtk_ =
-      std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd", segments);
+  vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd",
+                                     segments, !resumed_.has_value());
+  if (resumed_) vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
 }
 
 void ResultsWriter::write_state(const HistoryRow& row, const Model& model,

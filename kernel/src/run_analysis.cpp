@@ -8,6 +8,9 @@
 #include <chord/time_history.hpp>
 #include <chord/version.hpp>
 #include <algorithm>
+#include <fstream>
+#include <memory>
+#include <sstream>
 #include <chrono>
 #include <map>
 #include <vector>
@@ -96,7 +99,8 @@ void load_run_file_plugins(const Value& root, const std::string& file, PluginLib
 }
 
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
-                 bool quiet, const Registry& registry, RunSummary* summary_out, bool look) {
+                 bool quiet, const Registry& registry, RunSummary* summary_out, bool look,
+                 const RunOptions& options) {
   Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
   if (directory.empty()) directory = settings.output.directory;
@@ -106,7 +110,37 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   for (const Track& t : settings.output.track) tracks.push_back(t.name);
 
   const auto start = std::chrono::steady_clock::now();
-  ResultsWriter results(directory, tracks, quiet);
+  const Checkpoint* resume = options.resume;
+  CheckpointHeader header;
+  if (resume) {
+    header = resume->header;
+  } else if (options.checkpoint_every > 0) {
+    header.run_file = std::filesystem::absolute(file).lexically_normal().string();
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    header.run_file_text = text.str();
+    header.analysis = settings.type;
+    header.every = options.checkpoint_every;
+  }
+  if (header.every > 0)  // refuse now, not at the first checkpoint
+    for (const ModelElement& e : model.elements()) {
+      StateWriter probe;
+      if (!e.element->save_state(probe))
+        throw InputError(e.mark, "element " + std::to_string(e.id),
+                         "type '" + e.type + "' cannot be checkpointed (its plugin does not save "
+                         "its state): run without --checkpoint-every");
+    }
+  if (resume && header.analysis != settings.type)
+    throw InputError(SourceMark{file, 0, 0}, "checkpoint",
+                     "the checkpoint is of a " + header.analysis + " analysis, the run file asks for " +
+                         settings.type);
+  std::unique_ptr<ResultsWriter> writer =
+      resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
+             : std::make_unique<ResultsWriter>(directory, tracks, quiet);
+  ResultsWriter& results = *writer;
+  Checkpoints checkpoints(directory, header);
+  if (resume) checkpoints.set_resume(*resume);
   if (settings.output.vtk && look)
     results.enable_vtk(
         settings.output.vtk_every > 0 ? settings.output.vtk_every : default_vtk_every(settings),
@@ -115,11 +149,14 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   summary.title = settings.title;
   for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
   const std::map<std::string, int> elements_at_start = summary.elements;
-  results.log("chord " CHORD_VERSION_STRING ": " + file +
-              (settings.title.empty() ? "" : " — " + settings.title));
-  results.log(std::to_string(model.num_nodes()) + " nodes, " +
-              std::to_string(model.elements().size()) + " elements; results in " +
-              directory.string());
+  if (!resume) {
+    results.log("chord " CHORD_VERSION_STRING ": " + file +
+                (settings.title.empty() ? "" : " — " + settings.title));
+    results.log(std::to_string(model.num_nodes()) + " nodes, " +
+                std::to_string(model.elements().size()) + " elements; results in " +
+                directory.string() +
+                (header.every > 0 ? "; a checkpoint every " + std::to_string(header.every) + " steps" : ""));
+  }
   auto finish = [&] {
     summary.elements.clear();
     for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
@@ -131,11 +168,11 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   };
   try {
     if (settings.type == "static")
-      run_static_analysis(model, settings, results, summary);
+      run_static_analysis(model, settings, results, summary, checkpoints);
     else if (settings.type == "eigen")
       run_eigen_analysis(model, settings, results, summary);
     else
-      run_time_history(model, settings, results, summary);
+      run_time_history(model, settings, results, summary, checkpoints);
   } catch (const std::exception& e) {
     summary.status = "failed";
     summary.message = e.what();
@@ -146,6 +183,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     return exit_internal;
   }
   finish();
+  checkpoints.remove();  // the run ended: nothing to resume
   results.finish_progress(summary.status == "completed");
   results.log("status: " + summary.status + " — " + summary.message + " (" +
               std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +

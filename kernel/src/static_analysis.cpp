@@ -1,3 +1,4 @@
+#include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/step_reduction.hpp>
@@ -14,6 +15,18 @@ namespace {
 
 enum class PhaseEnd { steps_done, stop_condition, terminated };
 
+/// Where a phase stands between two steps (what a checkpoint must keep of its loop).
+struct PhaseProgress {
+  int steps_done = 0;
+  StepControl control;  // the level-0 control of the current step
+  ReductionLevels levels{1};
+
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.steps_done, self.control, self.levels);
+  }
+};
+
 
 std::string fmt(double x, int precision = 6) {
   std::ostringstream os;
@@ -24,11 +37,13 @@ std::string fmt(double x, int precision = 6) {
 class ProportionalLoading {
  public:
   ProportionalLoading(Model& model, const RunSettings& settings, ResultsWriter& results,
-                      RunSummary& summary, std::vector<std::size_t> order)
+                      RunSummary& summary, std::vector<std::size_t> order,
+                      Checkpoints& checkpoints)
       : model_(model),
         settings_(settings),
         results_(results),
         summary_(summary),
+        checkpoints_(checkpoints),
         equilibrium_(model, settings.solution, std::move(order)),
         initial_elements_(static_cast<long>(model.elements().size())) {
     for (const Phase& phase : settings.phases) {
@@ -41,7 +56,12 @@ class ProportionalLoading {
   void run();
 
  private:
-  PhaseEnd run_phase(const Phase& phase, int number);
+  /// Run phase `number` (1-based) from its start, or from `resumed` (a checkpoint).
+  PhaseEnd run_phase(const Phase& phase, int number, const PhaseProgress* resumed);
+  /// Checkpoints: the driver's counters, the phase's progress, the summary and the
+  /// structure's state.
+  void write_checkpoint(int phase, const PhaseProgress& progress);
+  PhaseProgress read_checkpoint(const Checkpoint& checkpoint, int& phase);
   void record(int phase, int level, const StepResult& step);
   bool stop_reached(const Phase& phase, std::string& which) const;
   std::string freedom_label(int g) const;
@@ -54,6 +74,7 @@ class ProportionalLoading {
   const RunSettings& settings_;
   ResultsWriter& results_;
   RunSummary& summary_;
+  Checkpoints& checkpoints_;
   Equilibrium equilibrium_;
   long step_ = 0;
   double time_ = 0.0;
@@ -173,12 +194,18 @@ bool ProportionalLoading::choose_automatic(const Phase& phase, double dlambda_eq
   return control.displacement_increment != 0.0;
 }
 
-PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
+PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
+                                        const PhaseProgress* resumed) {
   const int nR = settings_.solution.step_reduction;
-  results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
+  PhaseProgress progress;
+  progress.levels = ReductionLevels(nR);
+  if (resumed) progress = *resumed;
+  int& steps_done = progress.steps_done;
+  StepControl& control = progress.control;
+  ReductionLevels& levels = progress.levels;
+  if (!resumed) results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
 
-  StepControl control;  // the level-0 control of the current step
-  switch (phase.control) {
+  if (!resumed) switch (phase.control) {
     case Phase::Control::load:
       control.kind = StepControl::Kind::load;
       control.load_increment = phase.increment;
@@ -212,8 +239,6 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
     }
   }
 
-  ReductionLevels levels(nR);
-  int steps_done = 0;
   int refinements = 0;               // subdivisions re-applying the current step
   std::vector<int> failed_controls;  // freedoms that failed since the last converged step
   while (steps_done < phase.steps) {
@@ -306,28 +331,58 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number) {
         control.displacement_increment = next;
       }
     }
+    if (checkpoints_.due(step_)) write_checkpoint(number, progress);
   }
   results_.log(phase.label + ": " + std::to_string(phase.steps) + " steps done at load factor " +
                fmt(equilibrium_.load_factor()));
   return PhaseEnd::steps_done;
 }
 
+void ProportionalLoading::write_checkpoint(int phase, const PhaseProgress& progress) {
+  StateWriter out;
+  out(phase, progress, step_, time_, last_dlambda_, any_step_, level0_steps_, summary_);
+  equilibrium_.save_state(out);
+  checkpoints_.write(step_, results_.checkpoint(), out.take());
+}
+
+PhaseProgress ProportionalLoading::read_checkpoint(const Checkpoint& checkpoint, int& phase) {
+  StateReader in(checkpoint.body, "checkpoint of step " + std::to_string(checkpoint.header.step));
+  PhaseProgress progress;
+  in(phase, progress, step_, time_, last_dlambda_, any_step_, level0_steps_, summary_);
+  equilibrium_.load_state(in);
+  in.expect_end();
+  if (phase < 1 || phase > static_cast<int>(settings_.phases.size()))
+    in.fail("phase " + std::to_string(phase) + " is not in the run file");
+  return progress;
+}
+
 void ProportionalLoading::run() {
-  if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
-    summary_.status = "stopped";
-    return;
+  if (checkpoints_.enabled() || checkpoints_.resume()) equilibrium_.keep_refinement_journal();
+  int first_phase = 1;
+  PhaseProgress resumed;
+  if (const Checkpoint* checkpoint = checkpoints_.resume()) {
+    resumed = read_checkpoint(*checkpoint, first_phase);
+    results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (phase " +
+                 std::to_string(first_phase) + ", load factor " +
+                 fmt(equilibrium_.load_factor(), 8) + ")");
+  } else {
+    if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
+      summary_.status = "stopped";
+      return;
+    }
+    LoadPattern& load = equilibrium_.load();
+    load.nominal_force = model_.nominal_loads().force;
+    load.nominal_displacement = model_.nominal_loads().displacement;
+    equilibrium_.default_references();
+    HistoryRow initial;  // step 0: the initial state (after any initial loads)
+    initial.load_factor = equilibrium_.load_factor();
+    results_.write_state(initial, model_, DrawnState{&equilibrium_.displacements()});
   }
-  LoadPattern& load = equilibrium_.load();
-  load.nominal_force = model_.nominal_loads().force;
-  load.nominal_displacement = model_.nominal_loads().displacement;
-  equilibrium_.default_references();
-  HistoryRow initial;  // step 0: the initial state (after any initial loads)
-  initial.load_factor = equilibrium_.load_factor();
-  results_.write_state(initial, model_, DrawnState{&equilibrium_.displacements()});
   summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);
   PhaseEnd end = PhaseEnd::steps_done;
-  for (std::size_t p = 0; p < settings_.phases.size(); ++p) {
-    end = run_phase(settings_.phases[p], static_cast<int>(p) + 1);
+  for (std::size_t p = static_cast<std::size_t>(first_phase - 1); p < settings_.phases.size(); ++p) {
+    const bool resuming = checkpoints_.resume() && static_cast<int>(p) + 1 == first_phase;
+    end = run_phase(settings_.phases[p], static_cast<int>(p) + 1, resuming ? &resumed : nullptr);
     summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);
   }
   // A terminated phase hands over to the next (7.3.1.2); only the last one decides.
@@ -342,9 +397,9 @@ void ProportionalLoading::run() {
 }  // namespace
 
 void run_static_analysis(Model& model, const RunSettings& settings, ResultsWriter& results,
-                         RunSummary& summary) {
+                         RunSummary& summary, Checkpoints& checkpoints) {
   ProportionalLoading loading(model, settings, results, summary,
-                              plan_assembly_order(model, results, summary));
+                              plan_assembly_order(model, results, summary), checkpoints);
   loading.run();
 }
 

@@ -1,3 +1,4 @@
+#include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/step_reduction.hpp>
@@ -22,11 +23,12 @@ std::string fmt(double x, int precision = 6) {
 class TimeStepping {
  public:
   TimeStepping(Model& model, const RunSettings& settings, ResultsWriter& results,
-               RunSummary& summary)
+               RunSummary& summary, Checkpoints& checkpoints)
       : model_(model),
         settings_(settings),
         results_(results),
         summary_(summary),
+        checkpoints_(checkpoints),
         dynamic_(settings.type == "dynamic"),
         equilibrium_(model, settings.solution, plan_assembly_order(model, results, summary)),
         initial_elements_(static_cast<long>(model.elements().size())) {}
@@ -40,6 +42,19 @@ class TimeStepping {
   /// Set up the load pattern of a step t → t + h (thesis 7.2: eq. 7.10–7.11).
   void prepare_step(double t, double h);
   void record(int stage, int level, double time, const StepResult& step);
+  /// Where a stage stands between two steps (what a checkpoint keeps of the loop).
+  struct StageProgress {
+    std::size_t stage = 0;  // index in settings.stages
+    double time = 0.0;      // committed time
+    double dt = 0.0;        // the stage's step
+    int steps_done = 0;
+    ReductionLevels levels{1};
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.stage, self.time, self.dt, self.steps_done, self.levels);
+    }
+  };
+  void write_checkpoint(const StageProgress& progress);
   /// The committed state for the ParaView files (with velocities, accelerations if dynamic).
   DrawnState drawn_state() const {
     DrawnState state{&equilibrium_.displacements()};
@@ -54,6 +69,7 @@ class TimeStepping {
   const RunSettings& settings_;
   ResultsWriter& results_;
   RunSummary& summary_;
+  Checkpoints& checkpoints_;
   bool dynamic_;
   Equilibrium equilibrium_;
   std::unique_ptr<TimeIntegrator> integrator_;
@@ -142,8 +158,19 @@ void TimeStepping::record(int stage, int level, double time, const StepResult& s
   results_.show_progress(progress);
 }
 
+void TimeStepping::write_checkpoint(const StageProgress& progress) {
+  StateWriter out;
+  out(progress, step_, summary_);
+  equilibrium_.save_state(out);
+  if (integrator_) integrator_->save_state(out);
+  checkpoints_.write(step_, results_.checkpoint(), out.take());
+}
+
 void TimeStepping::run() {
-  if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
+  if (checkpoints_.enabled() || checkpoints_.resume()) equilibrium_.keep_refinement_journal();
+  const Checkpoint* checkpoint = checkpoints_.resume();
+  if (!checkpoint &&
+      !apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
     summary_.status = "stopped";
     return;
   }
@@ -157,7 +184,7 @@ void TimeStepping::run() {
                                                                                 : largest_force;
     target = std::max(target, std::abs(l.value) * peak);
   }
-  equilibrium_.default_references(largest_force, largest_moment);
+  if (!checkpoint) equilibrium_.default_references(largest_force, largest_moment);
   if (dynamic_) {
     integrator_ = std::get<IntegratorFactory>(settings_.integrator.entry->factory)(
         settings_.integrator.params);
@@ -168,26 +195,48 @@ void TimeStepping::run() {
     for (const VaryingLoad& l : model_.varying_loads())
       if (l.kind == VaryingLoad::Kind::acceleration)
         acceleration[l.freedom] += l.value * settings_.curves.at(l.curve).value(settings_.start_time);
-    equilibrium_.set_kinematics(velocity, acceleration);
-    results_.log("dynamic analysis, integrator " + settings_.integrator.entry->name);
-  } else {
+    if (!checkpoint) equilibrium_.set_kinematics(velocity, acceleration);
+    if (!checkpoint) results_.log("dynamic analysis, integrator " + settings_.integrator.entry->name);
+  } else if (!checkpoint) {
     results_.log("static time-history analysis");
   }
 
-  double time = settings_.start_time;
-  HistoryRow initial;  // step 0: the initial state at the start time
-  initial.time = time;
-  initial.has_load_factor = false;
-  results_.write_state(initial, model_, drawn_state());
   const int nR = settings_.solution.step_reduction;
-  for (std::size_t s = 0; s < settings_.stages.size(); ++s) {
+  StageProgress progress;
+  progress.time = settings_.start_time;
+  bool resumed = false;
+  if (checkpoint) {
+    StateReader in(checkpoint->body, "checkpoint of step " + std::to_string(checkpoint->header.step));
+    in(progress, step_, summary_);
+    equilibrium_.load_state(in);
+    if (integrator_) integrator_->load_state(in);
+    in.expect_end();
+    if (progress.stage >= settings_.stages.size())
+      in.fail("stage " + std::to_string(progress.stage + 1) + " is not in the run file");
+    resumed = true;
+    results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (stage " +
+                 std::to_string(progress.stage + 1) + ", t = " + fmt(progress.time, 10) + ")");
+  } else {
+    HistoryRow initial;  // step 0: the initial state at the start time
+    initial.time = progress.time;
+    initial.has_load_factor = false;
+    results_.write_state(initial, model_, drawn_state());
+  }
+  double& time = progress.time;
+  for (std::size_t& s = progress.stage; s < settings_.stages.size(); ++s) {
     const Stage& stage = settings_.stages[s];
     const int number = static_cast<int>(s) + 1;
-    const double dt = (stage.end - time) / stage.steps;
-    results_.log("stage " + std::to_string(number) + ": to t = " + fmt(stage.end) + " in " +
-                 std::to_string(stage.steps) + " steps of " + fmt(dt));
-    ReductionLevels levels(nR);
-    int steps_done = 0;
+    if (!resumed) {
+      progress.dt = (stage.end - time) / stage.steps;
+      progress.levels = ReductionLevels(nR);
+      progress.steps_done = 0;
+      results_.log("stage " + std::to_string(number) + ": to t = " + fmt(stage.end) + " in " +
+                   std::to_string(stage.steps) + " steps of " + fmt(progress.dt));
+    }
+    resumed = false;
+    const double dt = progress.dt;
+    ReductionLevels& levels = progress.levels;
+    int& steps_done = progress.steps_done;
     int refinements = 0;  // subdivisions re-applying the current step
     while (steps_done < stage.steps) {
       const double h = dt * levels.scale();
@@ -231,6 +280,7 @@ void TimeStepping::run() {
         return;
       }
       if (levels.converged()) ++steps_done;
+      if (checkpoints_.due(step_)) write_checkpoint(progress);
     }
     time = stage.end;  // no drift from summing sub-steps
   }
@@ -241,8 +291,8 @@ void TimeStepping::run() {
 }  // namespace
 
 void run_time_history(Model& model, const RunSettings& settings, ResultsWriter& results,
-                      RunSummary& summary) {
-  TimeStepping stepping(model, settings, results, summary);
+                      RunSummary& summary, Checkpoints& checkpoints) {
+  TimeStepping stepping(model, settings, results, summary, checkpoints);
   stepping.run();
 }
 

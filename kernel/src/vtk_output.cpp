@@ -101,7 +101,7 @@ void write_strings(std::ostream& os, const std::string& indent, const char* name
 }  // namespace
 
 VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
-                     std::filesystem::path collection, int segments)
+                     std::filesystem::path collection, int segments, bool remove_old)
     : folder_(std::move(folder)),
       name_(std::move(name)),
       collection_(std::move(collection)),
@@ -112,7 +112,8 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
     throw std::runtime_error("cannot create VTK folder '" + folder_.string() +
                              "': " + ec.message());
   // Files of an earlier run with the same name would look like part of this series.
-  for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
+  if (remove_old)
+    for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
     const std::string file = entry.path().filename().string();
     if (file.rfind(name_ + "_", 0) == 0 && entry.path().extension() == ".vtu")
       std::filesystem::remove(entry.path(), ec);
@@ -122,7 +123,28 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
       std::filesystem::relative(folder_, base.empty() ? std::filesystem::current_path() : base, ec)
           .generic_string();
   if (ec || relative_folder_.empty()) relative_folder_ = folder_.generic_string();
-  std::filesystem::remove(collection_, ec);  // made by the first write()
+  if (remove_old) std::filesystem::remove(collection_, ec);  // made by the first write()
+}
+
+void VtkSeries::restore(const std::string& text, int files) {
+  files_ = files;
+  if (text.empty()) return;
+  const std::string closing = "  </Collection>\n</VTKFile>\n";
+  if (text.size() < closing.size() || text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
+    throw std::runtime_error("checkpoint: the saved ParaView collection is not complete");
+  collection_file_.open(collection_, std::ios::out | std::ios::trunc);
+  if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");
+  collection_file_ << text;
+  collection_file_.flush();
+  closing_at_ = static_cast<std::streamoff>(text.size() - closing.size());
+}
+
+std::string VtkSeries::collection_text() const {
+  if (!collection_file_.is_open()) return {};
+  std::ifstream in(collection_, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
 }
 
 void VtkSeries::open_collection() {

@@ -135,7 +135,21 @@ class GaussSection {
     double strain;
     double stress;
     double tangent;
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.strain, self.stress, self.tangent);
+    }
   };
+
+ public:
+  /// Checkpoints: every monitoring point's material and its strain, stress and tangent.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    for (auto& material : self.materials_) nested_state(ar, *material, "monitoring-point material");
+    ar(self.committed_, self.trial_);
+  }
+
+ private:
   std::vector<MonitoringPoint> points_;
   double E0_;
   std::vector<std::unique_ptr<UniaxialMaterial>> materials_;
@@ -269,6 +283,11 @@ class CubicPlastic {
   void commit() {
     for (Section& s : sections_) s.commit();
     committed_S_ = trial_S_;
+  }
+  /// Checkpoints: both Gauss sections and their resultants.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.sections_, self.trial_S_, self.committed_S_);
   }
   void revert() {
     for (Section& s : sections_) s.revert();

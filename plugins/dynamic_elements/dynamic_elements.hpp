@@ -62,6 +62,12 @@ class DynamicElement : public Element {
   bool is_structural() const override { return false; }
   void commit() override { committed_force_ = trial_force_; }
   void revert() override { trial_force_ = committed_force_; }
+  /// Checkpoints: the forces of the last trial and of the last equilibrium (for output).
+  bool save_state(StateWriter& out) const override {
+    out(trial_force_, committed_force_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(trial_force_, committed_force_); }
 
   /// Committed inertia (fi) or damping (fd) forces on the element's freedoms (global axes):
   /// one node fi_ux, fi_uy, …; two nodes fi1_ux, …, fi2_rz.
@@ -268,6 +274,16 @@ class Rayleigh final : public ChordDynamicElement {
   void revert() override {
     DynamicElement::revert();
     trial_axes_ = committed_axes_;
+  }
+  /// Checkpoints: the forces and the element axes carried from step to step.
+  bool save_state(StateWriter& out) const override {
+    DynamicElement::save_state(out);
+    out(committed_axes_, trial_axes_);
+    return true;
+  }
+  void load_state(StateReader& in) override {
+    DynamicElement::load_state(in);
+    in(committed_axes_, trial_axes_);
   }
 
   const Matrix& local_damping() const { return c_local_; }

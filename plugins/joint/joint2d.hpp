@@ -89,6 +89,17 @@ class Joint2d final : public Element {
     for (auto& curve : curves_) curve->revert();
   }
 
+  /// Checkpoints: the curves' states and the local deformations and forces.
+  bool save_state(StateWriter& out) const override {
+    for (const auto& curve : curves_) nested_state(out, *curve, "joint curve");
+    out(committed_local_, trial_local_, committed_force_, trial_force_);
+    return true;
+  }
+  void load_state(StateReader& in) override {
+    for (auto& curve : curves_) nested_state(in, *curve, "joint curve");
+    in(committed_local_, trial_local_, committed_force_, trial_force_);
+  }
+
   /// Local deformations and forces of the committed state.
   ElementReport report() const override {
     return {{"d_ux", committed_local_[0]}, {"d_uy", committed_local_[1]},

@@ -79,6 +79,10 @@ struct Joint3dState {
   Eigen::Vector3d y2 = Eigen::Vector3d::UnitY(), z2 = Eigen::Vector3d::UnitZ();  ///< node 2's
   Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< cumulative relative translation (5.6.b)
   Vector6d local = Vector6d::Zero();            ///< (u, v, w, θx, θy, θz)
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.x, self.y, self.z, self.y2, self.z2, self.d, self.local);
+  }
 };
 
 /// The local displacements at increments g from a committed state, with T and G.
@@ -185,6 +189,17 @@ class Joint3d final : public Element {
     for (int i = 0; i < 6; ++i) r.emplace_back(std::string("d_") + names[i], committed_.local[i]);
     for (int i = 0; i < 6; ++i) r.emplace_back(std::string("f_") + names[i], committed_force_[i]);
     return r;
+  }
+
+  /// Checkpoints: the curves' states, the element vectors and the local forces.
+  bool save_state(StateWriter& out) const override {
+    for (const auto& curve : curves_) nested_state(out, *curve, "joint curve");
+    out(committed_, trial_, committed_force_, trial_force_);
+    return true;
+  }
+  void load_state(StateReader& in) override {
+    for (auto& curve : curves_) nested_state(in, *curve, "joint curve");
+    in(committed_, trial_, committed_force_, trial_force_);
   }
 
  private:

@@ -25,6 +25,11 @@ class LinearCurve final : public JointCurve {
   }
   void commit() override { committed_ = trial_; }
   void revert() override { trial_ = committed_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_, trial_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_, trial_); }
   std::unique_ptr<JointCurve> fresh_copy() const override {
     return std::make_unique<LinearCurve>(k_);
   }
@@ -102,6 +107,11 @@ class AsymmetricCyclicCurve final : public JointCurve {
   }
   void commit() override { committed_ = trial_; }
   void revert() override { trial_ = committed_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_, trial_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_, trial_); }
   std::unique_ptr<JointCurve> fresh_copy() const override {
     return std::make_unique<AsymmetricCyclicCurve>(pos_, neg_);
   }
@@ -110,6 +120,10 @@ class AsymmetricCyclicCurve final : public JointCurve {
   struct State {
     double d = 0.0;
     double f = 0.0;
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.d, self.f);
+    }
   };
   Envelope pos_;
   Envelope neg_;

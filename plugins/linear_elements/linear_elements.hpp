@@ -47,6 +47,11 @@ class LinearElement : public Element {
   }
   void commit() override { committed_ = trial_; }
   void revert() override { trial_ = committed_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_, trial_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_, trial_); }
 
   const Matrix& stiffness() const { return K_; }
   const Vector& committed_displacements() const { return committed_; }

@@ -50,6 +50,11 @@ class BilinearMaterial final : public UniaxialMaterial {
   }
   void commit() override { committed_ = trial_; }
   void revert() override { trial_ = committed_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_, trial_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_, trial_); }
   double young_modulus() const override { return E_; }
   double shear_modulus() const override { return G_; }
   std::unique_ptr<UniaxialMaterial> fresh_copy() const override {
@@ -69,6 +74,10 @@ class BilinearMaterial final : public UniaxialMaterial {
     double stress;
     double upper;  ///< upper edge of the elastic range, alpha + fy (stored, so a state on
                    ///< the surface compares equal to it exactly)
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.strain, self.stress, self.upper);
+    }
   };
   double E_, fy_, mu_, G_;
   State committed_;

@@ -22,6 +22,11 @@ class ElasticMaterial final : public UniaxialMaterial {
   }
   void commit() override { committed_strain_ = trial_strain_; }
   void revert() override { trial_strain_ = committed_strain_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_strain_, trial_strain_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_strain_, trial_strain_); }
   double young_modulus() const override { return E_; }
   double shear_modulus() const override { return G_; }
   std::unique_ptr<UniaxialMaterial> fresh_copy() const override {

@@ -69,6 +69,11 @@ class MultisurfaceMaterial final : public UniaxialMaterial {
   MaterialResponse trial(double strain_increment) override;
   void commit() override { committed_ = trial_; }
   void revert() override { trial_ = committed_; }
+  bool save_state(StateWriter& out) const override {
+    out(committed_, trial_);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(committed_, trial_); }
   double young_modulus() const override { return E_; }
   double shear_modulus() const override { return G_; }
   std::unique_ptr<UniaxialMaterial> fresh_copy() const override {
@@ -96,6 +101,10 @@ class MultisurfaceMaterial final : public UniaxialMaterial {
     double shift;
     double ca;
     double cb;
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.shift, self.ca, self.cb);
+    }
   };
   struct State {
     double strain = 0.0;
@@ -105,6 +114,10 @@ class MultisurfaceMaterial final : public UniaxialMaterial {
     double a1 = 0.0;
     std::vector<Term> terms;
     double accumulated = 0.0;  ///< accumulated plastic strain (eq. 4.7)
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.strain, self.stress, self.direction, self.a0, self.a1, self.terms, self.accumulated);
+    }
   };
 
   double weight(double accumulated) const {

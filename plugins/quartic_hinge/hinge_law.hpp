@@ -145,6 +145,12 @@ class HingeLaw {
 
   std::vector<std::string> take_events() { return std::exchange(events_, {}); }
 
+  /// Checkpoints: the elastic quartic's state and the hinge states, committed and trial.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.elastic_, self.committed_, self.trial_);
+  }
+
   /// Committed hinge states, interaction values and plastic chord displacements.
   void append_report(std::vector<std::pair<std::string, double>>& out) const {
     elastic_.append_report(out);
@@ -223,6 +229,10 @@ class HingeLaw {
     int axial = 0;   ///< ±1 at full axial plasticity ±Fp (3.2.2.4)
     long steps = 0;  ///< committed steps (for the alternation of suppressed hinges)
     Vec total() const { return qe + qp; }
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.qe, self.qp, self.force, self.ke, self.plastic, self.flow, self.axial, self.steps);
+    }
   };
 
   static double my(const Vec& f, int h) { return D::my[h] < 0 ? 0.0 : f(D::my[h]); }

@@ -7,6 +7,8 @@
 /// every element; after a failed step it reverts them. Elements keep their own trial and
 /// committed state (never globals).
 
+#include <chord/state_archive.hpp>
+
 #include <Eigen/Core>
 
 #include <memory>
@@ -128,6 +130,14 @@ class Element {
                                                        int /*segments*/) const {
     return {};
   }
+  /// Checkpoints (`chord run --checkpoint-every N`, `chord resume`): write every member that
+  /// changes during the analysis — committed and trial state, materials, curves — so that
+  /// load_state() on an element built the same way (from the run file, or by the same
+  /// refine() of its parent) restores it to the last bit. The trial part matters: subdivision
+  /// is replayed from the parent's state at its converged trial. false (the default): this
+  /// element cannot be checkpointed and `--checkpoint-every` refuses the run, naming it.
+  virtual bool save_state(StateWriter& /*out*/) const { return false; }
+  virtual void load_state(StateReader& in) { in.fail("this element type keeps no checkpoint state"); }
 };
 
 }  // namespace chord

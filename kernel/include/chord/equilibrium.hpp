@@ -10,7 +10,12 @@
 #include <chord/model.hpp>
 #include <chord/run_settings.hpp>
 
+#include <chord/state_archive.hpp>
+
+#include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace chord {
 
@@ -26,6 +31,11 @@ struct StepControl {
   double load_increment = 0.0;          ///< load control: Δλ
   double displacement_increment = 0.0;  ///< displacement control: ΔU_f (or ΔU_f2 − ΔU_f1)
   int freedom = -1, freedom2 = -1;
+
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.kind, self.load_increment, self.displacement_increment, self.freedom, self.freedom2);
+  }
 };
 
 struct StepResult {
@@ -52,6 +62,35 @@ class Equilibrium {
   /// new elements take the parent's place in the frontal order (7.3.2.2), and the caller
   /// re-applies the step. Returns the progress.log lines (empty: nothing refined).
   std::vector<std::string> subdivide();
+
+  /// One element's refinement, as subdivide() needs it replayed (checkpoints).
+  struct RefinementRecord {
+    long element_id = 0;
+    std::string parent_state;  ///< Element::save_state at the converged trial
+    /// Node values the element's refine() read: node, then displacements, velocities,
+    /// accelerations.
+    std::vector<std::pair<int, std::array<Vector, 3>>> node_values;
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.element_id, self.parent_state, self.node_values);
+    }
+  };
+  struct PendingNode {
+    Eigen::Vector3d position;
+    Vector displacement, velocity, acceleration;
+  };
+  /// Checkpoints: from now on, keep what each subdivision needs to be replayed (the refined
+  /// element's state at its converged trial and the node values its refine() read).
+  void keep_refinement_journal() { journal_on_ = true; }
+  /// Write the committed state: the refinement journal, displacements, velocities,
+  /// accelerations, resistance, load factor, load pattern, norm references, frontal order
+  /// and every element's state. Throws CheckpointError naming an element whose type cannot
+  /// be checkpointed.
+  void save_state(StateWriter& out) const;
+  /// Read what save_state() wrote into an Equilibrium built the same way from the same run
+  /// file: the journal's subdivisions are replayed first (the mesh grows as it did), then
+  /// the vectors and the elements' states are restored. Throws CheckpointError.
+  void load_state(StateReader& in);
 
   /// Dynamic analysis (thesis 6, 7.2): steps are integrated by `integrator` (nullptr: static).
   void set_integrator(TimeIntegrator* integrator) { integrator_ = integrator; }
@@ -91,6 +130,11 @@ class Equilibrium {
   /// Resize the state vectors after nodes were added (new entries: zero).
   void grow_freedoms();
 
+  /// The model side of a subdivision round: add the pending nodes, put each refined
+  /// element's replacement in its place (model and frontal order), grow the state vectors.
+  std::vector<std::string> apply_refinements(std::vector<PendingNode>& pending,
+                                             std::vector<std::pair<std::size_t, Refinement>>& refinements);
+
   Model& model_;
   SolutionSettings settings_;
   Assembler assembler_;
@@ -104,6 +148,8 @@ class Equilibrium {
   Vector V_, A_, Vc_, Ac_;
   double lambda_ = 0.0, lambda_c_ = 0.0;
   Eigen::MatrixXd rhs_;
+  bool journal_on_ = false;
+  std::vector<std::vector<RefinementRecord>> journal_;  ///< one entry per subdivision round
 };
 
 }  // namespace chord

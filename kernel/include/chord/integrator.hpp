@@ -37,6 +37,10 @@ class TimeIntegrator {
   virtual void kinematics(const Vector& du, Vector& velocity, Vector& acceleration) const = 0;
   virtual EffectiveFactors factors() const = 0;
   virtual ResidualWeights weights() const = 0;
+  /// Checkpoints: an integrator that keeps state from one step to the next (beyond what
+  /// start_step() receives) writes and reads it here. The default: nothing to keep.
+  virtual void save_state(StateWriter& /*out*/) const {}
+  virtual void load_state(StateReader& /*in*/) {}
 };
 
 }  // namespace chord

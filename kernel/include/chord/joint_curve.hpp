@@ -6,6 +6,8 @@
 /// committed state to force and tangent; commit after equilibrium, revert after a failed
 /// step. Curves are plugins (PluginKind::joint_curve); the kernel knows none by name.
 
+#include <chord/state_archive.hpp>
+
 #include <memory>
 
 namespace chord {
@@ -27,6 +29,9 @@ class JointCurve {
   virtual void revert() = 0;
   /// An independent copy in the virgin state.
   virtual std::unique_ptr<JointCurve> fresh_copy() const = 0;
+  /// Checkpoints: as UniaxialMaterial::save_state / load_state.
+  virtual bool save_state(StateWriter& /*out*/) const { return false; }
+  virtual void load_state(StateReader& in) { in.fail("this joint curve keeps no checkpoint state"); }
 };
 
 }  // namespace chord

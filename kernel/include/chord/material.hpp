@@ -3,6 +3,8 @@
 /// Uniaxial material law: maps a strain increment (from the last committed state) to
 /// stress and tangent; commits after equilibrium, reverts after a failed step.
 
+#include <chord/state_archive.hpp>
+
 #include <memory>
 
 namespace chord {
@@ -28,6 +30,11 @@ class UniaxialMaterial {
   virtual std::unique_ptr<UniaxialMaterial> fresh_copy() const = 0;
   /// Initial yield stress σy of the virgin material; 0 for laws without one (elastic).
   virtual double yield_stress() const { return 0.0; }
+  /// Checkpoints: write the committed and trial state (everything trial() or commit() may
+  /// change), so that load_state() on a fresh_copy() restores it to the last bit. false (the
+  /// default): this law cannot be checkpointed.
+  virtual bool save_state(StateWriter& /*out*/) const { return false; }
+  virtual void load_state(StateReader& in) { in.fail("this material law keeps no checkpoint state"); }
 };
 
 }  // namespace chord

@@ -9,7 +9,9 @@
 #include <chord/vtk_output.hpp>
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +44,26 @@ struct RunSummary {
   long subdivisions = 0;  ///< elements replaced by automatic subdivision (thesis 3.4)
   int nodes = 0;          ///< nodes at the end (subdivision adds some)
   std::string title;
+
+  /// Checkpoints: the counters a resumed run continues (not the element counts or the time).
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.status, self.message, self.steps, self.max_load_factor, self.min_load_factor,
+       self.max_front, self.iterations, self.step_reductions, self.subdivisions);
+  }
+};
+
+/// Where the result files stood at a checkpoint: a resumed run cuts them back to it.
+struct ResultsCheckpoint {
+  std::uint64_t history_bytes = 0;
+  std::uint64_t progress_bytes = 0;
+  std::string vtk_collection;  ///< steps.pvd's text (empty: no ParaView file yet)
+  int vtk_files = 0;
+
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files);
+  }
 };
 
 class ResultsWriter {
@@ -49,7 +71,12 @@ class ResultsWriter {
   /// Creates the folder and opens the files; throws std::runtime_error when it cannot.
   ResultsWriter(std::filesystem::path directory, const std::vector<std::string>& track_names,
                 bool quiet);
+  /// Reopen the folder of a run resumed from a checkpoint: history.csv and progress.log are
+  /// cut back to where they stood and appended from there; enable_vtk() continues steps.pvd.
+  ResultsWriter(std::filesystem::path directory, bool quiet, const ResultsCheckpoint& at);
   const std::filesystem::path& directory() const { return directory_; }
+  /// Where the files stand now (all flushed).
+  ResultsCheckpoint checkpoint();
 
   void write_step(const HistoryRow& row);
 
@@ -84,6 +111,7 @@ class ResultsWriter {
   std::unique_ptr<VtkSeries> vtk_;
   int vtk_every_ = 1;
   int vtk_segments_ = 8;
+  std::optional<ResultsCheckpoint> resumed_;
 };
 
 /// JSON string escaping.

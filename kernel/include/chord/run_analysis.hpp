@@ -3,6 +3,7 @@
 /// The `chord run` path as a function: a run file's Value tree in, a results folder out.
 /// Used by `chord run` and by every run of a batch plan (in-process, same kernel and plugins).
 
+#include <chord/checkpoint.hpp>
 #include <chord/plugin_loader.hpp>
 #include <chord/registry.hpp>
 #include <chord/results.hpp>
@@ -16,6 +17,13 @@ namespace chord {
 void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
                            Registry& registry);
 
+/// Checkpoints of a run: write one every `checkpoint_every` committed steps (0: none), or
+/// resume from `resume` (the folder's checkpoint.bin, read by the caller).
+struct RunOptions {
+  int checkpoint_every = 0;
+  const Checkpoint* resume = nullptr;
+};
+
 /// Build the model of `root` (read from `file`), run its analysis and write the results in
 /// `directory` (empty: the run file's output.directory, else results/<file stem>). Returns the
 /// exit code of `chord run` (0 completed, 1 stopped, 4 the analysis threw); `summary`, when
@@ -25,6 +33,6 @@ void load_run_file_plugins(const Value& root, const std::string& file, PluginLib
 /// summary.json only (hundreds of runs).
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
                  bool quiet, const Registry& registry, RunSummary* summary = nullptr,
-                 bool look = true);
+                 bool look = true, const RunOptions& options = {});
 
 }  // namespace chord

@@ -4,6 +4,7 @@
 /// (load, displacement, element displacement and automatic control), each step re-applied
 /// in n_R sub-steps over up to three reduction levels when it fails (7.3.1.2).
 
+#include <chord/checkpoint.hpp>
 #include <chord/model.hpp>
 #include <chord/results.hpp>
 #include <chord/run_settings.hpp>
@@ -11,7 +12,8 @@
 namespace chord {
 
 /// Runs the analysis, writing results as it goes; fills `summary` (status, message, counts).
+/// `checkpoints`: written every so many committed steps; or the state to resume from.
 void run_static_analysis(Model& model, const RunSettings& settings, ResultsWriter& results,
-                         RunSummary& summary);
+                         RunSummary& summary, Checkpoints& checkpoints);
 
 }  // namespace chord

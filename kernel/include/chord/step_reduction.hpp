@@ -39,6 +39,12 @@ class ReductionLevels {
   /// True at the start of a fresh level-0 step.
   bool at_level0_start() const { return level_ == 0; }
 
+  /// Checkpoints (state_archive.hpp).
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.sub_steps_, self.level_, self.done_[0], self.done_[1], self.done_[2], self.done_[3]);
+  }
+
  private:
   int sub_steps_;
   int level_ = 0;

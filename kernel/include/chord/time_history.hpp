@@ -5,6 +5,7 @@
 /// point) or dynamic (`dynamic`: a time integrator plugin, mass and damping elements,
 /// support accelerations). Step reduction acts as automatic time stepping.
 
+#include <chord/checkpoint.hpp>
 #include <chord/model.hpp>
 #include <chord/results.hpp>
 #include <chord/run_settings.hpp>
@@ -12,6 +13,6 @@
 namespace chord {
 
 void run_time_history(Model& model, const RunSettings& settings, ResultsWriter& results,
-                      RunSummary& summary);
+                      RunSummary& summary, Checkpoints& checkpoints);
 
 }  // namespace chord

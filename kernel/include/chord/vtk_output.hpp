@@ -37,7 +37,13 @@ class VtkSeries {
   /// per element drawn along its deflected shape. Throws std::runtime_error when the
   /// folder cannot be made.
   VtkSeries(std::filesystem::path folder, std::string name, std::filesystem::path collection,
-            int segments);
+            int segments, bool remove_old = true);
+
+  /// Resume a series (checkpoints): the collection as it was (`text`, closing tags
+  /// included) after `files` writes; later writes continue it.
+  void restore(const std::string& text, int files);
+  /// The collection file's text now (for a checkpoint); empty before the first write.
+  std::string collection_text() const;
 
   /// Write one state: `time_value` orders the .pvd, `globals` go to the file's field data
   /// (step, load factor, time, ...). Returns the .vtu path.

@@ -120,6 +120,17 @@ class BeamElement2d : public Element {
     }
   }
 
+  /// Checkpoints: the local law's state (its static io()) and the chord snapshots.
+  bool save_state(StateWriter& out) const override {
+    out(*this);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(*this); }
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.local_, self.trial_, self.committed_);
+  }
+
   const Chord2d& chord() const { return chord_; }
   const Local& local() const { return local_; }
   Local& local() { return local_; }
@@ -137,6 +148,10 @@ class BeamElement2d : public Element {
     Eigen::Vector3d q = Eigen::Vector3d::Zero();
     Eigen::Vector3d chord_force = Eigen::Vector3d::Zero();
     Vector6d global_force = Vector6d::Zero();
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.rotation, self.q, self.chord_force, self.global_force);
+    }
   };
 
   std::vector<int> nodes_;

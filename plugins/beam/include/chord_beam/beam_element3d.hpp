@@ -138,6 +138,17 @@ class BeamElement3d : public Element {
     committed_ = trial_ = {q, local.force, st.global_force(local.force)};
   }
 
+  /// Checkpoints: the chord (end vectors), the local law's state and the snapshots.
+  bool save_state(StateWriter& out) const override {
+    out(*this);
+    return true;
+  }
+  void load_state(StateReader& in) override { in(*this); }
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.chord_, self.local_, self.trial_, self.committed_);
+  }
+
   const Chord3d& chord() const { return chord_; }
   const Local& local() const { return local_; }
   Local& local() { return local_; }
@@ -150,6 +161,10 @@ class BeamElement3d : public Element {
     Vector6d q = Vector6d::Zero();
     Vector6d chord_force = Vector6d::Zero();
     Vector12d global_force = Vector12d::Zero();
+    template <class Archive, class Self>
+    static void io(Archive& ar, Self& self) {
+      ar(self.q, self.chord_force, self.global_force);
+    }
   };
 
   std::vector<int> nodes_;

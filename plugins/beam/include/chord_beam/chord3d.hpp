@@ -79,6 +79,13 @@ struct Chord3dState {
   std::array<Matrix12d, 6> G{};
   bool has_second_derivatives = false;
 
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.q, self.dq, self.length, self.chord, self.x, self.t, self.y, self.z, self.T,
+       self.has_second_derivatives);
+    if (self.has_second_derivatives) ar(self.G);
+  }
+
   /// Global forces T·f of chord forces f = (M1y, M1z, M2y, M2z, F, T) (eq. 2.13.c).
   Vector12d global_force(const Vector6d& f) const;
   /// Geometric stiffness Σ_k f_k·G_k (eq. 2.14, second term). Needs G.
@@ -116,6 +123,13 @@ class Chord3d {
   /// total chord displacements q.
   void set_committed(const Eigen::Vector3d& chord, const std::array<Eigen::Vector3d, 2>& y,
                      const Vector6d& q);
+
+  /// Checkpoints: committed end vectors and chord, and the trial when one is held.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.c0_, self.l0_, self.x0_, self.y0_, self.z0_, self.q0_, self.has_trial_);
+    if (self.has_trial_) ar(self.trial_);
+  }
 
   double initial_length() const { return initial_length_; }  ///< L
   const Vector6d& committed_q() const { return q0_; }        ///< committed q

@@ -37,6 +37,9 @@ class Cubic2d {
   ChordResponse2d compute(const Eigen::Vector3d& q, bool want_tangent = true) const;
   void commit() {}
   void revert() {}
+  /// Checkpoints: nothing changes during the analysis.
+  template <class Archive, class Self>
+  static void io(Archive&, Self&) {}
 
   double axial_strain(const Eigen::Vector3d& q) const;
   /// Transverse displacement v(x) from the chord at chord displacements q (eq. 3.33).

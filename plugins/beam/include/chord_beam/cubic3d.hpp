@@ -29,6 +29,9 @@ class Cubic3d {
   ChordResponse3d compute(const Vector6d& q, bool want_tangent = true) const;
   void commit() {}
   void revert() {}
+  /// Checkpoints: nothing changes during the analysis.
+  template <class Archive, class Self>
+  static void io(Archive&, Self&) {}
 
   /// ε = Δ/L + bowing of both planes.
   double axial_strain(const Vector6d& q) const;

@@ -53,6 +53,11 @@ class Quartic2d {
   /// As compute() without keeping t (the response's `midside`); the object is unchanged.
   ChordResponse2d evaluate(const Eigen::Vector3d& q, bool want_tangent = true) const;
   void commit() { committed_t_ = trial_t_; }
+  /// Checkpoints: the axial parameter t, trial and committed.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.trial_t_, self.committed_t_);
+  }
   /// Take the state at chord displacements q as the committed one (an element created by
   /// subdivision, thesis 3.4.2.2): t solved from T = 0 as in compute(), then committed.
   ChordResponse2d adopt(const Eigen::Vector3d& q) {

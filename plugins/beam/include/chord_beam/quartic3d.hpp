@@ -72,6 +72,11 @@ class Quartic3d {
   /// evaluate() and keep (ty, tz) as the trial.
   ChordResponse3d compute(const Vector6d& q, bool want_tangent = true);
   void commit() { committed_t_ = trial_t_; }
+  /// Checkpoints: the axial parameter t, trial and committed.
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.trial_t_, self.committed_t_);
+  }
   void revert() { trial_t_ = committed_t_; }
   const Eigen::Vector2d& trial_t() const { return trial_t_; }
   const Eigen::Vector2d& committed_t() const { return committed_t_; }
