@@ -34,6 +34,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# Threads for element state determination (kernel/src/assembler.cpp); without OpenMP the
+# elements are computed one after the other.
+find_package(OpenMP COMPONENTS CXX)
 # Optional: MPI for `mpirun -np N chord batch` (docs/batch.md); without it batch runs on
 # local worker processes only.
 # FindMPI stops the configuration when a compiler wrapper exists without its headers (e.g.

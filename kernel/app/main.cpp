@@ -25,6 +25,7 @@ void usage(std::ostream& out) {
   out << "chord " CHORD_VERSION_STRING " — nonlinear analysis of framed structures\n\n"
          "usage:\n"
          "  chord run FILE.yaml [--out DIR] [--quiet]   run an analysis\n"
+         "      [--threads N] [--solver NAME]           (override solution.threads, solver)\n"
          "  chord check FILE.yaml                       read and validate only\n"
          "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
          "RESULTS_DIR/plots\n"
@@ -44,6 +45,7 @@ struct Options {
   std::string out;
   bool quiet = false;
   int jobs = 1;
+  RunOverrides overrides;
 };
 
 /// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
@@ -72,7 +74,8 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   const Value root = read_yaml_file(options.file);
   load_run_file_plugins(root, options.file, libraries, registry);
   if (options.command != "check")
-    return run_analysis(root, options.file, options.out, options.quiet, registry);
+    return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
+                        options.overrides);
   const Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
@@ -106,6 +109,16 @@ int main(int argc, char** argv) {
         return exit_bad_input;
       }
       options.jobs = std::stoi(n);
+    } else if (args[i] == "--threads" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 3 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1 || std::stoi(n) > 256) {
+        std::cerr << "chord: --threads expects an integer from 1 to 256, not '" << n << "'\n";
+        return exit_bad_input;
+      }
+      options.overrides.threads = std::stoi(n);
+    } else if (args[i] == "--solver" && i + 1 < args.size()) {
+      options.overrides.solver = args[++i];
     } else if (args[i] == "--quiet" || args[i] == "-q") {
       options.quiet = true;
     } else if (args[i] == "--help" || args[i] == "-h") {

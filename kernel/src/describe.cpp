@@ -84,7 +84,7 @@ void reference_markdown(std::ostream& out, const Registry& registry) {
     schema_table(out, *schema);
   }
   for (PluginKind kind : {PluginKind::element, PluginKind::material, PluginKind::section,
-                          PluginKind::integrator, PluginKind::joint_curve}) {
+                          PluginKind::integrator, PluginKind::joint_curve, PluginKind::solver}) {
     const auto names = registry.names(kind);
     if (names.empty()) continue;
     out << "## " << to_string(kind) << " types\n\n";

@@ -1,6 +1,6 @@
 #include <chord/equilibrium.hpp>
 #include <chord/errors.hpp>
-
+#include <chord/frontal_solver.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,12 +11,17 @@ Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
                          std::vector<std::size_t> order)
     : model_(model), settings_(settings), assembler_(model) {
   const int n = model.num_freedoms();
-  FrontalTopology topology;
-  topology.dofs_per_node = model.freedoms_per_node();
-  topology.num_nodes = model.num_nodes();
-  topology.element_nodes = assembler_.element_nodes();
-  topology.order = std::move(order);
-  frontal_.set_topology(std::move(topology));
+  assembler_.set_threads(settings.threads);
+  // The solver chosen in the run file (a registry entry); without one, the kernel's own.
+  if (settings.solver.entry)
+    solver_ = std::get<SolverFactory>(settings.solver.entry->factory)(settings.solver.params);
+  else
+    solver_ = std::make_unique<FrontalSolver>();
+  topology_.dofs_per_node = model.freedoms_per_node();
+  topology_.num_nodes = model.num_nodes();
+  topology_.element_nodes = assembler_.element_nodes();
+  topology_.order = std::move(order);
+  solver_->set_topology(topology_);
   fixed_ = model.restrained();
   rotation_.resize(static_cast<std::size_t>(n));
   for (int g = 0; g < n; ++g)
@@ -79,8 +84,8 @@ double Equilibrium::displacement_norm(const Vector& du) const {
 }
 
 void Equilibrium::factorize() {
-  frontal_.factorize([this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); },
-                     fixed_);
+  solver_->factorize(
+      [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); }, fixed_);
 }
 
 namespace {
@@ -92,9 +97,7 @@ std::string pivot_message(const SingularPivot& p, const Model& model) {
 }
 }  // namespace
 
-void Equilibrium::start_dynamic_step(double dt) {
-  integrator_->start_step(dt, Uc_, Vc_, Ac_);
-}
+void Equilibrium::start_dynamic_step(double dt) { integrator_->start_step(dt, Uc_, Vc_, Ac_); }
 
 void Equilibrium::set_kinematics(const Vector& velocity, const Vector& acceleration) {
   Vc_ = V_ = velocity;
@@ -108,12 +111,12 @@ void Equilibrium::kinematics_for(const Vector& du, Vector& velocity, Vector& acc
 Vector Equilibrium::nominal_response(int& negative_pivots) {
   assembler_.evaluate(Uc_, Uc_, nullptr, true, families_);
   factorize();
-  negative_pivots = frontal_.statistics().negative_pivots;
+  negative_pivots = solver_->statistics().negative_pivots;
   for (Eigen::Index g = 0; g < rhs_.rows(); ++g)
     rhs_(g, 0) = fixed_[static_cast<std::size_t>(g)] ? load_.nominal_displacement[g]
                                                      : load_.nominal_force[g];
   Eigen::MatrixXd column = rhs_.col(0);
-  frontal_.solve(column);
+  solver_->solve(column);
   assembler_.revert();
   return column.col(0);
 }
@@ -161,7 +164,8 @@ StepResult Equilibrium::try_step(const StepControl& control) {
           w.internal_new * families_.internal[g] + w.internal_old * families_c_.internal[g] +
           w.damping_new * families_.damping[g] + w.damping_old * families_c_.damping[g] +
           w.inertia_new * families_.inertia[g] + w.inertia_old * families_c_.inertia[g];
-      residual[g] = load_.base_force[g] + w.load_time * lambda_ * load_.nominal_force[g] - resistance;
+      residual[g] =
+          load_.base_force[g] + w.load_time * lambda_ * load_.nominal_force[g] - resistance;
     }
     if (i > 0) {
       const double norm = force_norm_used ? force_norm(residual) : displacement_norm(du);
@@ -177,7 +181,8 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         return result;
       }
       if (norm_meaningful && i > settings_.divergence_check_after && norm > previous_norm) {
-        result.reason = "diverging after iteration " + std::to_string(settings_.divergence_check_after);
+        result.reason =
+            "diverging after iteration " + std::to_string(settings_.divergence_check_after);
         return result;
       }
       if (norm_meaningful) previous_norm = norm;
@@ -204,7 +209,7 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         rhs_(g, 1) = residual[g];
       }
     }
-    frontal_.solve(rhs_);
+    solver_->solve(rhs_);
     const auto pU = rhs_.col(0);
     const auto gU = rhs_.col(1);
     double dlambda = 0.0;
@@ -246,10 +251,14 @@ StepResult Equilibrium::try_step(const StepControl& control) {
 
 double Equilibrium::tracked(const Track& track) const {
   switch (track.kind) {
-    case Track::Kind::displacement: return Uc_[track.freedom];
-    case Track::Kind::reaction: return Fc_[track.freedom];
-    case Track::Kind::velocity: return Vc_[track.freedom];
-    case Track::Kind::acceleration: return Ac_[track.freedom];
+    case Track::Kind::displacement:
+      return Uc_[track.freedom];
+    case Track::Kind::reaction:
+      return Fc_[track.freedom];
+    case Track::Kind::velocity:
+      return Vc_[track.freedom];
+    case Track::Kind::acceleration:
+      return Ac_[track.freedom];
     case Track::Kind::element:
       for (const auto& [name, value] :
            model_.elements()[static_cast<std::size_t>(track.element)].element->report())

@@ -10,6 +10,7 @@ std::string to_string(PluginKind kind) {
     case PluginKind::section: return "section";
     case PluginKind::integrator: return "integrator";
     case PluginKind::joint_curve: return "joint curve";
+    case PluginKind::solver: return "solver";
   }
   return "?";
 }
@@ -83,6 +84,17 @@ void Registry::add_joint_curve(std::string name, std::string description, ParamS
   RegistryEntry e;
   e.name = std::move(name);
   e.kind = PluginKind::joint_curve;
+  e.description = std::move(description);
+  e.schema = std::move(schema);
+  e.factory = std::move(factory);
+  add(std::move(e));
+}
+
+void Registry::add_solver(std::string name, std::string description, ParamSchema schema,
+                          SolverFactory factory) {
+  RegistryEntry e;
+  e.name = std::move(name);
+  e.kind = PluginKind::solver;
   e.description = std::move(description);
   e.schema = std::move(schema);
   e.factory = std::move(factory);

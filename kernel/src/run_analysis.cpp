@@ -1,13 +1,13 @@
+#include <algorithm>
 #include <chord/eigen_analysis.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
-#include <chord/run_report.hpp>
 #include <chord/run_analysis.hpp>
+#include <chord/run_report.hpp>
 #include <chord/run_settings.hpp>
 #include <chord/static_analysis.hpp>
 #include <chord/time_history.hpp>
 #include <chord/version.hpp>
-#include <algorithm>
 #include <chrono>
 #include <map>
 #include <vector>
@@ -76,7 +76,6 @@ void write_plots_and_report(const std::string& file, const RunSettings& settings
 
 }  // namespace
 
-
 void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
                            Registry& registry) {
   const Value* plugins = root.find("plugins");
@@ -96,9 +95,23 @@ void load_run_file_plugins(const Value& root, const std::string& file, PluginLib
 }
 
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
-                 bool quiet, const Registry& registry, RunSummary* summary_out, bool look) {
+                 bool quiet, const Registry& registry, RunSummary* summary_out, bool look,
+                 const RunOverrides& overrides) {
   Model model = build_model(root, registry);
-  const RunSettings settings = read_run_settings(root, model, registry);
+  RunSettings settings = read_run_settings(root, model, registry);
+  if (overrides.threads > 0) settings.solution.threads = overrides.threads;
+  if (!overrides.solver.empty()) {
+    settings.solution.solver.entry = registry.find(PluginKind::solver, overrides.solver);
+    if (!settings.solution.solver.entry) {
+      const std::string hint = nearest_name(overrides.solver, registry.names(PluginKind::solver));
+      throw InputError(root.mark(), "--solver",
+                       "unknown solver '" + overrides.solver + "'" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+    settings.solution.solver.params =
+        validate(settings.solution.solver.entry->schema, "solver '" + overrides.solver + "'",
+                 Value::map({}, root.mark()));
+  }
   if (directory.empty()) directory = settings.output.directory;
   if (directory.empty())
     directory = std::filesystem::path("results") / std::filesystem::path(file).stem();

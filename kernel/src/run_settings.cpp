@@ -70,6 +70,10 @@ const ParamSchema& solution_schema() {
     s.optional("max_norm", ParamType::real, "1.0e10",
                "a norm above this terminates the step at once (eq. 7.22)")
         .positive();
+    s.optional("threads", ParamType::integer, "1",
+               "threads for element state determination and assembly; the results are the "
+               "same, bit for bit, for any number (--threads N on the command line overrides)")
+        .range(1, 256);
     return s;
   }();
   return schema;
@@ -269,6 +273,7 @@ SolutionSettings read_solution(const Value& v) {
   s.norm = p.string("norm") == "force" ? SolutionSettings::Norm::force
                                         : SolutionSettings::Norm::displacement;
   s.max_norm = p.real("max_norm");
+  s.threads = static_cast<int>(p.integer("threads"));
   if (p.has("reference")) {
     const Value& r = p.value("reference");
     if (!r.is_map()) p.fail("reference", "expected {force, moment} or {translation, rotation}");
@@ -471,6 +476,32 @@ void read_time_history(const Value& analysis, const Model& model, const Registry
   }
 }
 
+/// analysis.solver: {type: <solver name>, ...}; absent: `frontal` (the built-in's name, when
+/// registered; otherwise the Equilibrium falls back to the kernel's frontal solver).
+SolverChoice read_solver(const Value& analysis, const Registry& registry) {
+  const Value* spec = analysis.find("solver");
+  SolverChoice choice;
+  if (!spec) {
+    choice.entry = registry.find(PluginKind::solver, "frontal");
+    if (choice.entry)
+      choice.params = validate(choice.entry->schema, "solver 'frontal'", Value::map({}, analysis.mark()));
+    return choice;
+  }
+  if (!spec->is_map()) throw InputError(spec->mark(), "analysis.solver", "expected {type: ...}");
+  const Value* type = spec->find("type");
+  if (!type) throw InputError(spec->mark(), "analysis.solver", "'type' is required");
+  const std::string& name = type->as_string("analysis.solver");
+  choice.entry = registry.find(PluginKind::solver, name);
+  if (!choice.entry) {
+    const std::string hint = nearest_name(name, registry.names(PluginKind::solver));
+    throw InputError(type->mark(), "analysis.solver",
+                     "unknown solver '" + name + "'" +
+                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+  choice.params = validate(choice.entry->schema, "solver '" + name + "'", *spec, {"type"});
+  return choice;
+}
+
 }  // namespace
 
 RunSettings read_run_settings(const Value& root, const Model& model, const Registry& registry) {
@@ -481,7 +512,8 @@ RunSettings read_run_settings(const Value& root, const Model& model, const Regis
     throw InputError(analysis ? analysis->mark() : root.mark(), "analysis",
                      "an 'analysis' map with 'type' is required");
   static const std::vector<std::string> keys{"type",   "phases",     "solution", "integrator",
-                                             "curves", "start_time", "stages",   "modes"};
+                                             "curves", "start_time", "stages",   "modes",
+                                             "solver"};
   for (const auto& [k, v] : analysis->entries())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string hint = nearest_name(k, keys);
@@ -538,6 +570,7 @@ RunSettings read_run_settings(const Value& root, const Model& model, const Regis
   }
   const Value* solution = analysis->find("solution");
   s.solution = read_solution(solution ? *solution : Value::map({}, analysis->mark()));
+  s.solution.solver = read_solver(*analysis, registry);
   s.output = read_output(root.find("output"), model, s.type);
   return s;
 }

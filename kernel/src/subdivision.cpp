@@ -96,7 +96,7 @@ std::vector<std::string> Equilibrium::subdivide() {
   long node_id = model_.next_node_id();
   for (const PendingNode& p : pending) model_.add_node(node_id++, p.position, SourceMark{});
 
-  std::vector<std::size_t> order = frontal_.topology().order;
+  std::vector<std::size_t> order = topology_.order;
   long element_id = model_.next_element_id();
   for (auto& [e, r] : refinements) {
     const ModelElement& parent = elements[e];
@@ -139,11 +139,10 @@ std::vector<std::string> Equilibrium::subdivide() {
     Ac_.segment(at, per) = A_.segment(at, per) = pending[k].acceleration;
   }
   assembler_.refresh();
-  FrontalTopology topology = frontal_.topology();
-  topology.num_nodes = model_.num_nodes();
-  topology.element_nodes = assembler_.element_nodes();
-  topology.order = std::move(order);
-  frontal_.set_topology(std::move(topology));
+  topology_.num_nodes = model_.num_nodes();
+  topology_.element_nodes = assembler_.element_nodes();
+  topology_.order = std::move(order);
+  solver_->set_topology(topology_);
   return log;
 }
 

@@ -1,5 +1,6 @@
 // The frontal solver (thesis 7.3.2) with row replacement at supports (7.4), checked against
-// dense solutions of the same row-replaced system.
+// dense solutions of the same row-replaced system; and the sparse solver plugin
+// (plugins/solvers) against the frontal solver on the same systems.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 
 #include "chord/element_ordering.hpp"
 #include "chord/frontal_solver.hpp"
+#include "../../plugins/solvers/sparse_solver.hpp"
 
 namespace {
 
@@ -556,6 +558,170 @@ TEST(FrontalSolver, InvalidInputThrows) {
   solver.factorize(matrices, m.fixed);
   MatrixXd short_rhs = MatrixXd::Zero(4, 1);
   EXPECT_THROW(solver.solve(short_rhs), std::invalid_argument);
+}
+
+
+// The sparse solver against the frontal one: both solve the same row-replaced system
+// (backward stable), so on these well-conditioned frames (condition numbers ~1e4) the two
+// solutions agree to 1e-12 relative — the accuracy issue 12 asks between them.
+chord::solvers::SparseSolver::Method sparse_method(bool lu) {
+  return lu ? chord::solvers::SparseSolver::Method::lu
+            : chord::solvers::SparseSolver::Method::automatic;
+}
+
+struct SparseRun {
+  MatrixXd x;
+  int negative_pivots = 0;
+  bool used_lu = false;
+};
+
+SparseRun sparse_solve(const Model& m, const MatrixXd& rhs, bool lu = false) {
+  chord::solvers::SparseSolver solver(sparse_method(lu));
+  solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
+  solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+  EXPECT_TRUE(solver.factorized());
+  SparseRun run{rhs, solver.statistics().negative_pivots, solver.used_lu()};
+  solver.solve(run.x);
+  return run;
+}
+
+TEST(SparseSolver, RandomFramesMatchTheFrontalSolver) {
+  for (const std::uint32_t seed : {11u, 12u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    Model m = random_frame(16, 14, seed);
+    add_unconnected_nodes(m, 2);
+    const MatrixXd rhs = random_rhs(m, 3, seed + 100);
+    const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+    const FrontalRun frontal = frontal_solve(m, automatic, rhs);
+    for (const bool lu : {false, true}) {
+      const SparseRun sparse = sparse_solve(m, rhs, lu);
+      EXPECT_EQ(sparse.used_lu, lu);
+      EXPECT_LE(relative_error(sparse.x, frontal.x), 1e-12);
+      EXPECT_EQ(sparse.negative_pivots, 0);
+      for (Eigen::Index g = 0; g < rhs.rows(); ++g)
+        if (m.fixed[static_cast<std::size_t>(g)]) {
+          EXPECT_EQ(sparse.x.row(g), rhs.row(g));
+        }
+      EXPECT_EQ(sparse.x.row((m.num_nodes - 1) * kDofs).norm(), 0.0);  // node without elements
+    }
+  }
+}
+
+TEST(SparseSolver, IndefiniteTangentCountsNegativeEigenvaluesAsTheFrontalSolver) {
+  Model m = random_frame(30, 7, 91);
+  std::mt19937 rng(92);
+  for (std::size_t g = 3 * kDofs; g < m.fixed.size(); ++g)
+    if (rng() % 8 == 0) m.fixed[g] = true;  // prescribed freedoms scattered over the frame
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(free_free(m), Eigen::EigenvaluesOnly);
+  const double sigma = 0.5 * (eig.eigenvalues()(9) + eig.eigenvalues()(10));
+  for (int v = 0; v < m.num_nodes; ++v) {
+    m.element_nodes.push_back({v});
+    m.matrices.push_back(-sigma * MatrixXd::Identity(kDofs, kDofs));
+  }
+  const MatrixXd rhs = random_rhs(m, 3, 93);
+  const FrontalRun frontal = frontal_solve(m, random_order(m.element_nodes.size(), 94), rhs);
+  ASSERT_EQ(frontal.statistics.negative_pivots, 10);
+  for (const bool lu : {false, true}) {  // LU: the count from the symmetric part, here K itself
+    const SparseRun sparse = sparse_solve(m, rhs, lu);
+    EXPECT_LE(relative_error(sparse.x, frontal.x), 1e-12);
+    EXPECT_EQ(sparse.negative_pivots, 10);
+  }
+}
+
+TEST(SparseSolver, UnsymmetricTangentUsesLuAndMatchesTheFrontalSolver) {
+  // Unsymmetric parts of 5 % (as the frontal test) and 0.1 % of the element matrices, on a
+  // shifted (indefinite) tangent. The solutions agree; the stability count has the parity of
+  // det K_ff (from the dense LU), and for the mild asymmetry (the plastic hinge's tangent is
+  // of that kind) it is the number of eigenvalues of K_ff with negative real part.
+  for (const double asymmetry : {0.05, 0.001}) {
+    SCOPED_TRACE(testing::Message() << "asymmetry " << asymmetry);
+    Model m = random_frame(10, 12, 51);
+    std::mt19937 rng(52);
+    for (MatrixXd& k : m.matrices) {
+      MatrixXd r(k.rows(), k.cols());
+      for (Eigen::Index i = 0; i < r.size(); ++i) r(i) = uniform(rng, -1.0, 1.0);
+      k += asymmetry * k.norm() / r.norm() * r;
+    }
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(free_free(m), Eigen::EigenvaluesOnly);
+    const double sigma = 0.5 * (eig.eigenvalues()(2) + eig.eigenvalues()(3));
+    for (int v = 0; v < m.num_nodes; ++v) {
+      m.element_nodes.push_back({v});
+      m.matrices.push_back(-sigma * MatrixXd::Identity(kDofs, kDofs));
+    }
+    const MatrixXd kff = free_free(m);
+    const Eigen::VectorXcd lambda = kff.eigenvalues();
+    const int negative_real = static_cast<int>((lambda.real().array() < 0.0).count());
+    const bool negative_determinant = kff.partialPivLu().determinant() < 0.0;
+    const MatrixXd rhs = random_rhs(m, 2, 53);
+    const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+    const FrontalRun frontal = frontal_solve(m, automatic, rhs);
+    const SparseRun sparse = sparse_solve(m, rhs);
+    EXPECT_TRUE(sparse.used_lu);
+    EXPECT_LE(relative_error(sparse.x, frontal.x), 1e-12);
+    EXPECT_EQ(sparse.negative_pivots % 2 == 1, negative_determinant);
+    if (asymmetry < 0.01) {
+      EXPECT_EQ(sparse.negative_pivots, negative_real);
+      EXPECT_EQ(frontal.statistics.negative_pivots, negative_real);
+    }
+  }
+}
+
+TEST(SparseSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
+  Model m = random_frame(8, 7, 71);
+  const int q = 3 * 8 + 4;
+  for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
+    const auto& nodes = m.element_nodes[e];
+    if (nodes[0] == q || nodes[1] == q)
+      m.matrices[e] = beam_stiffness(m.xy[static_cast<std::size_t>(nodes[0])],
+                                     m.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
+  }
+  for (const bool lu : {false, true}) {
+    chord::solvers::SparseSolver solver(sparse_method(lu));
+    solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
+    try {
+      solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+      ADD_FAILURE() << "no SingularPivot";
+    } catch (const chord::SingularPivot& e) {
+      EXPECT_EQ(e.node(), q);
+      EXPECT_EQ(e.freedom(), 2);
+    }
+    EXPECT_FALSE(solver.factorized());
+  }
+}
+
+TEST(SparseSolver, RefactorizeWithNewSupportsAndTopology) {
+  // Newton iterations (new matrices), a new support (pattern rebuilt), then a subdivided
+  // topology (a node added in the middle of element 0): each time the frontal solution.
+  Model m = random_frame(7, 6, 91);
+  chord::solvers::SparseSolver solver(chord::solvers::SparseSolver::Method::automatic);
+  const auto matrices = [&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; };
+  for (int pass = 0; pass < 4; ++pass) {
+    SCOPED_TRACE(testing::Message() << "pass " << pass);
+    if (pass == 1) for (MatrixXd& k : m.matrices) k *= 1.7;
+    if (pass == 2) m.fixed[static_cast<std::size_t>(kDofs * 30 + 1)] = true;
+    if (pass == 3) {
+      const int a = m.element_nodes[0][0], b = m.element_nodes[0][1];
+      const Vector2d mid = 0.5 * (m.xy[static_cast<std::size_t>(a)] + m.xy[static_cast<std::size_t>(b)]);
+      m.xy.push_back(mid);
+      const int c = m.num_nodes++;
+      for (int j = 0; j < kDofs; ++j) m.fixed.push_back(false);
+      m.element_nodes[0] = {a, c};
+      m.matrices[0] = beam_stiffness(m.xy[static_cast<std::size_t>(a)], mid, 2e3, 1e2);
+      m.element_nodes.push_back({c, b});
+      m.matrices.push_back(beam_stiffness(mid, m.xy[static_cast<std::size_t>(b)], 2e3, 1e2));
+    }
+    if (pass == 0 || pass == 3)
+      solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
+    solver.factorize(matrices, m.fixed);
+    const MatrixXd rhs = random_rhs(m, 2, 92 + static_cast<std::uint32_t>(pass));
+    MatrixXd x = rhs;
+    solver.solve(x);
+    const Order order = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+    EXPECT_LE(relative_error(x, frontal_solve(m, order, rhs).x), 1e-12);
+    MatrixXd again = rhs;
+    solver.solve(again);
+    EXPECT_EQ(again, x);
+  }
 }
 
 }  // namespace

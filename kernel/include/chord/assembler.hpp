@@ -36,6 +36,11 @@ class Assembler {
   /// Re-read the model's elements and freedoms (after elements are added or replaced).
   void refresh();
 
+  /// Threads for the elements' state determination in evaluate() (1: none). The elements
+  /// compute in parallel into per-element buffers, which are then assembled one after the
+  /// other in element order: the results are the same, bit for bit, for any count.
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+
   /// Evaluate every element at trial displacements U (committed: Uc). Fills the force
   /// families (size num_freedoms) and, when want_tangent, the element tangents: K in static
   /// analysis (kinematics null, mass and damping elements left out), the effective
@@ -59,12 +64,26 @@ class Assembler {
   std::string describe(std::size_t e) const;
 
  private:
+  /// One element's trial and response (a chunk of them is computed in parallel).
+  struct Slot {
+    ElementResponse response;
+    Vector total, increment, velocity, acceleration;
+    bool computed = false;  ///< false: left out (mass/damping element in static analysis)
+    std::string error;      ///< the plugin's exception, if it threw
+  };
+  /// State determination of element e into `slot` (thread-safe across elements).
+  void compute(std::size_t e, const Vector& U, const Vector& Uc,
+               const GlobalKinematics* kinematics, bool want_tangent, Slot& slot);
+  /// Add element e's response to the force families and form its tangent (in order).
+  void assemble(std::size_t e, const GlobalKinematics* kinematics, bool want_tangent,
+                Slot& slot, ForceFamilies& forces);
+
   Model& model_;
   std::vector<std::vector<int>> element_nodes_;
   std::vector<std::vector<int>> freedoms_;
   std::vector<Matrix> tangents_;
-  ElementResponse response_;
-  Vector total_, increment_, velocity_, acceleration_;
+  std::vector<Slot> slots_;
+  int threads_ = 1;
 };
 
 }  // namespace chord

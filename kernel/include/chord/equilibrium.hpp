@@ -6,10 +6,11 @@
 /// convergence norms (eq. 7.20–7.21) and the termination tests (eq. 7.22).
 
 #include <chord/assembler.hpp>
-#include <chord/frontal_solver.hpp>
+#include <chord/linear_solver.hpp>
 #include <chord/model.hpp>
 #include <chord/run_settings.hpp>
 
+#include <memory>
 #include <string>
 
 namespace chord {
@@ -75,7 +76,8 @@ class Equilibrium {
   /// Resistance forces at the committed state (reactions at restrained freedoms).
   const Vector& resistance() const { return Fc_; }
   const ForceFamilies& committed_forces() const { return families_c_; }
-  const FrontalStatistics& front() const { return frontal_.statistics(); }
+  /// Statistics of the linear solver's last factorization (front, negative pivots).
+  const SolverStatistics& front() const { return solver_->statistics(); }
   /// The committed value of a tracked quantity (history.csv column).
   double tracked(const Track& track) const;
   /// Fill reference values of the norm left at 0 from the loads and the model size;
@@ -94,7 +96,8 @@ class Equilibrium {
   Model& model_;
   SolutionSettings settings_;
   Assembler assembler_;
-  FrontalSolver frontal_;
+  SolverTopology topology_;  // of the solver: the elements' nodes and assembly order
+  std::unique_ptr<LinearSolver> solver_;
   LoadPattern load_;
   std::vector<bool> fixed_;
   std::vector<bool> rotation_;

@@ -7,58 +7,27 @@
 /// increment. The factors are kept, so further right-hand sides (displacement control's
 /// second system, modified Newton) are solved without reassembly.
 
+#include <chord/linear_solver.hpp>
+
 #include <Eigen/Core>
 #include <cstddef>
-#include <functional>
-#include <stdexcept>
 #include <vector>
 
 namespace chord {
 
-/// Freedom layout: global freedom number = node * dofs_per_node + local freedom.
-struct FrontalTopology {
-  int dofs_per_node = 3;
-  int num_nodes = 0;
-  std::vector<std::vector<int>> element_nodes;  ///< per element, node indices
-  std::vector<std::size_t> order;               ///< assembly order of the elements
-};
+using FrontalTopology = SolverTopology;
+using FrontalStatistics = SolverStatistics;
 
-struct FrontalStatistics {
-  int max_front_nodes = 0;     ///< largest number of nodes in the front of the order (each
-                               ///< node eliminated right after its last element; the solver
-                               ///< itself holds up to a panel more, see frontal_solver.cpp)
-  int max_front_freedoms = 0;  ///< largest number of freedoms in the front (fixed ones too:
-                               ///< their unit rows occupy the front) = nodes x dofs_per_node
-  int negative_pivots = 0;     ///< among free freedoms: the number of negative eigenvalues
-                               ///< of the tangent (Sylvester), used for stability checks.
-                               ///< Exact for a symmetric free-free tangent (the inertia of
-                               ///< each node's pivot block, summed); for an unsymmetric one,
-                               ///< the blocks' eigenvalues with negative real part.
-};
-
-/// Thrown when a pivot is (numerically) zero: a mechanism. Names node and local freedom.
-/// Zero means |pivot| <= 1e-13 x the largest free diagonal term of the element matrices
-/// assembled so far.
-class SingularPivot : public std::runtime_error {
+/// The built-in solver (registered as `frontal` by the solvers plugin). Negative pivots:
+/// exact for a symmetric free-free tangent (the inertia of each node's pivot block, summed);
+/// for an unsymmetric one, the blocks' eigenvalues with negative real part. A zero pivot is
+/// |pivot| <= 1e-13 x the largest free diagonal term of the element matrices assembled so far.
+class FrontalSolver final : public LinearSolver {
  public:
-  SingularPivot(int node, int freedom, double pivot);
-  int node() const { return node_; }
-  int freedom() const { return freedom_; }
-
- private:
-  int node_;
-  int freedom_;
-};
-
-class FrontalSolver {
- public:
-  /// Element matrix of element e (size: nodes of e × dofs_per_node, square).
-  using ElementMatrix = std::function<const Eigen::MatrixXd&(std::size_t element)>;
-
   /// Set or change the topology (after subdivision). Freedoms of nodes without elements
   /// are left out of the system: their solution is the prescribed value (or zero).
   /// `order` must be a permutation of the elements (std::invalid_argument otherwise).
-  void set_topology(FrontalTopology topology);
+  void set_topology(FrontalTopology topology) override;
   const FrontalTopology& topology() const { return topology_; }
 
   /// Assemble and reduce. `fixed[g]` marks restrained/prescribed global freedoms
@@ -66,16 +35,16 @@ class FrontalSolver {
   /// square of size (nodes of e) x dofs_per_node, any symmetry or definiteness. Throws
   /// SingularPivot on a zero pivot (factorized() is then false), std::invalid_argument on
   /// wrong sizes. May be called again with new matrices/supports on the same topology.
-  void factorize(const ElementMatrix& element_matrix, const std::vector<bool>& fixed);
+  void factorize(const ElementMatrix& element_matrix, const std::vector<bool>& fixed) override;
 
   /// Solve with the stored factors, in place: each column of `rhs` (global freedom order)
   /// holds forces at free freedoms and required displacement values at fixed ones;
   /// on return it holds the displacements. Uses workspaces of the solver: not for
   /// concurrent calls on the same object.
-  void solve(Eigen::Ref<Eigen::MatrixXd> rhs) const;
+  void solve(Eigen::Ref<Eigen::MatrixXd> rhs) const override;
 
-  bool factorized() const { return factorized_; }
-  const FrontalStatistics& statistics() const { return statistics_; }
+  bool factorized() const override { return factorized_; }
+  const FrontalStatistics& statistics() const override { return statistics_; }
 
  private:
   struct EliminatedBlock;  // one node's pivot block with its rows/columns over the front
@@ -123,7 +92,7 @@ class FrontalSolver {
 
  public:
   FrontalSolver();
-  ~FrontalSolver();
+  ~FrontalSolver() override;
   FrontalSolver(FrontalSolver&&) noexcept;
   FrontalSolver& operator=(FrontalSolver&&) noexcept;
 };

@@ -1,13 +1,14 @@
 #pragma once
 /// \file registry.hpp
 /// Names → factories, each with its parameter schema. Plugins register into a Registry
-/// given to them at load time; the kernel never names an element, material, section or
-/// integrator itself.
+/// given to them at load time; the kernel never names an element, material, section,
+/// integrator or linear solver itself.
 
 #include <chord/context.hpp>
 #include <chord/element.hpp>
 #include <chord/integrator.hpp>
 #include <chord/joint_curve.hpp>
+#include <chord/linear_solver.hpp>
 #include <chord/material.hpp>
 #include <chord/params.hpp>
 #include <chord/section.hpp>
@@ -21,7 +22,7 @@
 
 namespace chord {
 
-enum class PluginKind { element, material, section, integrator, joint_curve };
+enum class PluginKind { element, material, section, integrator, joint_curve, solver };
 std::string to_string(PluginKind kind);
 
 using ElementFactory =
@@ -32,6 +33,8 @@ using SectionFactory =
 using IntegratorFactory = std::function<std::unique_ptr<TimeIntegrator>(const ParamSet&)>;
 /// Joint curves (thesis 5.3.1): one per local freedom of a joint element.
 using JointCurveFactory = std::function<std::unique_ptr<JointCurve>(const ParamSet&)>;
+/// Linear solvers of the equilibrium iterations (`solver: {type: ...}`, thesis 7.3.2).
+using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const ParamSet&)>;
 
 /// Element connectivity the kernel checks before calling the factory.
 struct ElementShape {
@@ -47,7 +50,7 @@ struct RegistryEntry {
   std::string library;  ///< path of the library that registered it
   ElementShape shape;   ///< elements only
   std::variant<ElementFactory, MaterialFactory, SectionFactory, IntegratorFactory,
-               JointCurveFactory>
+               JointCurveFactory, SolverFactory>
       factory;
 };
 
@@ -63,6 +66,8 @@ class Registry {
                       IntegratorFactory factory);
   void add_joint_curve(std::string name, std::string description, ParamSchema schema,
                        JointCurveFactory factory);
+  void add_solver(std::string name, std::string description, ParamSchema schema,
+                  SolverFactory factory);
 
   /// nullptr when absent.
   const RegistryEntry* find(PluginKind kind, const std::string& name) const;

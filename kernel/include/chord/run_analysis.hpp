@@ -23,8 +23,14 @@ void load_run_file_plugins(const Value& root, const std::string& file, PluginLib
 /// `look`: write the ParaView files and afterwards draw the plots and the run report (as the
 /// run file's output settings ask); batch runs pass false and keep history.csv and
 /// summary.json only (hundreds of runs).
+/// Command-line settings that override the run file's (`chord run --threads N --solver NAME`).
+struct RunOverrides {
+  int threads = 0;     ///< > 0: analysis.solution.threads
+  std::string solver;  ///< not empty: analysis.solver {type: solver} (default parameters)
+};
+
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
                  bool quiet, const Registry& registry, RunSummary* summary = nullptr,
-                 bool look = true);
+                 bool look = true, const RunOverrides& overrides = {});
 
 }  // namespace chord

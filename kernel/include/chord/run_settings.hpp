@@ -45,6 +45,13 @@ struct Phase {
   std::string label;  ///< "phase 2 (displacement control, node 3 uy)"
 };
 
+/// A linear solver chosen by name (analysis.solver; absent: `frontal` when registered, and
+/// with no entry at all the kernel's frontal solver).
+struct SolverChoice {
+  const RegistryEntry* entry = nullptr;
+  ParamSet params;
+};
+
 /// Iterative strategy and convergence criteria (thesis 7.3.1, B.1.13).
 struct SolutionSettings {
   int iterations = 10;         ///< maximum iterations per step
@@ -58,6 +65,8 @@ struct SolutionSettings {
   double reference_translation = 0.0;
   double reference_rotation = 0.0;
   double max_norm = 1.0e10;
+  int threads = 1;      ///< threads for element state determination (results do not depend on it)
+  SolverChoice solver;  ///< the linear solver of the iterations
 };
 
 struct Track {
