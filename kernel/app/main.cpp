@@ -28,8 +28,9 @@ void usage(std::ostream& out) {
   out << "chord " CHORD_VERSION_STRING " — nonlinear analysis of framed structures\n\n"
          "usage:\n"
          "  chord run FILE.yaml [--out DIR] [--quiet] [--checkpoint-every N]\n"
-         "                                              run an analysis (a checkpoint every N "
-         "steps)\n"
+         "      [--threads N] [--solver NAME]           run an analysis (a checkpoint every N "
+         "steps;\n"
+         "                                              override solution.threads, solver)\n"
          "  chord resume RESULTS_DIR [--quiet]          continue a killed run from its last "
          "checkpoint\n"
          "  chord check FILE.yaml                       read and validate only\n"
@@ -51,7 +52,7 @@ struct Options {
   std::string out;
   bool quiet = false;
   int jobs = 1;
-  int checkpoint_every = 0;
+  RunOptions run;  ///< --checkpoint-every, --threads, --solver
 };
 
 /// `chord resume DIR`: the run file of DIR's checkpoint, unchanged, continued from it.
@@ -71,7 +72,8 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
   const Value root = read_yaml_file(file);
   load_run_file_plugins(root, file, libraries, registry);
   return run_analysis(root, file, directory, quiet, registry, nullptr, true,
-                      RunOptions{checkpoint.header.every, &checkpoint});
+                      RunOptions{checkpoint.header.every, &checkpoint, checkpoint.header.threads,
+                                 checkpoint.header.solver});
 }
 
 /// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
@@ -101,7 +103,7 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   load_run_file_plugins(root, options.file, libraries, registry);
   if (options.command != "check")
     return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
-                        RunOptions{options.checkpoint_every, nullptr});
+                        options.run);
   const Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
@@ -143,7 +145,17 @@ int main(int argc, char** argv) {
                   << "'\n";
         return exit_bad_input;
       }
-      options.checkpoint_every = std::stoi(n);
+      options.run.checkpoint_every = std::stoi(n);
+    } else if (args[i] == "--threads" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 3 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1 || std::stoi(n) > 256) {
+        std::cerr << "chord: --threads expects an integer from 1 to 256, not '" << n << "'\n";
+        return exit_bad_input;
+      }
+      options.run.threads = std::stoi(n);
+    } else if (args[i] == "--solver" && i + 1 < args.size()) {
+      options.run.solver = args[++i];
     } else if (args[i] == "--quiet" || args[i] == "-q") {
       options.quiet = true;
     } else if (args[i] == "--help" || args[i] == "-h") {

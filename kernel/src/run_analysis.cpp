@@ -1,13 +1,13 @@
+#include <algorithm>
 #include <chord/eigen_analysis.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
-#include <chord/run_report.hpp>
 #include <chord/run_analysis.hpp>
+#include <chord/run_report.hpp>
 #include <chord/run_settings.hpp>
 #include <chord/static_analysis.hpp>
 #include <chord/time_history.hpp>
 #include <chord/version.hpp>
-#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -79,7 +79,6 @@ void write_plots_and_report(const std::string& file, const RunSettings& settings
 
 }  // namespace
 
-
 void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
                            Registry& registry) {
   const Value* plugins = root.find("plugins");
@@ -102,7 +101,20 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
                  bool quiet, const Registry& registry, RunSummary* summary_out, bool look,
                  const RunOptions& options) {
   Model model = build_model(root, registry);
-  const RunSettings settings = read_run_settings(root, model, registry);
+  RunSettings settings = read_run_settings(root, model, registry);
+  if (options.threads > 0) settings.solution.threads = options.threads;
+  if (!options.solver.empty()) {
+    settings.solution.solver.entry = registry.find(PluginKind::solver, options.solver);
+    if (!settings.solution.solver.entry) {
+      const std::string hint = nearest_name(options.solver, registry.names(PluginKind::solver));
+      throw InputError(root.mark(), "--solver",
+                       "unknown solver '" + options.solver + "'" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+    settings.solution.solver.params =
+        validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
+                 Value::map({}, root.mark()));
+  }
   if (directory.empty()) directory = settings.output.directory;
   if (directory.empty())
     directory = std::filesystem::path("results") / std::filesystem::path(file).stem();
@@ -122,6 +134,8 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     header.run_file_text = text.str();
     header.analysis = settings.type;
     header.every = options.checkpoint_every;
+    header.threads = options.threads;
+    header.solver = options.solver;
   }
   if (header.every > 0)  // refuse now, not at the first checkpoint
     for (const ModelElement& e : model.elements()) {

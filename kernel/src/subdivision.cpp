@@ -161,7 +161,7 @@ std::vector<std::string> Equilibrium::apply_refinements(
   long node_id = model_.next_node_id();
   for (const PendingNode& p : pending) model_.add_node(node_id++, p.position, SourceMark{});
 
-  std::vector<std::size_t> order = frontal_.topology().order;
+  std::vector<std::size_t> order = topology_.order;
   long element_id = model_.next_element_id();
   for (auto& [e, r] : refinements) {
     const ModelElement& parent = elements[e];
@@ -204,11 +204,10 @@ std::vector<std::string> Equilibrium::apply_refinements(
     Ac_.segment(at, per) = A_.segment(at, per) = pending[k].acceleration;
   }
   assembler_.refresh();
-  FrontalTopology topology = frontal_.topology();
-  topology.num_nodes = model_.num_nodes();
-  topology.element_nodes = assembler_.element_nodes();
-  topology.order = std::move(order);
-  frontal_.set_topology(std::move(topology));
+  topology_.num_nodes = model_.num_nodes();
+  topology_.element_nodes = assembler_.element_nodes();
+  topology_.order = std::move(order);
+  solver_->set_topology(topology_);
   return log;
 }
 
@@ -219,7 +218,7 @@ void Equilibrium::save_state(StateWriter& out) const {
   out(families_c_.internal, families_c_.damping, families_c_.inertia);
   out(settings_.reference_force, settings_.reference_moment, settings_.reference_translation,
       settings_.reference_rotation);
-  out(frontal_.topology().order);
+  out(topology_.order);
   out(static_cast<std::uint64_t>(model_.elements().size()));
   for (const ModelElement& e : model_.elements()) {
     StateWriter state;
@@ -276,7 +275,7 @@ void Equilibrium::load_state(StateReader& in) {
      settings_.reference_rotation);
   std::vector<std::size_t> order;
   in(order);
-  if (order != frontal_.topology().order)
+  if (order != topology_.order)
     in.fail("the frontal order after the replayed subdivisions differs from the saved one");
   std::uint64_t count = 0;
   in(count);

@@ -25,10 +25,13 @@ struct CheckpointHeader {
   std::string analysis;       ///< static | static_time_history | dynamic
   int every = 0;              ///< checkpoint interval in committed steps
   long step = 0;              ///< committed steps at this checkpoint
+  int threads = 0;            ///< --threads of the run (0: the run file's)
+  std::string solver;         ///< --solver of the run (empty: the run file's)
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
-    ar(self.run_file, self.run_file_text, self.analysis, self.every, self.step);
+    ar(self.run_file, self.run_file_text, self.analysis, self.every, self.step, self.threads,
+       self.solver);
   }
 };
 

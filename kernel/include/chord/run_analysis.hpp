@@ -17,13 +17,6 @@ namespace chord {
 void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
                            Registry& registry);
 
-/// Checkpoints of a run: write one every `checkpoint_every` committed steps (0: none), or
-/// resume from `resume` (the folder's checkpoint.bin, read by the caller).
-struct RunOptions {
-  int checkpoint_every = 0;
-  const Checkpoint* resume = nullptr;
-};
-
 /// Build the model of `root` (read from `file`), run its analysis and write the results in
 /// `directory` (empty: the run file's output.directory, else results/<file stem>). Returns the
 /// exit code of `chord run` (0 completed, 1 stopped, 4 the analysis threw); `summary`, when
@@ -31,6 +24,16 @@ struct RunOptions {
 /// `look`: write the ParaView files and afterwards draw the plots and the run report (as the
 /// run file's output settings ask); batch runs pass false and keep history.csv and
 /// summary.json only (hundreds of runs).
+/// Command-line options of a run: checkpoints — write one every `checkpoint_every` committed
+/// steps (0: none), or resume from `resume` (the folder's checkpoint.bin, read by the caller)
+/// — and settings that override the run file's (`--threads N --solver NAME`).
+struct RunOptions {
+  int checkpoint_every = 0;
+  const Checkpoint* resume = nullptr;
+  int threads = 0;     ///< > 0: analysis.solution.threads
+  std::string solver;  ///< not empty: analysis.solver {type: solver} (default parameters)
+};
+
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
                  bool quiet, const Registry& registry, RunSummary* summary = nullptr,
                  bool look = true, const RunOptions& options = {});
