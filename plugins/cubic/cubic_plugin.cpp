@@ -2,7 +2,8 @@
 /// and 31), 2D and 3D: cubic transverse shape, constant axial strain, two Gauss sections
 /// with monitoring points (fig. 3.11) and one uniaxial material per point; elastic torsion.
 /// The `quartic_spread` element (thesis 3.4.2, element type 2): an elastic quartic that
-/// refines itself into `cubic` elements where yield appears (spread_element2d.hpp), 2D.
+/// refines itself into `cubic` elements where yield appears (spread_element2d.hpp,
+/// spread_element3d.hpp), 2D and 3D.
 
 #include <algorithm>
 #include <chord/context.hpp>
@@ -24,6 +25,7 @@
 
 #include "cubic_plastic.hpp"
 #include "spread_element2d.hpp"
+#include "spread_element3d.hpp"
 
 namespace {
 
@@ -117,18 +119,69 @@ std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::E
   return s;
 }
 
-std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
-                                            const chord::ParamSet& params) {
-  if (ctx.dimension() != 2)
-    params.fail("", "quartic_spread is 2D only for now (3D: use quartic_hinge with subdivide)");
-  if (ctx.nodes().size() != 2) params.fail("", "a quartic_spread element needs exactly 2 nodes");
-  chord::beam::reject_orientation_in_2d(params, "quartic_spread");
+/// The 3D counterpart: the section's outline, Iy, Iz and the 3D monitoring points.
+std::shared_ptr<const chord::cubic::SpreadSection3d> spread_section_3d(
+    const chord::ElementContext& ctx, const chord::ParamSet& params) {
+  const std::string& name = params.string("section");
+  const chord::Section& section = ctx.section(name);
+  auto s = std::make_shared<chord::cubic::SpreadSection3d>();
+  s->elastic = chord::beam::section_3d(ctx, params, "quartic_spread");
+  const chord::ElasticResultants r = section.elastic();
+  s->area = r.A;
+  s->inertia_y = r.Iy;
+  s->inertia_z = r.Iz;
+  s->outline = section.outline();
+  s->points = points_of(section, params, 3);
+  std::unique_ptr<chord::UniaxialMaterial> material = section.material();
+  if (!material || s->points.empty() || s->outline.empty())
+    params.fail("section", "section '" + name +
+                               "' has no geometry or no material: quartic_spread checks yield at "
+                               "the extreme fibres and inserts cubic elements, so it needs a "
+                               "rectangular, circular_hollow or i_section section");
+  s->yield_stress = material->yield_stress();
+  if (!(s->yield_stress > 0.0))
+    params.fail("section", "the material of section '" + name +
+                               "' has no yield stress (elastic?): quartic_spread would never "
+                               "refine; use quartic");
+  s->material = std::move(material);
+  return s;
+}
+
+std::vector<chord::cubic::PotentialCubic> spread_pattern(const chord::ParamSet& params) {
   const std::vector<double> ratios = params.reals("subdivision_pattern");
   if (ratios.empty() || ratios.size() > 1000)
     params.fail("subdivision_pattern", "give between 1 and 1000 length ratios");
   for (double v : ratios)
     if (!(v > 0.0) || !std::isfinite(v))
       params.fail("subdivision_pattern", "the length ratios must be > 0");
+  return chord::cubic::potential_cubics(ratios);
+}
+
+std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
+                                               const chord::ParamSet& params) {
+  const auto cells = spread_pattern(params);
+  const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
+  const double L = chord.initial_length();
+  chord::beam::QuarticImperfection3d imperfection;
+  if (params.has("imperfection")) {
+    const auto o = chord::beam::imperfection_offsets_3d(params, "imperfection");
+    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
+  }
+  const auto section = spread_section_3d(ctx, params);
+  return std::make_unique<chord::cubic::SpreadElement3d>(
+      ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
+      ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section, cells,
+      params.boolean("subdivide"));
+}
+
+std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
+                                            const chord::ParamSet& params) {
+  if (ctx.dimension() != 2 && ctx.dimension() != 3)
+    params.fail("", "the quartic_spread element needs dimension 2 or 3");
+  if (ctx.nodes().size() != 2) params.fail("", "a quartic_spread element needs exactly 2 nodes");
+  if (ctx.dimension() == 3) return make_spread_3d(ctx, params);
+  chord::beam::reject_orientation_in_2d(params, "quartic_spread");
+  const auto cells = spread_pattern(params);
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
   chord::beam::QuarticShape2d imperfection;
   if (params.has("imperfection"))
@@ -138,7 +191,7 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::cubic::SpreadElement2d>(
       ctx.nodes(), chord, chord::beam::Quartic2d(section->elastic, chord.length(), imperfection),
-      Eigen::Vector2d(x1.x(), x1.y()), section, chord::cubic::potential_cubics(ratios),
+      Eigen::Vector2d(x1.x(), x1.y()), section, cells,
       params.boolean("subdivide"));
 }
 
@@ -152,7 +205,7 @@ chord::ParamSchema spread_schema() {
   schema
       .optional("monitoring_points", chord::ParamType::integer, "20",
                 "monitoring-point density per Gauss section of the cubic elements inserted, as "
-                "for `cubic`")
+                "for `cubic` (2D and 3D patterns)")
       .positive();
   schema.optional("subdivision_pattern", chord::ParamType::reals, "[1, 2, 3, 2, 1, 1, 2, 3, 2, 1]",
                   "length ratios of the potential cubic elements along the member, from end 1 "
@@ -163,8 +216,8 @@ chord::ParamSchema spread_schema() {
   schema.optional("subdivide", chord::ParamType::boolean, "true",
                   "automatic mesh refinement (thesis 3.4.2); false: an elastic quartic throughout");
   schema.optional_no_default("imperfection", chord::ParamType::any,
-                             "initial transverse offsets from the chord [v at 0.25L, 0.5L, "
-                             "0.75L], as for `quartic`");
+                             "initial transverse offsets from the chord, as for `quartic`: 2D "
+                             "[v at 0.25L, 0.5L, 0.75L]; 3D {y: [..3..], z: [..3..]}");
   chord::beam::add_orientation_params(schema);
   return schema;
 }
@@ -200,7 +253,8 @@ void register_cubic(chord::Registry& registry) {
                        "elastic quartic with distributed plasticity (thesis 3.4.2; type 2): one "
                        "per member; where yield appears at the extreme fibres (eq. 3.49) it is "
                        "replaced by cubic elements over the yielded zones of its subdivision "
-                       "pattern and quartic_spread elements between; 2D",
+                       "pattern and quartic_spread elements between; 2D and 3D (3D: biaxial bending on "
+                       "the section's outline; default orientation as elastic_beam)",
                        chord::ElementShape{2}, spread_schema(), make_spread);
 }
 

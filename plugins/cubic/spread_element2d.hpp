@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "cubic_plastic.hpp"
+#include "spread_pattern.hpp"
 
 namespace chord::cubic {
 
@@ -41,26 +42,6 @@ struct SpreadSection {
   std::vector<MonitoringPoint> points;  ///< of one Gauss section of a cubic
   std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
 };
-
-/// A potential cubic sub-element: its span [a, b] as fractions of the element's length.
-struct PotentialCubic {
-  double a = 0.0;
-  double b = 1.0;
-};
-
-/// Potential cubics from length ratios (fig. 3.14): consecutive spans proportional to them.
-inline std::vector<PotentialCubic> potential_cubics(const std::vector<double>& ratios) {
-  double total = 0.0;
-  for (double r : ratios) total += r;
-  std::vector<PotentialCubic> out;
-  double at = 0.0;
-  for (std::size_t k = 0; k < ratios.size(); ++k) {
-    const double next = k + 1 == ratios.size() ? 1.0 : at + ratios[k] / total;
-    out.push_back({at, next});
-    at = next;
-  }
-  return out;
-}
 
 class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
  public:
@@ -127,32 +108,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     const beam::Quartic2dSubdivision parent(x1_, chord(), quartic, st.q, quartic.committed_t(), st,
                                             d1.head<2>());
 
-    // Pieces: each yielded cell alone; the cells between (and any part of the length not
-    // covered by a cell still to be checked) merged into one elastic quartic.
-    struct Piece {
-      double a, b;
-      bool cubic;
-      std::vector<PotentialCubic> cells;  // to check, as fractions of the whole parent
-    };
-    std::vector<Piece> pieces;
-    auto elastic_up_to = [&](double b) {
-      if (!pieces.empty() && !pieces.back().cubic) {
-        pieces.back().b = b;
-      } else {
-        const double a = pieces.empty() ? 0.0 : pieces.back().b;
-        if (b - a > 1e-12) pieces.push_back({a, b, false, {}});
-      }
-    };
-    for (std::size_t k = 0; k < cells_.size(); ++k) {
-      if (yielded[k]) {
-        elastic_up_to(cells_[k].a);
-        pieces.push_back({cells_[k].a, cells_[k].b, true, {}});
-      } else {
-        elastic_up_to(cells_[k].b);
-        pieces.back().cells.push_back(cells_[k]);
-      }
-    }
-    elastic_up_to(1.0);
+    const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);
 
     // New nodes at the pieces' boundaries.
     std::vector<int> at{n1};
@@ -169,7 +125,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     Refinement r;
     std::string which;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-      const Piece& piece = pieces[p];
+      const SpreadPiece& piece = pieces[p];
       const beam::QuarticChild2d geometry = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
       const Vector da = ctx.displacements(at[p]), db = ctx.displacements(at[p + 1]);
       beam::Vector6d uc;
@@ -185,14 +141,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
                       piece.b);
         which += span;
       } else {
-        std::vector<PotentialCubic> cells;
-        const double w = piece.b - piece.a;
-        for (const PotentialCubic& c : piece.cells)
-          cells.push_back({(c.a - piece.a) / w, (c.b - piece.a) / w});
         auto e = std::make_unique<SpreadElement2d>(
             std::vector<int>{at[p], at[p + 1]}, geometry.chord,
             beam::Quartic2d(quartic.section(), geometry.chord.length(), geometry.imperfection),
-            geometry.start, section_, std::move(cells), true);
+            geometry.start, section_, piece.cells, true);
         e->adopt(uc, committed_rotation());
         r.elements.push_back({type, std::move(e)});
       }

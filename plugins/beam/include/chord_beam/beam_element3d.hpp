@@ -142,6 +142,9 @@ class BeamElement3d : public Element {
   const Local& local() const { return local_; }
   Local& local() { return local_; }
   const Vector6d& committed_chord_displacement() const { return committed_.q; }
+  /// Chord displacements and forces of the last trial (the committed ones after commit()).
+  const Vector6d& trial_chord_displacement() const { return trial_.q; }
+  const Vector6d& trial_chord_force() const { return trial_.chord_force; }
   const Vector6d& committed_chord_force() const { return committed_.chord_force; }
   const Vector12d& committed_global_force() const { return committed_.global_force; }
 

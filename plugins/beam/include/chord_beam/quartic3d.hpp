@@ -73,6 +73,14 @@ class Quartic3d {
   ChordResponse3d compute(const Vector6d& q, bool want_tangent = true);
   void commit() { committed_t_ = trial_t_; }
   void revert() { trial_t_ = committed_t_; }
+  /// Take the state at chord displacements q as the committed one (an element created by
+  /// subdivision, thesis 3.4.2.2): (ty, tz) solved from Ty = Tz = 0 as in compute(), then
+  /// committed.
+  ChordResponse3d adopt(const Vector6d& q) {
+    const ChordResponse3d r = compute(q, true);
+    commit();
+    return r;
+  }
   const Eigen::Vector2d& trial_t() const { return trial_t_; }
   const Eigen::Vector2d& committed_t() const { return committed_t_; }
   /// Committed mid-side displacements "ty", "tz" for element output.
