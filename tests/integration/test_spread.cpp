@@ -2,8 +2,8 @@
 // quartic_spread elements that turn into cubic elements where yield appears. The K-frame of
 // Appendix B.5.2 (thesis 7.6.4: experiment 0.523 MN, ADAPTIC +0.2 %, final mesh 6 quartic +
 // 32 cubic), the same frame meshed finely with cubic elements from the start, the two-bay
-// frame of 3.5.2 (7 quartic + 24 cubic at the end; plastic theory 1.000186), and a run that
-// stays elastic.
+// frame of 3.5.2 (7 quartic + 24 cubic at the end; plastic theory 1.000186), runs that stay
+// elastic (2D and 3D), and the K-frame as a space frame (3D quartic_spread).
 
 #include <gtest/gtest.h>
 
@@ -147,9 +147,10 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
   EXPECT_GT(count(out2, "cubic"), 0);
 }
 
-// quartic_spread needs a material with a yield stress (else it would never refine), and is
-// 2D only: both are input errors (exit code 2) naming the place.
-TEST(SpreadPlasticity, ElasticMaterialOr3dIsAnInputError) {
+// quartic_spread needs a material with a yield stress (else it would never refine): an input
+// error (exit code 2) naming the place. In 3D the element is accepted; a 2D imperfection list
+// there is an input error.
+TEST(SpreadPlasticity, ElasticMaterialOr2dImperfectionIn3dIsAnInputError) {
   const std::string yaml = R"(dimension: 2
 materials:
   steel: {type: elastic, E: 2.1e11}
@@ -171,13 +172,63 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 1}]}
   std::string three = yaml;
   three.replace(three.find("dimension: 2"), 12, "dimension: 3");
   three.replace(three.find("type: elastic, E: 2.1e11"), 24,
-                "type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.0");
+                "type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.0, nu: 0.3");
   three.replace(three.find("[0, 0], 2: [2, 0]"), 17, "[0, 0, 0], 2: [2, 0, 0]");
   three.replace(three.find("dofs: [ux, uy, rz]"), 18, "dofs: [ux, uy, uz, rx, ry, rz]");
-  const std::string file3 = write_file("spread_3d.yaml", three);
-  r = run_chord("check '" + file3 + "'");
+  r = run_chord("check '" + write_file("spread_3d.yaml", three) + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  three.replace(three.find("nodes: [1, 2]}"), 14, "nodes: [1, 2], imperfection: [1, 2, 1]}");
+  r = run_chord("check '" + write_file("spread_3d_imperfection.yaml", three) + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("2D only"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("in 3D give {y:"), std::string::npos) << r.output;
+}
+
+// The K-frame as a space frame (configs/spread/k_frame_3d.yaml: 3D quartic_spread elements,
+// biaxial yield check on the tube's outline, 3D cubics with ring monitoring points, the new
+// nodes free out of plane) follows the 2D run: the same peak and the same final mesh. The
+// mechanics are the same in-plane (same monitoring points on the ring, same patterns); what
+// may differ is the automatic step sequence, so the peak is asked within 0.2 % (measured
+// 3e-6 relative: 0.524619 against 0.524621) and the counts within the 2D test's ranges
+// (measured 6 + 29 in both).
+TEST(SpreadPlasticity, KFrameAsASpaceFrameGivesThe2dPeakAndMesh) {
+  const std::string out2 = run_case(source_path("configs/spread/k_frame.yaml"), "k_frame_2d_ref");
+  const std::string out3 = run_case(source_path("configs/spread/k_frame_3d.yaml"), "k_frame_3d");
+  const History h3 = read_history(out3);
+  EXPECT_LT(h3.at("node4.uy").back(), -300.0);
+  const double peak2 = kframe_peak(read_history(out2));
+  EXPECT_NEAR(kframe_peak(h3), peak2, 0.002 * peak2);
+  EXPECT_EQ(count(out3, "quartic_spread"), count(out2, "quartic_spread"));
+  EXPECT_GE(count(out3, "cubic"), 24);
+  EXPECT_LE(count(out3, "cubic"), 40);
+  EXPECT_NE(read_text(out3 + "/progress.log").find("eq. 3.49 biaxial"), std::string::npos);
+}
+
+// No subdivision in a 3D run that stays elastic: a fixed-ended beam loaded at mid-span in
+// both local planes, each load giving half the yield stress at the ends' extreme fibres per
+// unit load factor (PL/8 = 0.5·fy·Z per plane, Z = bd²/6 about z and db²/6 about y), run to
+// 0.8: 80 % of first yield at the worst corner. Beyond first yield (to 1.2 times) it refines.
+TEST(SpreadPlasticity, ElasticRunNeverSubdividesIn3d) {
+  const std::string yaml = R"(dimension: 3
+materials:
+  steel: {type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.001, nu: 0.3}
+sections:
+  bar: {type: rectangular, material: steel, width: 0.1, depth: 0.2}
+nodes: {1: [0, 0, 0], 2: [2, 0, 0], 3: [4, 0, 0]}
+elements:
+  - {id: 1, type: quartic_spread, section: bar, nodes: [1, 2], orientation: [0, 1, 0]}
+  - {id: 2, type: quartic_spread, section: bar, nodes: [2, 3], orientation: [0, 1, 0]}
+restraints: [{node: 1, dofs: [ux, uy, uz, rx, ry, rz]}, {node: 3, dofs: [ux, uy, uz, rx, ry, rz]}]
+loads: {reference: [{node: 2, dof: uy, force: -166666.67}, {node: 2, dof: uz, force: -83333.33}]}
+analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
+)";
+  const std::string out = run_case(write_file("spread_elastic_3d.yaml", yaml), "elastic_3d");
+  EXPECT_EQ(summary_field(out, "subdivisions"), "0");
+  EXPECT_EQ(count(out, "quartic_spread"), 2);
+  EXPECT_EQ(count(out, "cubic"), 0);
+  const std::string more = write_file(
+      "spread_yield_3d.yaml", std::string(yaml).replace(yaml.find("steps: 8"), 8, "steps: 12"));
+  const std::string out2 = run_case(more, "yield_3d");
+  EXPECT_GT(count(out2, "cubic"), 0);
 }
 
 }  // namespace
