@@ -231,4 +231,43 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
   EXPECT_GT(count(out2, "cubic"), 0);
 }
 
+// The 3D tubular jacket of thesis 3.5.3 (fig. 3.18; representative geometry, see the config
+// headers) by both routes. Distributed plasticity: 28 elastic quartics at the start, runs past
+// the ultimate capacity to the 100 mm stop; cubic elements only in the yielded zones (at most
+// 10 per member by the pattern; thesis 26 + 63, measured 27 + 40). Plastic hinges: the
+// diagonals split (thesis 28 → 32 quartics; measured 30 when the run stops, just past its
+// ultimate, at 57.6 mm). The thesis finds the two routes agree up to the ultimate capacity:
+// measured 1.657 (distributed) against 1.676 (hinges, +1.1 %), asked within 3 % (the hinge
+// route ignores the spread of yield before full plasticity; the K-frame's hinge route is +9 %
+// because its capacity is one brace's buckling, here the legs' frame action after the first
+// brace buckles governs). The first limit point, brace 18's buckling, shows the hinge route's
+// overestimate: 1.310 against 1.186 (+10 %, as the K-frame's), asked between +3 % and +20 %.
+TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
+  const std::string spread = run_case(source_path("configs/spread/jacket_3d.yaml"), "jacket");
+  const History hs = read_history(spread);
+  EXPECT_GT(hs.at("node21.ux").back(), 100.0);
+  const int cubics = count(spread, "cubic"), quartics = count(spread, "quartic_spread");
+  EXPECT_GE(quartics, 24);
+  EXPECT_GE(cubics, 20);
+  EXPECT_LE(cubics, 80);
+  const std::string hinge = output_path("spread_jacket_hinge");
+  run_chord("run '" + source_path("configs/plastic_hinge/jacket_3d.yaml") + "' --out '" + hinge +
+            "' --quiet");
+  const History hh = read_history(hinge);
+  EXPECT_GT(hh.at("node21.ux").back(), 55.0) << "past the first brace's buckling, near the peak";
+  EXPECT_GE(count(hinge, "quartic_hinge"), 30);
+  EXPECT_LE(count(hinge, "quartic_hinge"), 34);
+  auto peak = [](const History& h, double up_to) {
+    double top = 0.0;
+    for (std::size_t i = 0; i < h.at("node21.ux").size() && h.at("node21.ux")[i] < up_to; ++i)
+      top = std::max(top, h.at("load_factor")[i]);
+    return top;
+  };
+  const double ultimate = peak(hs, 1e9);
+  EXPECT_NEAR(peak(hh, 1e9), ultimate, 0.03 * ultimate);
+  const double first_spread = peak(hs, 25.0), first_hinge = peak(hh, 25.0);
+  EXPECT_GT(first_hinge, 1.03 * first_spread);
+  EXPECT_LT(first_hinge, 1.20 * first_spread);
+}
+
 }  // namespace
