@@ -2,10 +2,10 @@ title: Frame with flexible beam-to-column joints under a recorded ground motion 
 # Source: thesis 7.6.7.1 and Appendix B.7.1.1 (FRAME_FLEX.DAT), fig. 7.17 (N, m, kg, s).
 # A 5 m x 3 m portal, fixed bases; columns I-section flanges 350 x 25, web 350 x 15; beam
 # flanges 200 x 25, web 500 x 15; E = 210e9 N/m2 (the members stay elastic here: one quartic
-# element per member; the elasto-plastic version needs automatic subdivision, not yet in
-# chord). Lumped masses of 300 t at the beam ends, their weight 2.943e6 N applied first and
-# held. The beam meets the columns through joint elements (B.7: nodes 2-5 and 3-6, stiff
-# axial and shear, 1e12). Their moment-rotation curve is "type 2" in FRAME_FLEX.DAT, with
+# element per member; the elasto-plastic version, thesis 7.6.7.2, is
+# configs/dynamic/joint_frame_spread.yaml). Lumped masses of 300 t at the beam ends, their
+# weight 2.943e6 N applied first and held. The beam meets the columns through joint elements
+# (B.7: nodes 2-5 and 3-6, stiff axial and shear, 1e12). Their moment-rotation curve is "type 2" in FRAME_FLEX.DAT, with
 # constants 1e8, 0.1, 5e5, 1.0, 1e6 that the thesis does not define (5.3.1 describes only
 # types 1 and 3) and fig. 7.17.b is not legible; this file reads them as a symmetric
 # trilinear asymmetric_cyclic curve: k1 = 1e8 Nm/rad up to 5e5 Nm, then k2 = 0.1 k1 up to

@@ -191,8 +191,7 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::cubic::SpreadElement2d>(
       ctx.nodes(), chord, chord::beam::Quartic2d(section->elastic, chord.length(), imperfection),
-      Eigen::Vector2d(x1.x(), x1.y()), section, cells,
-      params.boolean("subdivide"));
+      Eigen::Vector2d(x1.x(), x1.y()), section, cells, params.boolean("subdivide"));
 }
 
 chord::ParamSchema spread_schema() {
@@ -249,13 +248,14 @@ void register_cubic(chord::Registry& registry) {
                        "monitoring points and a uniaxial material per point, elastic torsion; "
                        "2D and 3D (3D default orientation as elastic_beam)",
                        chord::ElementShape{2}, cubic_schema(), make_cubic);
-  registry.add_element("quartic_spread",
-                       "elastic quartic with distributed plasticity (thesis 3.4.2; type 2): one "
-                       "per member; where yield appears at the extreme fibres (eq. 3.49) it is "
-                       "replaced by cubic elements over the yielded zones of its subdivision "
-                       "pattern and quartic_spread elements between; 2D and 3D (3D: biaxial bending on "
-                       "the section's outline; default orientation as elastic_beam)",
-                       chord::ElementShape{2}, spread_schema(), make_spread);
+  registry.add_element(
+      "quartic_spread",
+      "elastic quartic with distributed plasticity (thesis 3.4.2; type 2): one "
+      "per member; where yield appears at the extreme fibres (eq. 3.49) it is "
+      "replaced by cubic elements over the yielded zones of its subdivision "
+      "pattern and quartic_spread elements between; 2D and 3D (3D: biaxial bending on "
+      "the section's outline; default orientation as elastic_beam)",
+      chord::ElementShape{2}, spread_schema(), make_spread);
 }
 
 }  // namespace

@@ -40,13 +40,13 @@ namespace chord::cubic {
 /// What the 3D quartic_spread elements of one definition share: the elastic section, the
 /// outline for the extreme-fibre yield check, and what their cubic children are made of.
 struct SpreadSection3d {
-  beam::BeamSection3d elastic;          ///< EA, EIy, EIz, GJ of the elastic quartic
-  double area = 0.0;                    ///< A
-  double inertia_y = 0.0;               ///< Iy (bending in the local x–z plane)
-  double inertia_z = 0.0;               ///< Iz (bending in the local x–y plane)
-  SectionOutline outline;               ///< rectangles and rings, from the centroid
-  double yield_stress = 0.0;            ///< f_y of the material (first yield)
-  std::vector<MonitoringPoint> points;  ///< of one Gauss section of a 3D cubic
+  beam::BeamSection3d elastic;                       ///< EA, EIy, EIz, GJ of the elastic quartic
+  double area = 0.0;                                 ///< A
+  double inertia_y = 0.0;                            ///< Iy (bending in the local x–z plane)
+  double inertia_z = 0.0;                            ///< Iz (bending in the local x–y plane)
+  SectionOutline outline;                            ///< rectangles and rings, from the centroid
+  double yield_stress = 0.0;                         ///< f_y of the material (first yield)
+  std::vector<MonitoringPoint> points;               ///< of one Gauss section of a 3D cubic
   std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
 
   /// Largest |σ| on the outline for the linear stress σ(y, z) = F/A − y·Mz/Iz − z·My/Iy:
@@ -100,7 +100,8 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
       const double Mz = beam::quartic2d_moment(L, {f(0), f(2), f(4)}, v, imp.y, x);
       const double My = beam::quartic2d_moment(L, {f(1), f(3), f(4)}, w, imp.z, x);
-      worst = std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
+      worst =
+          std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
     }
     return worst;
   }
@@ -153,10 +154,9 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       const SpreadPiece& piece = pieces[p];
       const beam::QuarticChild3d g = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
       const double lc = g.chord.initial_length();
-      const beam::ChildChordState3d st =
-          parent.child_state(triads[p], triads[p + 1], current[p], current[p + 1],
-                             (piece.a - 0.5) * L, (piece.b - 0.5) * L, lc,
-                             parent.twist() * (piece.b - piece.a));
+      const beam::ChildChordState3d st = parent.child_state(
+          triads[p], triads[p + 1], current[p], current[p + 1], (piece.a - 0.5) * L,
+          (piece.b - 0.5) * L, lc, parent.twist() * (piece.b - piece.a));
       const std::vector<int> ends{at[p], at[p + 1]};
       if (piece.cubic) {
         auto e = std::make_unique<Cubic>(

@@ -109,10 +109,11 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
       o.suppression = suppression;
       HingeLaw<Space> child_law(beam::Quartic3d(quartic.section(), lc, g.imperfection),
                                 law.surface_pointer(), o);
-      auto e = std::make_unique<HingeElement3d>(std::vector<int>{a, b}, g.chord,
-                                                std::move(child_law), g.start,
-                                                parent.initial_y(), false);
-      const beam::ChildChordState3d st = parent.child_state(tri_a, tri_b, ca, cb, xa, xb, lc, twist);
+      auto e =
+          std::make_unique<HingeElement3d>(std::vector<int>{a, b}, g.chord, std::move(child_law),
+                                           g.start, parent.initial_y(), false);
+      const beam::ChildChordState3d st =
+          parent.child_state(tri_a, tri_b, ca, cb, xa, xb, lc, twist);
       e->local().set_plastic_state(child_qp, plastic, law.committed_steps());
       e->adopt(st.chord, st.y, st.q);
       return e;
@@ -132,8 +133,7 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
     r.elements.push_back({type, child(n1, nn, -0.5 * L, xd, {sup[0], 0}, {hinges[0], false}, qpa,
                                       tri1, trin, parent.end_position(0), pc, twist * frac)});
     r.elements.push_back({type, child(nn, n2, xd, 0.5 * L, {1, sup[1]}, {false, hinges[1]}, qpb,
-                                      trin, tri2, pc, parent.end_position(1),
-                                      twist * (1 - frac))});
+                                      trin, tri2, pc, parent.end_position(1), twist * (1 - frac))});
     char line[200];
     std::snprintf(line, sizeof line,
                   "plastic inside the span (phi = %.4f) at %.4g of the length from end 1 (eq. "

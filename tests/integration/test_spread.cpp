@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "run_chord.hpp"
@@ -268,6 +269,30 @@ TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
   const double first_spread = peak(hs, 25.0), first_hinge = peak(hh, 25.0);
   EXPECT_GT(first_hinge, 1.03 * first_spread);
   EXPECT_LT(first_hinge, 1.20 * first_spread);
+}
+
+// The frame with flexible joints of thesis 7.6.7.2 (Appendix B.7; El Centro at 50 % in place of
+// the unpublished record) with distributed plasticity: three elastic quartics at the start,
+// refined into cubics where and when yield appears. The joints, softening above 5e5 Nm (their
+// trilinear curve), pass at most 0.52e6 Nm into the beam (measured), below its first-yield
+// moment fy·Z = 3e8 × 3.076e-3 = 0.92e6 Nm, so only the column bases refine (measured: from
+// t = 1.54 s, 6 cubic elements over the bottom tenth of each column, 4 subdivisions); the run
+// completes to t = 5 s.
+TEST(SpreadPlasticity, JointFrameUnderGroundMotionYieldsAtTheColumnBasesOnly) {
+  const std::string out =
+      run_case(source_path("configs/dynamic/joint_frame_spread.yaml"), "joint_frame_spread");
+  EXPECT_GE(count(out, "cubic"), 2);
+  EXPECT_LE(count(out, "cubic"), 10);
+  EXPECT_EQ(count(out, "quartic_spread"), 3) << "each member keeps an elastic quartic";
+  const std::string log = read_text(out + "/progress.log");
+  EXPECT_NE(log.find("subdivision of element 1 (quartic_spread)"), std::string::npos);
+  EXPECT_NE(log.find("subdivision of element 3 (quartic_spread)"), std::string::npos);
+  EXPECT_EQ(log.find("subdivision of element 2 (quartic_spread)"), std::string::npos)
+      << "the beam, behind its joints, stays elastic";
+  double top = 0.0;
+  const History h = read_history(out);
+  for (double f : h.at("element11.f_rz")) top = std::max(top, std::abs(f));
+  EXPECT_LT(top, 0.92e6);
 }
 
 }  // namespace

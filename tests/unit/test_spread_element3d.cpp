@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "fake_refinement_context.hpp"
-
 #include <Eigen/Dense>
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
@@ -20,6 +18,7 @@
 #include "../../plugins/cubic/spread_element3d.hpp"
 #include "../../plugins/materials/bilinear_material.hpp"
 #include "../../plugins/sections/section_types.hpp"
+#include "fake_refinement_context.hpp"
 
 namespace {
 
@@ -88,8 +87,8 @@ TEST(SpreadElement3d, BiaxialYieldCheckAtTheCornersMatchesUniformBending) {
   auto bend = [&](double u) {
     const double tv = 0.5 * u * kFy * L / (kE * kD), tw = 0.5 * u * kFy * L / (kE * kB);
     Vector12d d = Vector12d::Zero();
-    d(5) = -tv, d(11) = tv;  // rz: slopes θ1y = −tv, θ2y = tv
-    d(4) = tw, d(10) = -tw;  // ry = −θz: slopes θ1z = −tw, θ2z = tw
+    d(5) = -tv, d(11) = tv;            // rz: slopes θ1y = −tv, θ2y = tv
+    d(4) = tw, d(10) = -tw;            // ry = −θz: slopes θ1z = −tw, θ2z = tw
     for (int it = 0; it < 20; ++it) {  // end 2 moved axially to cancel the bowing's tension
       trial(e, d);
       d(6) -= e.trial_chord_force()(4) * L / e.local().section().EA;
@@ -175,8 +174,8 @@ double moment_error(double L, double EI, const Eigen::Vector3d& f,
 // the end moments.
 TEST(SpreadElement3d, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   const Eigen::Vector3d x1(0, 0, 0), x2(3000, 2000, 1500), orient(0, 0, 1);
-  Member m = member(x1, x2, orient, {1, 2, 3, 2, 1, 1, 2, 3, 2, 1}, {3.0, 4.0, 3.0},
-                    {-2.0, -2.5, -2.0});
+  Member m =
+      member(x1, x2, orient, {1, 2, 3, 2, 1, 1, 2, 3, 2, 1}, {3.0, 4.0, 3.0}, {-2.0, -2.5, -2.0});
   SpreadElement3d& e = *m.element;
   const double L = (x2 - x1).norm();
   const Eigen::Vector3d e0 = (x2 - x1) / L;
@@ -208,9 +207,9 @@ TEST(SpreadElement3d, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   const Eigen::Vector2d t = e.local().committed_t();
   const auto& sec = e.local().section();
   const auto& imp = e.local().imperfection();
-  const double error = std::max(
-      moment_error(L, sec.EIz, {fc(0), fc(2), fc(4)}, {qc(0), qc(2), t(0)}, imp.y),
-      moment_error(L, sec.EIy, {fc(1), fc(3), fc(4)}, {qc(1), qc(3), t(1)}, imp.z));
+  const double error =
+      std::max(moment_error(L, sec.EIz, {fc(0), fc(2), fc(4)}, {qc(0), qc(2), t(0)}, imp.y),
+               moment_error(L, sec.EIy, {fc(1), fc(3), fc(4)}, {qc(1), qc(3), t(1)}, imp.z));
   const double M = parent.segment<3>(3).norm() + parent.segment<3>(9).norm();
   const double F = std::abs(fc(4));
   ASSERT_GT(F, 0.0);

@@ -187,15 +187,11 @@ class Quartic3dSubdivision {
   ChildChordState3d child_state(const Triad3d& tri_a, const Triad3d& tri_b,
                                 const Eigen::Vector3d& ca, const Eigen::Vector3d& cb, double xa,
                                 double xb, double lc, double twist) const {
-    const double dy =
-        (quartic2d_shape(L_, v0_.y, xb) - quartic2d_shape(L_, v0_.y, xa)) / (xb - xa);
-    const double dz =
-        (quartic2d_shape(L_, v0_.z, xb) - quartic2d_shape(L_, v0_.z, xa)) / (xb - xa);
+    const double dy = (quartic2d_shape(L_, v0_.y, xb) - quartic2d_shape(L_, v0_.y, xa)) / (xb - xa);
+    const double dz = (quartic2d_shape(L_, v0_.z, xb) - quartic2d_shape(L_, v0_.z, xa)) / (xb - xa);
     const auto [y, z] = axes_at(fraction(0.5 * (xa + xb)));
     const Eigen::Matrix3d tilt = smallest_rotation(xc_, (xc_ + dy * y + dz * z).normalized());
-    auto turned = [&](const Triad3d& t) {
-      return Triad3d{tilt * t[0], tilt * t[1], tilt * t[2]};
-    };
+    auto turned = [&](const Triad3d& t) { return Triad3d{tilt * t[0], tilt * t[1], tilt * t[2]}; };
     ChildChordState3d s;
     s.chord = cb - ca;
     const Eigen::Vector3d x = s.chord.normalized();
