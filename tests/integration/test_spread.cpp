@@ -2,12 +2,13 @@
 // quartic_spread elements that turn into cubic elements where yield appears. The K-frame of
 // Appendix B.5.2 (thesis 7.6.4: experiment 0.523 MN, ADAPTIC +0.2 %, final mesh 6 quartic +
 // 32 cubic), the same frame meshed finely with cubic elements from the start, the two-bay
-// frame of 3.5.2 (7 quartic + 24 cubic at the end; plastic theory 1.000186), and a run that
-// stays elastic.
+// frame of 3.5.2 (7 quartic + 24 cubic at the end; plastic theory 1.000186), runs that stay
+// elastic (2D and 3D), and the K-frame as a space frame (3D quartic_spread).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "run_chord.hpp"
@@ -147,9 +148,10 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
   EXPECT_GT(count(out2, "cubic"), 0);
 }
 
-// quartic_spread needs a material with a yield stress (else it would never refine), and is
-// 2D only: both are input errors (exit code 2) naming the place.
-TEST(SpreadPlasticity, ElasticMaterialOr3dIsAnInputError) {
+// quartic_spread needs a material with a yield stress (else it would never refine): an input
+// error (exit code 2) naming the place. In 3D the element is accepted; a 2D imperfection list
+// there is an input error.
+TEST(SpreadPlasticity, ElasticMaterialOr2dImperfectionIn3dIsAnInputError) {
   const std::string yaml = R"(dimension: 2
 materials:
   steel: {type: elastic, E: 2.1e11}
@@ -171,13 +173,126 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 1}]}
   std::string three = yaml;
   three.replace(three.find("dimension: 2"), 12, "dimension: 3");
   three.replace(three.find("type: elastic, E: 2.1e11"), 24,
-                "type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.0");
+                "type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.0, nu: 0.3");
   three.replace(three.find("[0, 0], 2: [2, 0]"), 17, "[0, 0, 0], 2: [2, 0, 0]");
   three.replace(three.find("dofs: [ux, uy, rz]"), 18, "dofs: [ux, uy, uz, rx, ry, rz]");
-  const std::string file3 = write_file("spread_3d.yaml", three);
-  r = run_chord("check '" + file3 + "'");
+  r = run_chord("check '" + write_file("spread_3d.yaml", three) + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  three.replace(three.find("nodes: [1, 2]}"), 14, "nodes: [1, 2], imperfection: [1, 2, 1]}");
+  r = run_chord("check '" + write_file("spread_3d_imperfection.yaml", three) + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("2D only"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("in 3D give {y:"), std::string::npos) << r.output;
+}
+
+// The K-frame as a space frame (configs/spread/k_frame_3d.yaml: 3D quartic_spread elements,
+// biaxial yield check on the tube's outline, 3D cubics with ring monitoring points, the new
+// nodes free out of plane) follows the 2D run: the same peak and the same final mesh. The
+// mechanics are the same in-plane (same monitoring points on the ring, same patterns); what
+// may differ is the automatic step sequence, so the peak is asked within 0.2 % (measured
+// 3e-6 relative: 0.524619 against 0.524621) and the counts within the 2D test's ranges
+// (measured 6 + 29 in both).
+TEST(SpreadPlasticity, KFrameAsASpaceFrameGivesThe2dPeakAndMesh) {
+  const std::string out2 = run_case(source_path("configs/spread/k_frame.yaml"), "k_frame_2d_ref");
+  const std::string out3 = run_case(source_path("configs/spread/k_frame_3d.yaml"), "k_frame_3d");
+  const History h3 = read_history(out3);
+  EXPECT_LT(h3.at("node4.uy").back(), -300.0);
+  const double peak2 = kframe_peak(read_history(out2));
+  EXPECT_NEAR(kframe_peak(h3), peak2, 0.002 * peak2);
+  EXPECT_EQ(count(out3, "quartic_spread"), count(out2, "quartic_spread"));
+  EXPECT_GE(count(out3, "cubic"), 24);
+  EXPECT_LE(count(out3, "cubic"), 40);
+  EXPECT_NE(read_text(out3 + "/progress.log").find("eq. 3.49 biaxial"), std::string::npos);
+}
+
+// No subdivision in a 3D run that stays elastic: a fixed-ended beam loaded at mid-span in
+// both local planes, each load giving half the yield stress at the ends' extreme fibres per
+// unit load factor (PL/8 = 0.5·fy·Z per plane, Z = bd²/6 about z and db²/6 about y), run to
+// 0.8: 80 % of first yield at the worst corner. Beyond first yield (to 1.2 times) it refines.
+TEST(SpreadPlasticity, ElasticRunNeverSubdividesIn3d) {
+  const std::string yaml = R"(dimension: 3
+materials:
+  steel: {type: bilinear, E: 2.1e11, fy: 2.5e8, hardening: 0.001, nu: 0.3}
+sections:
+  bar: {type: rectangular, material: steel, width: 0.1, depth: 0.2}
+nodes: {1: [0, 0, 0], 2: [2, 0, 0], 3: [4, 0, 0]}
+elements:
+  - {id: 1, type: quartic_spread, section: bar, nodes: [1, 2], orientation: [0, 1, 0]}
+  - {id: 2, type: quartic_spread, section: bar, nodes: [2, 3], orientation: [0, 1, 0]}
+restraints: [{node: 1, dofs: [ux, uy, uz, rx, ry, rz]}, {node: 3, dofs: [ux, uy, uz, rx, ry, rz]}]
+loads: {reference: [{node: 2, dof: uy, force: -166666.67}, {node: 2, dof: uz, force: -83333.33}]}
+analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
+)";
+  const std::string out = run_case(write_file("spread_elastic_3d.yaml", yaml), "elastic_3d");
+  EXPECT_EQ(summary_field(out, "subdivisions"), "0");
+  EXPECT_EQ(count(out, "quartic_spread"), 2);
+  EXPECT_EQ(count(out, "cubic"), 0);
+  const std::string more = write_file(
+      "spread_yield_3d.yaml", std::string(yaml).replace(yaml.find("steps: 8"), 8, "steps: 12"));
+  const std::string out2 = run_case(more, "yield_3d");
+  EXPECT_GT(count(out2, "cubic"), 0);
+}
+
+// The 3D tubular jacket of thesis 3.5.3 (fig. 3.18; representative geometry, see the config
+// headers) by both routes. Distributed plasticity: 28 elastic quartics at the start, runs past
+// the ultimate capacity to the 100 mm stop; cubic elements only in the yielded zones (at most
+// 10 per member by the pattern; thesis 26 + 63, measured 27 + 40). Plastic hinges: the
+// diagonals split (thesis 28 → 32 quartics; measured 30 when the run stops, just past its
+// ultimate, at 57.6 mm). The thesis finds the two routes agree up to the ultimate capacity:
+// measured 1.657 (distributed) against 1.676 (hinges, +1.1 %), asked within 3 % (the hinge
+// route ignores the spread of yield before full plasticity; the K-frame's hinge route is +9 %
+// because its capacity is one brace's buckling, here the legs' frame action after the first
+// brace buckles governs). The first limit point, brace 18's buckling, shows the hinge route's
+// overestimate: 1.310 against 1.186 (+10 %, as the K-frame's), asked between +3 % and +20 %.
+TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
+  const std::string spread = run_case(source_path("configs/spread/jacket_3d.yaml"), "jacket");
+  const History hs = read_history(spread);
+  EXPECT_GT(hs.at("node21.ux").back(), 100.0);
+  const int cubics = count(spread, "cubic"), quartics = count(spread, "quartic_spread");
+  EXPECT_GE(quartics, 24);
+  EXPECT_GE(cubics, 20);
+  EXPECT_LE(cubics, 80);
+  const std::string hinge = output_path("spread_jacket_hinge");
+  run_chord("run '" + source_path("configs/plastic_hinge/jacket_3d.yaml") + "' --out '" + hinge +
+            "' --quiet");
+  const History hh = read_history(hinge);
+  EXPECT_GT(hh.at("node21.ux").back(), 55.0) << "past the first brace's buckling, near the peak";
+  EXPECT_GE(count(hinge, "quartic_hinge"), 30);
+  EXPECT_LE(count(hinge, "quartic_hinge"), 34);
+  auto peak = [](const History& h, double up_to) {
+    double top = 0.0;
+    for (std::size_t i = 0; i < h.at("node21.ux").size() && h.at("node21.ux")[i] < up_to; ++i)
+      top = std::max(top, h.at("load_factor")[i]);
+    return top;
+  };
+  const double ultimate = peak(hs, 1e9);
+  EXPECT_NEAR(peak(hh, 1e9), ultimate, 0.03 * ultimate);
+  const double first_spread = peak(hs, 25.0), first_hinge = peak(hh, 25.0);
+  EXPECT_GT(first_hinge, 1.03 * first_spread);
+  EXPECT_LT(first_hinge, 1.20 * first_spread);
+}
+
+// The frame with flexible joints of thesis 7.6.7.2 (Appendix B.7; El Centro at 50 % in place of
+// the unpublished record) with distributed plasticity: three elastic quartics at the start,
+// refined into cubics where and when yield appears. The joints, softening above 5e5 Nm (their
+// trilinear curve), pass at most 0.52e6 Nm into the beam (measured), below its first-yield
+// moment fy·Z = 3e8 × 3.076e-3 = 0.92e6 Nm, so only the column bases refine (measured: from
+// t = 1.54 s, 6 cubic elements over the bottom tenth of each column, 4 subdivisions); the run
+// completes to t = 5 s.
+TEST(SpreadPlasticity, JointFrameUnderGroundMotionYieldsAtTheColumnBasesOnly) {
+  const std::string out =
+      run_case(source_path("configs/dynamic/joint_frame_spread.yaml"), "joint_frame_spread");
+  EXPECT_GE(count(out, "cubic"), 2);
+  EXPECT_LE(count(out, "cubic"), 10);
+  EXPECT_EQ(count(out, "quartic_spread"), 3) << "each member keeps an elastic quartic";
+  const std::string log = read_text(out + "/progress.log");
+  EXPECT_NE(log.find("subdivision of element 1 (quartic_spread)"), std::string::npos);
+  EXPECT_NE(log.find("subdivision of element 3 (quartic_spread)"), std::string::npos);
+  EXPECT_EQ(log.find("subdivision of element 2 (quartic_spread)"), std::string::npos)
+      << "the beam, behind its joints, stays elastic";
+  double top = 0.0;
+  const History h = read_history(out);
+  for (double f : h.at("element11.f_rz")) top = std::max(top, std::abs(f));
+  EXPECT_LT(top, 0.92e6);
 }
 
 }  // namespace
