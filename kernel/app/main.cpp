@@ -12,11 +12,10 @@
 #include <chord/run_settings.hpp>
 #include <chord/version.hpp>
 #include <chord/yaml_reader.hpp>
-
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,7 +24,8 @@ namespace {
 using namespace chord;
 
 void usage(std::ostream& out) {
-  out << "chord " CHORD_VERSION_STRING " — nonlinear analysis of framed structures\n\n"
+  out << "chord " CHORD_VERSION_STRING
+         " — nonlinear analysis of framed structures\n\n"
          "usage:\n"
          "  chord run FILE.yaml [--out DIR] [--quiet] [--checkpoint-every N]\n"
          "      [--threads N] [--solver NAME]           run an analysis (a checkpoint every N "
@@ -191,9 +191,10 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
   if ((needs_file || needs_name) && positional.size() != 2) {
-    std::cerr << "chord " << options.command << ": expected one " << (needs_file                        ? "FILE"
-                                                       : options.command == "resume" ? "RESULTS_DIR"
-                                                                                     : "NAME")
+    std::cerr << "chord " << options.command << ": expected one "
+              << (needs_file                    ? "FILE"
+                  : options.command == "resume" ? "RESULTS_DIR"
+                                                : "NAME")
               << "\n";
     return exit_bad_input;
   }
@@ -216,7 +217,8 @@ int main(int argc, char** argv) {
       }
       return exit_success;
     }
-    if (options.command == "resume") return resume(positional[1], options.quiet, libraries, registry);
+    if (options.command == "resume")
+      return resume(positional[1], options.quiet, libraries, registry);
     if (options.command == "batch")
       return run_batch(BatchOptions{options.file, options.out, options.jobs, options.quiet},
                        libraries, registry);

@@ -1,10 +1,9 @@
-#include <chord/checkpoint.hpp>
-#include <chord/version.hpp>
-
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chord/checkpoint.hpp>
+#include <chord/version.hpp>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -32,7 +31,8 @@ void write_all(int fd, const std::string& bytes, const std::filesystem::path& pa
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
+    if (n <= 0)
+      throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
     done += static_cast<std::size_t>(n);
   }
 }
@@ -56,7 +56,8 @@ void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& 
   const std::filesystem::path path = checkpoint_path(directory);
   const std::filesystem::path tmp = directory / "checkpoint.bin.tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write '" + tmp.string() + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("cannot write '" + tmp.string() + "': " + std::strerror(errno));
   try {
     write_all(fd, bytes, tmp);
     if (::fsync(fd) != 0) throw std::runtime_error("cannot flush '" + tmp.string() + "' to disk");
@@ -85,7 +86,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& directory) {
   os << in.rdbuf();
   const std::string bytes = os.str();
   const std::string what = "checkpoint '" + path.string() + "'";
-  if (bytes.size() < sizeof kMagic + 8 || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+  if (bytes.size() < sizeof kMagic + 8 ||
+      bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
     throw CheckpointError(what + ": not a chord checkpoint");
   const std::string signed_part = bytes.substr(0, bytes.size() - 8);
   std::uint64_t stored = 0;
@@ -96,7 +98,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& directory) {
   std::uint32_t format = 0;
   std::int32_t abi = 0;
   reader(format, abi);
-  if (format != kFormat) reader.fail("format " + std::to_string(format) + ", this chord reads " + std::to_string(kFormat));
+  if (format != kFormat)
+    reader.fail("format " + std::to_string(format) + ", this chord reads " +
+                std::to_string(kFormat));
   if (abi != CHORD_ABI_TAG)
     reader.fail("written by a chord build of ABI tag " + std::to_string(abi) + ", this one is " +
                 std::to_string(CHORD_ABI_TAG));

@@ -1,6 +1,5 @@
 #include <chord/describe.hpp>
 #include <chord/run_settings.hpp>
-
 #include <iomanip>
 #include <sstream>
 #include <utility>
@@ -57,11 +56,12 @@ void schema_table(std::ostream& out, const ParamSchema& schema) {
   out << "| key | type | default | meaning |\n| --- | --- | --- | --- |\n";
   for (const ParamSpec& s : schema.specs()) {
     std::string type = to_string(s.type);
-    if (s.min) type += std::string(s.min_exclusive ? ", > " : ", >= ") + markdown_cell([&] {
-      std::ostringstream os;
-      os << *s.min;
-      return os.str();
-    }());
+    if (s.min)
+      type += std::string(s.min_exclusive ? ", > " : ", >= ") + markdown_cell([&] {
+                std::ostringstream os;
+                os << *s.min;
+                return os.str();
+              }());
     std::string def = s.required ? "required" : s.default_text ? "`" + *s.default_text + "`" : "—";
     std::string meaning = s.description;
     if (!s.allowed.empty()) {
@@ -92,7 +92,9 @@ void reference_markdown(std::ostream& out, const Registry& registry) {
       const RegistryEntry* e = registry.find(kind, name);
       out << "### `" << name << "` (" << to_string(kind) << ")\n\n" << e->description << "\n\n";
       if (kind == PluginKind::element)
-        out << "Nodes: " << e->shape.nodes << (e->shape.nodes == 1 ? " (`node: id`)" : " (`nodes: [...]` or `connect: [[...], ...]`)")
+        out << "Nodes: " << e->shape.nodes
+            << (e->shape.nodes == 1 ? " (`node: id`)"
+                                    : " (`nodes: [...]` or `connect: [[...], ...]`)")
             << "; also `id`, `type`.\n\n";
       schema_table(out, e->schema);
     }

@@ -5,12 +5,18 @@ namespace chord {
 
 std::string to_string(PluginKind kind) {
   switch (kind) {
-    case PluginKind::element: return "element";
-    case PluginKind::material: return "material";
-    case PluginKind::section: return "section";
-    case PluginKind::integrator: return "integrator";
-    case PluginKind::joint_curve: return "joint curve";
-    case PluginKind::solver: return "solver";
+    case PluginKind::element:
+      return "element";
+    case PluginKind::material:
+      return "material";
+    case PluginKind::section:
+      return "section";
+    case PluginKind::integrator:
+      return "integrator";
+    case PluginKind::joint_curve:
+      return "joint curve";
+    case PluginKind::solver:
+      return "solver";
   }
   return "?";
 }

@@ -13,10 +13,18 @@ std::string json_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buffer[8];
@@ -46,7 +54,9 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory,
       display_(std::cout, ProgressDisplay::mode_for_stdout(quiet)) {
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
-  if (ec) throw std::runtime_error("cannot create results folder '" + directory_.string() + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create results folder '" + directory_.string() +
+                             "': " + ec.message());
   history_.open(directory_ / "history.csv");
   progress_.open(directory_ / "progress.log");
   if (!history_ || !progress_)
@@ -107,8 +117,8 @@ void ResultsWriter::write_step(const HistoryRow& row) {
 void ResultsWriter::enable_vtk(int every, int segments) {
   vtk_every_ = std::max(1, every);
   vtk_segments_ = segments;
-  vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd",
-                                     segments, !resumed_.has_value());
+  vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd", segments,
+                                     !resumed_.has_value());
   if (resumed_) vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
 }
 

@@ -8,11 +8,11 @@
 #include <chord/static_analysis.hpp>
 #include <chord/time_history.hpp>
 #include <chord/version.hpp>
+#include <chrono>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
-#include <chrono>
-#include <map>
 #include <vector>
 
 namespace chord {
@@ -142,13 +142,14 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
       StateWriter probe;
       if (!e.element->save_state(probe))
         throw InputError(e.mark, "element " + std::to_string(e.id),
-                         "type '" + e.type + "' cannot be checkpointed (its plugin does not save "
-                         "its state): run without --checkpoint-every");
+                         "type '" + e.type +
+                             "' cannot be checkpointed (its plugin does not save "
+                             "its state): run without --checkpoint-every");
     }
   if (resume && header.analysis != settings.type)
     throw InputError(SourceMark{file, 0, 0}, "checkpoint",
-                     "the checkpoint is of a " + header.analysis + " analysis, the run file asks for " +
-                         settings.type);
+                     "the checkpoint is of a " + header.analysis +
+                         " analysis, the run file asks for " + settings.type);
   std::unique_ptr<ResultsWriter> writer =
       resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
              : std::make_unique<ResultsWriter>(directory, tracks, quiet);
@@ -166,10 +167,11 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   if (!resume) {
     results.log("chord " CHORD_VERSION_STRING ": " + file +
                 (settings.title.empty() ? "" : " — " + settings.title));
-    results.log(std::to_string(model.num_nodes()) + " nodes, " +
-                std::to_string(model.elements().size()) + " elements; results in " +
-                directory.string() +
-                (header.every > 0 ? "; a checkpoint every " + std::to_string(header.every) + " steps" : ""));
+    results.log(
+        std::to_string(model.num_nodes()) + " nodes, " + std::to_string(model.elements().size()) +
+        " elements; results in " + directory.string() +
+        (header.every > 0 ? "; a checkpoint every " + std::to_string(header.every) + " steps"
+                          : ""));
   }
   auto finish = [&] {
     summary.elements.clear();

@@ -1,7 +1,6 @@
+#include <algorithm>
 #include <chord/model_builder.hpp>
 #include <chord/run_settings.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -135,9 +134,11 @@ const ParamSchema& curve_schema() {
     s.optional("format", ParamType::string, "peer_at2",
                "peer_at2 (PEER strong-motion AT2 record) or two_column (time value per line)")
         .allowed({"peer_at2", "two_column"});
-    s.optional("scale", ParamType::real, "1.0", "factor on the curve's values (e.g. 9.81: g to m/s²)");
-    s.optional_no_default("sine", ParamType::any,
-                          "a harmonic curve {omega, phase (default 0)}: scale·sin(omega·t + phase)");
+    s.optional("scale", ParamType::real, "1.0",
+               "factor on the curve's values (e.g. 9.81: g to m/s²)");
+    s.optional_no_default(
+        "sine", ParamType::any,
+        "a harmonic curve {omega, phase (default 0)}: scale·sin(omega·t + phase)");
     return s;
   }();
   return schema;
@@ -179,7 +180,8 @@ std::vector<StopCondition> read_stops(const Value& list, const Model& model,
     } else if (const Value* d = item.find("displacement")) {
       for (const auto& [k, v] : item.entries())
         if (k != "node" && k != "dof" && k != "displacement")
-          throw InputError(item.key_mark(k), entity, "unknown key '" + k + "' in a displacement stop");
+          throw InputError(item.key_mark(k), entity,
+                           "unknown key '" + k + "' in a displacement stop");
       c.quantity = StopCondition::Quantity::displacement;
       c.freedom = read_freedom(item, model, entity);
       std::tie(c.lower, c.upper) = read_range(*d, entity);
@@ -201,7 +203,9 @@ Phase read_phase(const Value& v, int number, const Model& model) {
   phase.mark = v.mark();
   const std::string& control = p.string("control");
   const std::string& sign = p.string("sign");
-  phase.sign = sign == "load" ? SignRule::load : sign == "unload" ? SignRule::unload : SignRule::keep;
+  phase.sign = sign == "load"     ? SignRule::load
+               : sign == "unload" ? SignRule::unload
+                                  : SignRule::keep;
   if (p.has("stop")) phase.stop = read_stops(p.value("stop"), model, entity);
   auto forbid = [&](std::initializer_list<const char*> keys) {
     for (const char* k : keys)
@@ -237,8 +241,8 @@ Phase read_phase(const Value& v, int number, const Model& model) {
       if (local < 0) p.fail("dof", "unknown freedom '" + p.string("dof") + "'");
       phase.freedom = model.freedom(nodes.front(), local);
       phase.freedom2 = model.freedom(nodes.back(), local);
-      phase.label = entity + " (element displacement control, element " + std::to_string(id) +
-                    " " + p.string("dof") + ")";
+      phase.label = entity + " (element displacement control, element " + std::to_string(id) + " " +
+                    p.string("dof") + ")";
     }
     const std::size_t g = static_cast<std::size_t>(phase.freedom);
     if (model.restrained()[g] ||
@@ -266,12 +270,13 @@ SolutionSettings read_solution(const Value& v) {
   const ParamSet p = validate(solution_schema(), "solution", v);
   SolutionSettings s;
   s.iterations = static_cast<int>(p.integer("iterations"));
-  s.reformations = p.has("reformations") ? static_cast<int>(p.integer("reformations")) : s.iterations;
+  s.reformations =
+      p.has("reformations") ? static_cast<int>(p.integer("reformations")) : s.iterations;
   s.step_reduction = static_cast<int>(p.integer("step_reduction"));
   s.divergence_check_after = static_cast<int>(p.integer("divergence_check_after"));
   s.tolerance = p.real("tolerance");
   s.norm = p.string("norm") == "force" ? SolutionSettings::Norm::force
-                                        : SolutionSettings::Norm::displacement;
+                                       : SolutionSettings::Norm::displacement;
   s.max_norm = p.real("max_norm");
   s.threads = static_cast<int>(p.integer("threads"));
   if (p.has("reference")) {
@@ -279,12 +284,18 @@ SolutionSettings read_solution(const Value& v) {
     if (!r.is_map()) p.fail("reference", "expected {force, moment} or {translation, rotation}");
     for (const auto& [k, x] : r.entries()) {
       const double value = x.as_real("solution.reference");
-      if (!(value > 0.0)) throw InputError(x.mark(), "solution.reference", "'" + k + "' must be > 0");
-      if (k == "force") s.reference_force = value;
-      else if (k == "moment") s.reference_moment = value;
-      else if (k == "translation") s.reference_translation = value;
-      else if (k == "rotation") s.reference_rotation = value;
-      else throw InputError(r.key_mark(k), "solution.reference", "unknown key '" + k + "'");
+      if (!(value > 0.0))
+        throw InputError(x.mark(), "solution.reference", "'" + k + "' must be > 0");
+      if (k == "force")
+        s.reference_force = value;
+      else if (k == "moment")
+        s.reference_moment = value;
+      else if (k == "translation")
+        s.reference_translation = value;
+      else if (k == "rotation")
+        s.reference_rotation = value;
+      else
+        throw InputError(r.key_mark(k), "solution.reference", "unknown key '" + k + "'");
     }
   }
   return s;
@@ -317,7 +328,8 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
         t.kind = Track::Kind::element;
         t.element = model.element_index(id);
         if (t.element < 0)
-          throw InputError(element->mark(), "output.track", "element " + std::to_string(id) + " does not exist");
+          throw InputError(element->mark(), "output.track",
+                           "element " + std::to_string(id) + " does not exist");
         const Value* quantity = item.find("quantity");
         if (!quantity) throw InputError(item.mark(), "output.track", "'quantity' is required");
         t.quantity = quantity->as_string("output.track");
@@ -330,8 +342,8 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
           for (const auto& n : names) reported += (reported.empty() ? "" : ", ") + n;
           const std::string hint = nearest_name(t.quantity, names);
           throw InputError(quantity->mark(), "output.track",
-                           "element " + std::to_string(id) + " does not report '" + t.quantity + "'" +
-                               (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                           "element " + std::to_string(id) + " does not report '" + t.quantity +
+                               "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                                "; it reports: " + (reported.empty() ? "nothing" : reported));
         }
         t.name = "element" + std::to_string(id) + "." + t.quantity;
@@ -346,22 +358,23 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
       if (wrapped && item.entries().size() != 1)
         throw InputError(item.mark(), "output.track",
                          std::string("a ") + wrapped + " track takes only '" + wrapped + "'");
-      if (!where.is_map())
-        throw InputError(where.mark(), "output.track", "expected {node, dof}");
+      if (!where.is_map()) throw InputError(where.mark(), "output.track", "expected {node, dof}");
       for (const auto& [k, x] : where.entries())
         if (k != "node" && k != "dof")
-          throw InputError(where.key_mark(k), "output.track", "unknown key '" + k + "' (node, dof)");
+          throw InputError(where.key_mark(k), "output.track",
+                           "unknown key '" + k + "' (node, dof)");
       const std::string prefix = wrapped ? std::string(wrapped) + "." : std::string();
-      t.kind = !wrapped                          ? Track::Kind::displacement
-               : prefix == "reaction."           ? Track::Kind::reaction
-               : prefix == "velocity."           ? Track::Kind::velocity
-                                                 : Track::Kind::acceleration;
+      t.kind = !wrapped                ? Track::Kind::displacement
+               : prefix == "reaction." ? Track::Kind::reaction
+               : prefix == "velocity." ? Track::Kind::velocity
+                                       : Track::Kind::acceleration;
       t.freedom = read_freedom(where, model, "output.track");
       const int n = t.freedom / model.freedoms_per_node();
       const int k = t.freedom % model.freedoms_per_node();
       t.name = prefix + "node" + std::to_string(model.node(n).id) + "." +
                model.freedom_names()[static_cast<std::size_t>(k)];
-      if (t.kind == Track::Kind::reaction && !model.restrained()[static_cast<std::size_t>(t.freedom)])
+      if (t.kind == Track::Kind::reaction &&
+          !model.restrained()[static_cast<std::size_t>(t.freedom)])
         throw InputError(where.mark(), "output.track",
                          "a reaction needs a restrained freedom: " + t.name.substr(9) + " is free");
       if ((t.kind == Track::Kind::velocity || t.kind == Track::Kind::acceleration) &&
@@ -386,7 +399,8 @@ Curve read_curve(const std::string& name, const Value& v, const std::string& run
     if (!omega) p.fail("sine", "expected {omega: ..., phase: ...}");
     for (const auto& [k, x] : sine.entries())
       if (k != "omega" && k != "phase")
-        throw InputError(sine.key_mark(k), entity, "unknown key '" + k + "' in 'sine' (omega, phase)");
+        throw InputError(sine.key_mark(k), entity,
+                         "unknown key '" + k + "' in 'sine' (omega, phase)");
     const Value* phase = sine.find("phase");
     return Curve::harmonic(scale, omega->as_real(entity), phase ? phase->as_real(entity) : 0.0);
   }
@@ -420,11 +434,13 @@ void read_time_history(const Value& analysis, const Model& model, const Registry
                        RunSettings& s) {
   const bool dynamic = s.type == "dynamic";
   if (const Value* curves = analysis.find("curves")) {
-    if (!curves->is_map()) throw InputError(curves->mark(), "analysis", "'curves' is a map name -> curve");
+    if (!curves->is_map())
+      throw InputError(curves->mark(), "analysis", "'curves' is a map name -> curve");
     for (const auto& [name, v] : curves->entries())
       s.curves.emplace(name, read_curve(name, v, analysis.mark().file));
   }
-  if (const Value* t = analysis.find("start_time")) s.start_time = t->as_real("analysis.start_time");
+  if (const Value* t = analysis.find("start_time"))
+    s.start_time = t->as_real("analysis.start_time");
   const Value* stages = analysis.find("stages");
   if (!stages || !stages->is_sequence() || stages->items().empty())
     throw InputError(stages ? stages->mark() : analysis.mark(), "analysis",
@@ -456,9 +472,11 @@ void read_time_history(const Value& analysis, const Model& model, const Registry
   }
   if (dynamic) {
     const Value* integrator = analysis.find("integrator");
-    const Value fallback = Value::map({{"type", Value::scalar("newmark", analysis.mark())}}, analysis.mark());
+    const Value fallback =
+        Value::map({{"type", Value::scalar("newmark", analysis.mark())}}, analysis.mark());
     const Value& spec = integrator ? *integrator : fallback;
-    if (!spec.is_map()) throw InputError(spec.mark(), "analysis.integrator", "expected {type: ...}");
+    if (!spec.is_map())
+      throw InputError(spec.mark(), "analysis.integrator", "expected {type: ...}");
     const Value* type = spec.find("type");
     if (!type) throw InputError(spec.mark(), "analysis.integrator", "'type' is required");
     const std::string& name = type->as_string("analysis.integrator");
@@ -472,7 +490,8 @@ void read_time_history(const Value& analysis, const Model& model, const Registry
     s.integrator.params =
         validate(s.integrator.entry->schema, "integrator '" + name + "'", spec, {"type"});
   } else if (const Value* integrator = analysis.find("integrator")) {
-    throw InputError(integrator->mark(), "analysis", "'integrator' is used by dynamic analysis only");
+    throw InputError(integrator->mark(), "analysis",
+                     "'integrator' is used by dynamic analysis only");
   }
 }
 
@@ -484,7 +503,8 @@ SolverChoice read_solver(const Value& analysis, const Registry& registry) {
   if (!spec) {
     choice.entry = registry.find(PluginKind::solver, "frontal");
     if (choice.entry)
-      choice.params = validate(choice.entry->schema, "solver 'frontal'", Value::map({}, analysis.mark()));
+      choice.params =
+          validate(choice.entry->schema, "solver 'frontal'", Value::map({}, analysis.mark()));
     return choice;
   }
   if (!spec->is_map()) throw InputError(spec->mark(), "analysis.solver", "expected {type: ...}");
@@ -494,9 +514,9 @@ SolverChoice read_solver(const Value& analysis, const Registry& registry) {
   choice.entry = registry.find(PluginKind::solver, name);
   if (!choice.entry) {
     const std::string hint = nearest_name(name, registry.names(PluginKind::solver));
-    throw InputError(type->mark(), "analysis.solver",
-                     "unknown solver '" + name + "'" +
-                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    throw InputError(
+        type->mark(), "analysis.solver",
+        "unknown solver '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
   }
   choice.params = validate(choice.entry->schema, "solver '" + name + "'", *spec, {"type"});
   return choice;
@@ -511,21 +531,23 @@ RunSettings read_run_settings(const Value& root, const Model& model, const Regis
   if (!analysis || !analysis->is_map())
     throw InputError(analysis ? analysis->mark() : root.mark(), "analysis",
                      "an 'analysis' map with 'type' is required");
-  static const std::vector<std::string> keys{"type",   "phases",     "solution", "integrator",
-                                             "curves", "start_time", "stages",   "modes",
-                                             "solver"};
+  static const std::vector<std::string> keys{"type",       "phases", "solution",
+                                             "integrator", "curves", "start_time",
+                                             "stages",     "modes",  "solver"};
   for (const auto& [k, v] : analysis->entries())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string hint = nearest_name(k, keys);
-      throw InputError(analysis->key_mark(k), "analysis",
-                       "unknown key '" + k + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      throw InputError(
+          analysis->key_mark(k), "analysis",
+          "unknown key '" + k + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
   const Value* type = analysis->find("type");
   if (!type) throw InputError(analysis->mark(), "analysis", "'type' is required");
   s.type = type->as_string("analysis");
   if (s.type != "static" && s.type != "time_history" && s.type != "dynamic" && s.type != "eigen")
-    throw InputError(type->mark(), "analysis",
-                     "unknown analysis type '" + s.type + "' (static, time_history, dynamic, eigen)");
+    throw InputError(
+        type->mark(), "analysis",
+        "unknown analysis type '" + s.type + "' (static, time_history, dynamic, eigen)");
   auto only_for = [&](const char* key, std::initializer_list<const char*> types) {
     const Value* v = analysis->find(key);
     if (!v) return;

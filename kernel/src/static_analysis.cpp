@@ -1,11 +1,10 @@
+#include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
 #include <chord/initial_loads.hpp>
+#include <chord/static_analysis.hpp>
 #include <chord/step_reduction.hpp>
 #include <chord/subdivision.hpp>
-#include <chord/static_analysis.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -27,7 +26,6 @@ struct PhaseProgress {
   }
 };
 
-
 std::string fmt(double x, int precision = 6) {
   std::ostringstream os;
   os << std::setprecision(precision) << x;
@@ -37,8 +35,7 @@ std::string fmt(double x, int precision = 6) {
 class ProportionalLoading {
  public:
   ProportionalLoading(Model& model, const RunSettings& settings, ResultsWriter& results,
-                      RunSummary& summary, std::vector<std::size_t> order,
-                      Checkpoints& checkpoints)
+                      RunSummary& summary, std::vector<std::size_t> order, Checkpoints& checkpoints)
       : model_(model),
         settings_(settings),
         results_(results),
@@ -145,7 +142,6 @@ bool ProportionalLoading::stop_reached(const Phase& phase, std::string& which) c
   return false;
 }
 
-
 bool ProportionalLoading::choose_automatic(const Phase& phase, double dlambda_equivalent,
                                            const std::vector<int>& exclude, StepControl& control) {
   int negative = 0;
@@ -203,41 +199,42 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
   int& steps_done = progress.steps_done;
   StepControl& control = progress.control;
   ReductionLevels& levels = progress.levels;
-  if (!resumed) results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
+  if (!resumed)
+    results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
 
   if (!resumed) switch (phase.control) {
-    case Phase::Control::load:
-      control.kind = StepControl::Kind::load;
-      control.load_increment = phase.increment;
-      break;
-    case Phase::Control::displacement:
-      control.kind = StepControl::Kind::displacement;
-      control.freedom = phase.freedom;
-      control.displacement_increment = phase.increment;
-      break;
-    case Phase::Control::element_displacement:
-      control.kind = StepControl::Kind::element_displacement;
-      control.freedom = phase.freedom;
-      control.freedom2 = phase.freedom2;
-      control.displacement_increment = phase.increment;
-      break;
-    case Phase::Control::automatic: {
-      double dlambda = phase.increment != 0.0 ? phase.increment : last_dlambda_;
-      if (dlambda == 0.0) {
-        summary_.message = phase.label + ": no previous step to continue from; give 'increment'";
-        return PhaseEnd::terminated;
+      case Phase::Control::load:
+        control.kind = StepControl::Kind::load;
+        control.load_increment = phase.increment;
+        break;
+      case Phase::Control::displacement:
+        control.kind = StepControl::Kind::displacement;
+        control.freedom = phase.freedom;
+        control.displacement_increment = phase.increment;
+        break;
+      case Phase::Control::element_displacement:
+        control.kind = StepControl::Kind::element_displacement;
+        control.freedom = phase.freedom;
+        control.freedom2 = phase.freedom2;
+        control.displacement_increment = phase.increment;
+        break;
+      case Phase::Control::automatic: {
+        double dlambda = phase.increment != 0.0 ? phase.increment : last_dlambda_;
+        if (dlambda == 0.0) {
+          summary_.message = phase.label + ": no previous step to continue from; give 'increment'";
+          return PhaseEnd::terminated;
+        }
+        if (phase.sign == SignRule::unload) dlambda = -dlambda;
+        if (!choose_automatic(phase, dlambda, {}, control)) {
+          summary_.message = phase.label + ": no freedom responds to the nominal loads";
+          return PhaseEnd::terminated;
+        }
+        results_.log("  automatic control: " + freedom_label(control.freedom) +
+                     (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
+                     ", increment " + fmt(control.displacement_increment));
+        break;
       }
-      if (phase.sign == SignRule::unload) dlambda = -dlambda;
-      if (!choose_automatic(phase, dlambda, {}, control)) {
-        summary_.message = phase.label + ": no freedom responds to the nominal loads";
-        return PhaseEnd::terminated;
-      }
-      results_.log("  automatic control: " + freedom_label(control.freedom) +
-                   (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
-                   ", increment " + fmt(control.displacement_increment));
-      break;
     }
-  }
 
   int refinements = 0;               // subdivisions re-applying the current step
   std::vector<int> failed_controls;  // freedoms that failed since the last converged step
@@ -255,8 +252,8 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
         const double p = control.kind == StepControl::Kind::displacement
                              ? pU[control.freedom]
                              : pU[control.freedom2] - pU[control.freedom];
-        trial.displacement_increment =
-            std::abs(phase.increment) * s * (phase.increment < 0 ? -1.0 : 1.0) * (p < 0 ? -1.0 : 1.0);
+        trial.displacement_increment = std::abs(phase.increment) * s *
+                                       (phase.increment < 0 ? -1.0 : 1.0) * (p < 0 ? -1.0 : 1.0);
       }
       control = trial;
     }
@@ -268,7 +265,8 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
     if (!r.converged) {
       equilibrium_.revert();
       ++summary_.step_reductions;
-      results_.log_file_only("  step terminated at level " + std::to_string(level) + ": " + r.reason);
+      results_.log_file_only("  step terminated at level " + std::to_string(level) + ": " +
+                             r.reason);
       if (levels.reduce()) {
         results_.log_file_only("  step reduced to level " + std::to_string(levels.level()));
         continue;
@@ -283,17 +281,16 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
         // Continuity with the failed control at the size it failed with (level 3).
         const double dlambda =
             p != 0.0 ? control.displacement_increment * levels.scale() / p : last_dlambda_;
-        failed_controls.push_back(control.kind == StepControl::Kind::displacement
-                                      ? control.freedom
-                                      : control.freedom2);
+        failed_controls.push_back(
+            control.kind == StepControl::Kind::displacement ? control.freedom : control.freedom2);
         StepControl next;
         if (choose_automatic(phase, dlambda, failed_controls, next)) {
           control = next;
           levels.reset();
           results_.log("  control switched to " + freedom_label(control.freedom) +
                        (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
-                       ", increment " + fmt(control.displacement_increment) + " (after: " +
-                       r.reason + ")");
+                       ", increment " + fmt(control.displacement_increment) +
+                       " (after: " + r.reason + ")");
           continue;
         }
       }
@@ -303,7 +300,8 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
       return PhaseEnd::terminated;
     }
     // Automatic subdivision (3.4): refine, then re-apply this step on the new mesh.
-    if (refinements < kMaxRefinementsPerStep && subdivide_and_log(equilibrium_, results_, summary_)) {
+    if (refinements < kMaxRefinementsPerStep &&
+        subdivide_and_log(equilibrium_, results_, summary_)) {
       ++refinements;
       continue;
     }
@@ -326,7 +324,8 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
         // Increment adaptation (eq. 7.9): ΔU(s+1) = ΔU(s)·integer(4·i_max / (3·i_s)), bounded
         // to [1, 2] (the thesis's Lee's-frame output doubles the increment after 3–4 of 6
         // iterations and keeps it after 5–6); decreases come from step reduction.
-        const int factor = std::clamp(4 * settings_.solution.iterations / (3 * std::max(1, r.iterations)), 1, 2);
+        const int factor =
+            std::clamp(4 * settings_.solution.iterations / (3 * std::max(1, r.iterations)), 1, 2);
         double next = control.displacement_increment * factor;
         control.displacement_increment = next;
       }
@@ -380,7 +379,8 @@ void ProportionalLoading::run() {
   }
   summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);
   PhaseEnd end = PhaseEnd::steps_done;
-  for (std::size_t p = static_cast<std::size_t>(first_phase - 1); p < settings_.phases.size(); ++p) {
+  for (std::size_t p = static_cast<std::size_t>(first_phase - 1); p < settings_.phases.size();
+       ++p) {
     const bool resuming = checkpoints_.resume() && static_cast<int>(p) + 1 == first_phase;
     end = run_phase(settings_.phases[p], static_cast<int>(p) + 1, resuming ? &resumed : nullptr);
     summary_.max_front = std::max(summary_.max_front, equilibrium_.front().max_front_nodes);

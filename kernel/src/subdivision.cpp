@@ -1,9 +1,8 @@
 /// Automatic subdivision (thesis 3.4, 7.3.2.2): the kernel side of Element::refine.
 
+#include <algorithm>
 #include <chord/errors.hpp>
 #include <chord/subdivision.hpp>
-
-#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -26,8 +25,8 @@ class PendingNodesContext : public RefinementContext {
   Vector displacements(int node) const override { return value(node, 0); }
   Vector velocities(int node) const override { return value(node, 1); }
   Vector accelerations(int node) const override { return value(node, 2); }
-  int add_node(const Eigen::Vector3d& position, const Vector& displacement,
-               const Vector& velocity, const Vector& acceleration) override {
+  int add_node(const Eigen::Vector3d& position, const Vector& displacement, const Vector& velocity,
+               const Vector& acceleration) override {
     const int per = model_.freedoms_per_node();
     auto sized = [per](const Vector& v) { return v.size() == per ? v : Vector(Vector::Zero(per)); };
     if (displacement.size() != per)
@@ -77,12 +76,13 @@ class KernelRefinementContext final : public PendingNodesContext {
       if (seen == record_->end()) {
         std::array<Vector, 3> all;
         for (int k = 0; k < 3; ++k)
-          all[static_cast<std::size_t>(k)] =
-              values_[static_cast<std::size_t>(k)]->segment(static_cast<Eigen::Index>(node) * per, per);
+          all[static_cast<std::size_t>(k)] = values_[static_cast<std::size_t>(k)]->segment(
+              static_cast<Eigen::Index>(node) * per, per);
         record_->emplace_back(node, std::move(all));
       }
     }
-    return values_[static_cast<std::size_t>(which)]->segment(static_cast<Eigen::Index>(node) * per, per);
+    return values_[static_cast<std::size_t>(which)]->segment(static_cast<Eigen::Index>(node) * per,
+                                                             per);
   }
 
   std::array<const Vector*, 3> values_;
@@ -101,7 +101,8 @@ class ReplayRefinementContext final : public PendingNodesContext {
     for (const auto& [n, v] : values_)
       if (n == node) return v[static_cast<std::size_t>(which)];
     throw CheckpointError("checkpoint: the replayed subdivision of element " +
-                          std::to_string(element_id()) + " reads node values that were not recorded");
+                          std::to_string(element_id()) +
+                          " reads node values that were not recorded");
   }
   const KernelRefinementContext::NodeValues& values_;
 };
@@ -154,7 +155,8 @@ std::vector<std::string> Equilibrium::subdivide() {
 }
 
 std::vector<std::string> Equilibrium::apply_refinements(
-    std::vector<PendingNode>& pending, std::vector<std::pair<std::size_t, Refinement>>& refinements) {
+    std::vector<PendingNode>& pending,
+    std::vector<std::pair<std::size_t, Refinement>>& refinements) {
   auto& elements = model_.elements();
   std::vector<std::string> log;
   const int first_new = model_.num_nodes();
@@ -181,8 +183,8 @@ std::vector<std::string> Equilibrium::apply_refinements(
         line << " " << model_.node(n).id;
       }
       log.push_back(line.str());
-      children.push_back(ModelElement{id, r.elements[k].type, parent.mark,
-                                      std::move(r.elements[k].element)});
+      children.push_back(
+          ModelElement{id, r.elements[k].type, parent.mark, std::move(r.elements[k].element)});
     }
     const std::vector<std::size_t> indices = model_.replace_element(e, std::move(children));
     // The new elements take the parent's place in the frontal order (7.3.2.2).
@@ -238,9 +240,11 @@ void Equilibrium::load_state(StateReader& in) {
     std::vector<std::pair<std::size_t, Refinement>> refinements;
     for (const RefinementRecord& record : round) {
       const int e = model_.element_index(record.element_id);
-      if (e < 0) in.fail("subdivided element " + std::to_string(record.element_id) + " is not in the model");
+      if (e < 0)
+        in.fail("subdivided element " + std::to_string(record.element_id) + " is not in the model");
       Element& parent = *model_.elements()[static_cast<std::size_t>(e)].element;
-      StateReader state(record.parent_state, "state of element " + std::to_string(record.element_id));
+      StateReader state(record.parent_state,
+                        "state of element " + std::to_string(record.element_id));
       parent.load_state(state);
       state.expect_end();
       ReplayRefinementContext context(model_, record.node_values, pending, record.element_id);
@@ -254,7 +258,8 @@ void Equilibrium::load_state(StateReader& in) {
   }
   journal_ = std::move(journal);
   if (nodes != model_.num_nodes())
-    in.fail("the mesh has " + std::to_string(model_.num_nodes()) + " nodes after the replayed subdivisions, the checkpoint " + std::to_string(nodes));
+    in.fail("the mesh has " + std::to_string(model_.num_nodes()) +
+            " nodes after the replayed subdivisions, the checkpoint " + std::to_string(nodes));
   auto sized = [&](Vector& v, const char* what) {
     in(v);
     if (v.size() != model_.num_freedoms()) in.fail(std::string(what) + " of the wrong size");
@@ -307,10 +312,10 @@ void Equilibrium::grow_freedoms() {
     v.conservativeResize(n);
     for (Eigen::Index i = old; i < n; ++i) v[i] = 0.0;
   };
-  for (Vector* v : {&U_, &Uc_, &Fc_, &V_, &A_, &Vc_, &Ac_, &load_.base_force,
-                    &load_.base_displacement, &load_.nominal_force, &load_.nominal_displacement,
-                    &families_.internal, &families_.damping, &families_.inertia,
-                    &families_c_.internal, &families_c_.damping, &families_c_.inertia})
+  for (Vector* v :
+       {&U_, &Uc_, &Fc_, &V_, &A_, &Vc_, &Ac_, &load_.base_force, &load_.base_displacement,
+        &load_.nominal_force, &load_.nominal_displacement, &families_.internal, &families_.damping,
+        &families_.inertia, &families_c_.internal, &families_c_.damping, &families_c_.inertia})
     grow(*v);
   fixed_ = model_.restrained();
   rotation_.resize(static_cast<std::size_t>(n));

@@ -1,11 +1,10 @@
+#include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/step_reduction.hpp>
 #include <chord/subdivision.hpp>
 #include <chord/time_history.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -180,8 +179,8 @@ void TimeStepping::run() {
   for (const VaryingLoad& l : model_.varying_loads()) {
     if (l.kind != VaryingLoad::Kind::force) continue;
     const double peak = settings_.curves.at(l.curve).peak();
-    double& target = model_.is_rotation(l.freedom % model_.freedoms_per_node()) ? largest_moment
-                                                                                : largest_force;
+    double& target =
+        model_.is_rotation(l.freedom % model_.freedoms_per_node()) ? largest_moment : largest_force;
     target = std::max(target, std::abs(l.value) * peak);
   }
   if (!checkpoint) equilibrium_.default_references(largest_force, largest_moment);
@@ -194,9 +193,11 @@ void TimeStepping::run() {
     Vector acceleration = Vector::Zero(model_.num_freedoms());
     for (const VaryingLoad& l : model_.varying_loads())
       if (l.kind == VaryingLoad::Kind::acceleration)
-        acceleration[l.freedom] += l.value * settings_.curves.at(l.curve).value(settings_.start_time);
+        acceleration[l.freedom] +=
+            l.value * settings_.curves.at(l.curve).value(settings_.start_time);
     if (!checkpoint) equilibrium_.set_kinematics(velocity, acceleration);
-    if (!checkpoint) results_.log("dynamic analysis, integrator " + settings_.integrator.entry->name);
+    if (!checkpoint)
+      results_.log("dynamic analysis, integrator " + settings_.integrator.entry->name);
   } else if (!checkpoint) {
     results_.log("static time-history analysis");
   }
@@ -206,7 +207,8 @@ void TimeStepping::run() {
   progress.time = settings_.start_time;
   bool resumed = false;
   if (checkpoint) {
-    StateReader in(checkpoint->body, "checkpoint of step " + std::to_string(checkpoint->header.step));
+    StateReader in(checkpoint->body,
+                   "checkpoint of step " + std::to_string(checkpoint->header.step));
     in(progress, step_, summary_);
     equilibrium_.load_state(in);
     if (integrator_) integrator_->load_state(in);

@@ -114,10 +114,10 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
   // Files of an earlier run with the same name would look like part of this series.
   if (remove_old)
     for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind(name_ + "_", 0) == 0 && entry.path().extension() == ".vtu")
-      std::filesystem::remove(entry.path(), ec);
-  }
+      const std::string file = entry.path().filename().string();
+      if (file.rfind(name_ + "_", 0) == 0 && entry.path().extension() == ".vtu")
+        std::filesystem::remove(entry.path(), ec);
+    }
   const std::filesystem::path base = collection_.parent_path();
   relative_folder_ =
       std::filesystem::relative(folder_, base.empty() ? std::filesystem::current_path() : base, ec)
@@ -130,7 +130,8 @@ void VtkSeries::restore(const std::string& text, int files) {
   files_ = files;
   if (text.empty()) return;
   const std::string closing = "  </Collection>\n</VTKFile>\n";
-  if (text.size() < closing.size() || text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
+  if (text.size() < closing.size() ||
+      text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
     throw std::runtime_error("checkpoint: the saved ParaView collection is not complete");
   collection_file_.open(collection_, std::ios::out | std::ios::trunc);
   if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");

@@ -17,13 +17,12 @@
 /// step, so M·a and C·v are linear in the trial and their tangents exact. Lengths are the
 /// initial ones (the total mass m·L0 is conserved).
 
+#include <Eigen/Core>
 #include <chord/context.hpp>
 #include <chord/element.hpp>
 #include <chord/params.hpp>
 #include <chord/section.hpp>
 #include <chord/value.hpp>
-
-#include <Eigen/Core>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -405,8 +404,8 @@ inline std::unique_ptr<Element> make_dashpot(const ElementContext& ctx, const Pa
   const std::size_t translations = dim == 2 ? 2 : 3;
   if (c.size() != m && c.size() != translations)
     p.fail("c", "needs " + std::to_string(m) + " values (one per freedom) or the " +
-                    std::to_string(translations) + " translational ones in " +
-                    std::to_string(dim) + "D, found " + std::to_string(c.size()));
+                    std::to_string(translations) + " translational ones in " + std::to_string(dim) +
+                    "D, found " + std::to_string(c.size()));
   Vector constants = Vector::Zero(static_cast<Eigen::Index>(m));
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!(c[k] >= 0.0)) p.fail("c", "damping constants must be >= 0");
@@ -455,8 +454,9 @@ inline std::unique_ptr<Element> make_rayleigh(const ElementContext& ctx, const P
         const std::string& k = kind->as_string(entity);
         if (k != "mass" && k != "stiffness")
           p.fail("damping", "'proportional' is mass or stiffness, found '" + k + "'");
-        c = rayleigh_constants(ratio->as_real(entity), omega->as_real(entity),
-                               k == "mass" ? RayleighProportion::mass : RayleighProportion::stiffness);
+        c = rayleigh_constants(
+            ratio->as_real(entity), omega->as_real(entity),
+            k == "mass" ? RayleighProportion::mass : RayleighProportion::stiffness);
       }
       a1 = c.a1;
       a2 = c.a2;
@@ -486,8 +486,7 @@ inline std::unique_ptr<Element> make_rayleigh(const ElementContext& ctx, const P
       c_local += a2 * Matrix(linear::local_stiffness_2d(r.E, r.A, r.Iz, L));
     } else {
       if (!(r.Iy > 0.0)) p.fail("section", where + "has no positive Iy (needed in 3D)");
-      if (!(r.G >= 0.0) || !(r.J >= 0.0))
-        p.fail("section", where + "has a negative G or J");
+      if (!(r.G >= 0.0) || !(r.J >= 0.0)) p.fail("section", where + "has a negative G or J");
       c_local += a2 * Matrix(linear::local_stiffness_3d(r.E, r.G, r.A, r.Iy, r.Iz, r.J, L));
     }
   }

@@ -192,9 +192,8 @@ inline std::unique_ptr<Element> make_elastic_beam(const ElementContext& ctx, con
   if (!(r.Iy > 0.0)) p.fail("section", where + "has no positive Iy (needed in 3D)");
   if (!(r.J > 0.0)) p.fail("section", where + "has no positive torsion constant J (needed in 3D)");
   if (!(r.G > 0.0)) p.fail("section", where + "has no positive shear modulus G (needed in 3D)");
-  return std::make_unique<ElasticBeam>(nodes, 3,
-                                       local_stiffness_3d(r.E, r.G, r.A, r.Iy, r.Iz, r.J, L),
-                                       member_axes(ctx, p, x1, x2));
+  return std::make_unique<ElasticBeam>(
+      nodes, 3, local_stiffness_3d(r.E, r.G, r.A, r.Iy, r.Iz, r.J, L), member_axes(ctx, p, x1, x2));
 }
 
 inline std::unique_ptr<Element> make_spring(const ElementContext& ctx, const ParamSet& p) {

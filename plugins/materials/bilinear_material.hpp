@@ -88,8 +88,7 @@ inline ParamSchema bilinear_material_schema() {
   ParamSchema schema;
   schema.required("E", ParamType::real, "Young's modulus").positive();
   schema
-      .required("fy", ParamType::real,
-                "initial yield stress (half the width of the elastic range)")
+      .required("fy", ParamType::real, "initial yield stress (half the width of the elastic range)")
       .positive();
   schema
       .required("hardening", ParamType::real,

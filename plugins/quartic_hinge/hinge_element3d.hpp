@@ -12,6 +12,7 @@
 /// eq. 2.12), chord displacements, plastic deformations and chord forces. Products do not
 /// split again.
 
+#include <array>
 #include <chord/element.hpp>
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/chord3d.hpp>
@@ -19,8 +20,6 @@
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_beam/quartic3d.hpp>
 #include <chord_beam/quartic3d_subdivision.hpp>
-
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>

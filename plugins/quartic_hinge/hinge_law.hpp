@@ -29,15 +29,13 @@
 /// uses; the elastic law (`Quartic2d`, `Quartic3d`) provides `evaluate` (const), `compute`,
 /// `commit`, `revert`.
 
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <chord/errors.hpp>
 #include <chord_beam/interaction_surface.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic3d.hpp>
-
-#include <Eigen/Dense>
-
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -57,7 +55,7 @@ struct Plane {
   using Response = beam::ChordResponse2d;
   static constexpr int axial = 2;
   static constexpr int twist = -1;
-  static constexpr std::array<int, 2> mz{0, 1};   ///< moment about local z (x–y plane)
+  static constexpr std::array<int, 2> mz{0, 1};    ///< moment about local z (x–y plane)
   static constexpr std::array<int, 2> my{-1, -1};  ///< moment about local y (none in 2D)
 };
 
@@ -129,10 +127,9 @@ class HingeLaw {
                           describe_hinge(trial_, h));
     }
     if (trial_.axial != committed_.axial)
-      events_.push_back(trial_.axial != 0
-                            ? std::string("full axial plasticity (") +
-                                  (trial_.axial > 0 ? "tension" : "compression") + ")"
-                            : std::string("unloaded from full axial plasticity"));
+      events_.push_back(trial_.axial != 0 ? std::string("full axial plasticity (") +
+                                                (trial_.axial > 0 ? "tension" : "compression") + ")"
+                                          : std::string("unloaded from full axial plasticity"));
     committed_ = trial_;
     ++committed_.steps;
     trial_ = committed_;
@@ -193,7 +190,9 @@ class HingeLaw {
 
   /// Committed deflected shape for drawing: the elastic quartic's (the hinges are kinks at
   /// the ends, so the elastic chord displacements qe shape the span).
-  auto deflection(const Vec& /*q*/, double x) const { return elastic_.deflection(committed_.qe, x); }
+  auto deflection(const Vec& /*q*/, double x) const {
+    return elastic_.deflection(committed_.qe, x);
+  }
 
   // ---- inspection (tests, subdivision)
   std::shared_ptr<const beam::InteractionSurface> surface_pointer() const { return surface_; }
@@ -272,7 +271,8 @@ class HingeLaw {
   Eigen::Matrix<double, D::n, Eigen::Dynamic> normals(const Vec& f,
                                                       const std::vector<int>& hs) const {
     Eigen::Matrix<double, D::n, Eigen::Dynamic> N(D::n, static_cast<Eigen::Index>(hs.size()));
-    for (std::size_t k = 0; k < hs.size(); ++k) N.col(static_cast<Eigen::Index>(k)) = normal(f, hs[k]);
+    for (std::size_t k = 0; k < hs.size(); ++k)
+      N.col(static_cast<Eigen::Index>(k)) = normal(f, hs[k]);
     return N;
   }
 
@@ -327,8 +327,9 @@ class HingeLaw {
     // Next to the axial tip the normals turn fast and the return may not settle: treat it
     // as reaching the axial capacity (3.2.2.4).
     if (std::abs(t.force(D::axial)) > 0.9 * capacity()) return Outcome::beyond_capacity;
-    throw SolutionError("quartic_hinge: the stress states did not return to the interaction "
-                        "surface (eq. 3.16)");
+    throw SolutionError(
+        "quartic_hinge: the stress states did not return to the interaction "
+        "surface (eq. 3.16)");
   }
 
   /// Number of sub-increments (eq. 3.17–3.19) for the change s → t at plastic hinges:
@@ -574,8 +575,8 @@ class HingeLaw {
 
   std::string describe_hinge(const State& s, int h) const {
     char buf[160];
-    std::snprintf(buf, sizeof buf, " (phi = %.6f, F = %.6g, M = %.6g)",
-                  interaction(s.force, h), s.force(D::axial),
+    std::snprintf(buf, sizeof buf, " (phi = %.6f, F = %.6g, M = %.6g)", interaction(s.force, h),
+                  s.force(D::axial),
                   D::my[h] < 0 ? mz(s.force, h) : std::hypot(my(s.force, h), mz(s.force, h)));
     return buf;
   }

@@ -1,11 +1,9 @@
 #pragma once
-// A 2D (or, with dim = 3, 3D) RefinementContext over a fixed set of node positions and displacements (the last
-// equilibrium), for unit tests of elements that subdivide (thesis 3.4).
-
-#include <chord/element.hpp>
+// A 2D (or, with dim = 3, 3D) RefinementContext over a fixed set of node positions and
+// displacements (the last equilibrium), for unit tests of elements that subdivide (thesis 3.4).
 
 #include <Eigen/Core>
-
+#include <chord/element.hpp>
 #include <cstddef>
 #include <vector>
 

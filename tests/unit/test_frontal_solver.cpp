@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "../../plugins/solvers/sparse_solver.hpp"
 #include "chord/element_ordering.hpp"
 #include "chord/frontal_solver.hpp"
-#include "../../plugins/solvers/sparse_solver.hpp"
 
 namespace {
 
@@ -560,7 +560,6 @@ TEST(FrontalSolver, InvalidInputThrows) {
   EXPECT_THROW(solver.solve(short_rhs), std::invalid_argument);
 }
 
-
 // The sparse solver against the frontal one: both solve the same row-replaced system
 // (backward stable), so on these well-conditioned frames (condition numbers ~1e4) the two
 // solutions agree to 1e-12 relative — the accuracy issue 12 asks between them.
@@ -697,11 +696,13 @@ TEST(SparseSolver, RefactorizeWithNewSupportsAndTopology) {
   const auto matrices = [&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; };
   for (int pass = 0; pass < 4; ++pass) {
     SCOPED_TRACE(testing::Message() << "pass " << pass);
-    if (pass == 1) for (MatrixXd& k : m.matrices) k *= 1.7;
+    if (pass == 1)
+      for (MatrixXd& k : m.matrices) k *= 1.7;
     if (pass == 2) m.fixed[static_cast<std::size_t>(kDofs * 30 + 1)] = true;
     if (pass == 3) {
       const int a = m.element_nodes[0][0], b = m.element_nodes[0][1];
-      const Vector2d mid = 0.5 * (m.xy[static_cast<std::size_t>(a)] + m.xy[static_cast<std::size_t>(b)]);
+      const Vector2d mid =
+          0.5 * (m.xy[static_cast<std::size_t>(a)] + m.xy[static_cast<std::size_t>(b)]);
       m.xy.push_back(mid);
       const int c = m.num_nodes++;
       for (int j = 0; j < kDofs; ++j) m.fixed.push_back(false);

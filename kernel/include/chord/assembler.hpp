@@ -7,7 +7,6 @@
 #include <chord/element.hpp>
 #include <chord/integrator.hpp>
 #include <chord/model.hpp>
-
 #include <vector>
 
 namespace chord {
@@ -72,11 +71,11 @@ class Assembler {
     std::string error;      ///< the plugin's exception, if it threw
   };
   /// State determination of element e into `slot` (thread-safe across elements).
-  void compute(std::size_t e, const Vector& U, const Vector& Uc,
-               const GlobalKinematics* kinematics, bool want_tangent, Slot& slot);
+  void compute(std::size_t e, const Vector& U, const Vector& Uc, const GlobalKinematics* kinematics,
+               bool want_tangent, Slot& slot);
   /// Add element e's response to the force families and form its tangent (in order).
-  void assemble(std::size_t e, const GlobalKinematics* kinematics, bool want_tangent,
-                Slot& slot, ForceFamilies& forces);
+  void assemble(std::size_t e, const GlobalKinematics* kinematics, bool want_tangent, Slot& slot,
+                ForceFamilies& forces);
 
   Model& model_;
   std::vector<std::vector<int>> element_nodes_;

@@ -11,7 +11,6 @@
 
 #include <chord/results.hpp>
 #include <chord/state_archive.hpp>
-
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -38,7 +37,7 @@ struct CheckpointHeader {
 struct Checkpoint {
   CheckpointHeader header;
   ResultsCheckpoint results;  ///< where the result files stood
-  std::string body;  ///< the driver's state (read by the driver that wrote it)
+  std::string body;           ///< the driver's state (read by the driver that wrote it)
 };
 
 /// RESULTS_DIR/checkpoint.bin

@@ -7,10 +7,8 @@
 /// every element; after a failed step it reverts them. Elements keep their own trial and
 /// committed state (never globals).
 
-#include <chord/state_archive.hpp>
-
 #include <Eigen/Core>
-
+#include <chord/state_archive.hpp>
 #include <memory>
 #include <string>
 #include <utility>
@@ -33,7 +31,7 @@ struct ElementTrial {
   Eigen::Ref<const Vector> total;      ///< from the initial configuration (thesis 7.24, 2D)
   Eigen::Ref<const Vector> increment;  ///< from the last committed state (thesis 7.24, 3D)
   const ElementKinematics* kinematics = nullptr;  ///< null in static analysis
-  bool want_tangent = true;            ///< false: forces only (tangent may be left empty)
+  bool want_tangent = true;  ///< false: forces only (tangent may be left empty)
 };
 
 /// What an element returns for a trial. Structural elements fill `force`/`stiffness`;
@@ -137,7 +135,9 @@ class Element {
   /// is replayed from the parent's state at its converged trial. false (the default): this
   /// element cannot be checkpointed and `--checkpoint-every` refuses the run, naming it.
   virtual bool save_state(StateWriter& /*out*/) const { return false; }
-  virtual void load_state(StateReader& in) { in.fail("this element type keeps no checkpoint state"); }
+  virtual void load_state(StateReader& in) {
+    in.fail("this element type keeps no checkpoint state");
+  }
 };
 
 }  // namespace chord

@@ -5,14 +5,12 @@
 /// stiffness reformations, the two right-hand sides of displacement control (eq. 7.4), the
 /// convergence norms (eq. 7.20–7.21) and the termination tests (eq. 7.22).
 
+#include <array>
 #include <chord/assembler.hpp>
 #include <chord/linear_solver.hpp>
 #include <chord/model.hpp>
 #include <chord/run_settings.hpp>
-
 #include <chord/state_archive.hpp>
-
-#include <array>
 #include <memory>
 #include <string>
 #include <utility>
@@ -134,8 +132,9 @@ class Equilibrium {
 
   /// The model side of a subdivision round: add the pending nodes, put each refined
   /// element's replacement in its place (model and frontal order), grow the state vectors.
-  std::vector<std::string> apply_refinements(std::vector<PendingNode>& pending,
-                                             std::vector<std::pair<std::size_t, Refinement>>& refinements);
+  std::vector<std::string> apply_refinements(
+      std::vector<PendingNode>& pending,
+      std::vector<std::pair<std::size_t, Refinement>>& refinements);
 
   Model& model_;
   SolutionSettings settings_;

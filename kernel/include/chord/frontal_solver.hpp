@@ -7,9 +7,8 @@
 /// increment. The factors are kept, so further right-hand sides (displacement control's
 /// second system, modified Newton) are solved without reassembly.
 
-#include <chord/linear_solver.hpp>
-
 #include <Eigen/Core>
+#include <chord/linear_solver.hpp>
 #include <cstddef>
 #include <vector>
 

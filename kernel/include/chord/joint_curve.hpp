@@ -7,7 +7,6 @@
 /// step. Curves are plugins (PluginKind::joint_curve); the kernel knows none by name.
 
 #include <chord/state_archive.hpp>
-
 #include <memory>
 
 namespace chord {
@@ -31,7 +30,9 @@ class JointCurve {
   virtual std::unique_ptr<JointCurve> fresh_copy() const = 0;
   /// Checkpoints: as UniaxialMaterial::save_state / load_state.
   virtual bool save_state(StateWriter& /*out*/) const { return false; }
-  virtual void load_state(StateReader& in) { in.fail("this joint curve keeps no checkpoint state"); }
+  virtual void load_state(StateReader& in) {
+    in.fail("this joint curve keeps no checkpoint state");
+  }
 };
 
 }  // namespace chord

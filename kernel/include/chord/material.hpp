@@ -4,7 +4,6 @@
 /// stress and tangent; commits after equilibrium, reverts after a failed step.
 
 #include <chord/state_archive.hpp>
-
 #include <memory>
 
 namespace chord {
@@ -34,7 +33,9 @@ class UniaxialMaterial {
   /// change), so that load_state() on a fresh_copy() restores it to the last bit. false (the
   /// default): this law cannot be checkpointed.
   virtual bool save_state(StateWriter& /*out*/) const { return false; }
-  virtual void load_state(StateReader& in) { in.fail("this material law keeps no checkpoint state"); }
+  virtual void load_state(StateReader& in) {
+    in.fail("this material law keeps no checkpoint state");
+  }
 };
 
 }  // namespace chord

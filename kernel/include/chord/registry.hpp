@@ -12,7 +12,6 @@
 #include <chord/material.hpp>
 #include <chord/params.hpp>
 #include <chord/section.hpp>
-
 #include <functional>
 #include <map>
 #include <memory>

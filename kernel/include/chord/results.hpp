@@ -7,12 +7,12 @@
 
 #include <chord/progress.hpp>
 #include <chord/vtk_output.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <cstdint>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -8,7 +8,6 @@
 #include <chord/params.hpp>
 #include <chord/registry.hpp>
 #include <chord/value.hpp>
-
 #include <map>
 #include <optional>
 #include <string>
@@ -32,14 +31,14 @@ enum class SignRule { load, unload, keep };
 struct Phase {
   enum class Control { load, displacement, element_displacement, automatic };
   Control control = Control::load;
-  double increment = 0.0;  ///< load-factor or displacement increment per step
-  int steps = 0;           ///< number of level-0 steps (automatic: an upper bound)
+  double increment = 0.0;   ///< load-factor or displacement increment per step
+  int steps = 0;            ///< number of level-0 steps (automatic: an upper bound)
   bool steps_given = true;  ///< false: automatic control without 'steps' (a large bound)
   SignRule sign = SignRule::keep;
-  int freedom = -1;                ///< displacement control: global freedom
-  int freedom2 = -1;               ///< element control: freedom at the element's second end
-  bool rotation = false;           ///< automatic: control by rotations instead of translations
-  bool element_control = false;    ///< automatic: element (differential) control
+  int freedom = -1;              ///< displacement control: global freedom
+  int freedom2 = -1;             ///< element control: freedom at the element's second end
+  bool rotation = false;         ///< automatic: control by rotations instead of translations
+  bool element_control = false;  ///< automatic: element (differential) control
   std::vector<StopCondition> stop;
   SourceMark mark;
   std::string label;  ///< "phase 2 (displacement control, node 3 uy)"
@@ -54,9 +53,9 @@ struct SolverChoice {
 
 /// Iterative strategy and convergence criteria (thesis 7.3.1, B.1.13).
 struct SolutionSettings {
-  int iterations = 10;         ///< maximum iterations per step
-  int reformations = 10;       ///< stiffness reformations at the first iterations
-  int step_reduction = 4;      ///< n_R: sub-steps per reduction level, up to 3 levels
+  int iterations = 10;     ///< maximum iterations per step
+  int reformations = 10;   ///< stiffness reformations at the first iterations
+  int step_reduction = 4;  ///< n_R: sub-steps per reduction level, up to 3 levels
   int divergence_check_after = 4;
   double tolerance = 1.0e-6;
   enum class Norm { force, displacement } norm = Norm::force;
@@ -70,12 +69,17 @@ struct SolutionSettings {
 };
 
 struct Track {
-  enum class Kind { displacement, reaction, velocity, acceleration, element } kind =
-      Kind::displacement;
+  enum class Kind {
+    displacement,
+    reaction,
+    velocity,
+    acceleration,
+    element
+  } kind = Kind::displacement;
   int freedom = -1;
   int element = -1;      ///< element tracks: index in the model's elements
   std::string quantity;  ///< element tracks: a name the element reports (e.g. M1, yielded)
-  std::string name;  ///< column name: node3.uy, reaction.node1.uy, velocity.node2.ux
+  std::string name;      ///< column name: node3.uy, reaction.node1.uy, velocity.node2.ux
 };
 
 struct OutputSettings {
@@ -110,8 +114,8 @@ inline constexpr long max_modes = 10'000;       ///< eigen modes
 
 struct RunSettings {
   std::string title;
-  std::string type = "static";  ///< static | time_history | dynamic | eigen
-  std::vector<Phase> phases;    ///< static
+  std::string type = "static";          ///< static | time_history | dynamic | eigen
+  std::vector<Phase> phases;            ///< static
   std::map<std::string, Curve> curves;  ///< time_history, dynamic
   double start_time = 0.0;
   std::vector<Stage> stages;

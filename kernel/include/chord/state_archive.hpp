@@ -14,7 +14,6 @@
 /// std::array, std::pair, std::optional and Eigen matrices are handled here.
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -172,7 +171,8 @@ class StateReader {
       std::int64_t rows = 0, cols = 0;
       get(rows);
       get(cols);
-      if (rows < 0 || cols < 0 || (T::RowsAtCompileTime != Eigen::Dynamic && rows != T::RowsAtCompileTime) ||
+      if (rows < 0 || cols < 0 ||
+          (T::RowsAtCompileTime != Eigen::Dynamic && rows != T::RowsAtCompileTime) ||
           (T::ColsAtCompileTime != Eigen::Dynamic && cols != T::ColsAtCompileTime) ||
           static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) > data_.size())
         fail("matrix of the wrong size");
@@ -202,7 +202,8 @@ void nested_state(Archive& ar, Object& object, const char* what) {
   if constexpr (Archive::saving) {
     StateWriter inner;
     if (!object.save_state(inner))
-      throw CheckpointError(std::string(what) + " cannot be checkpointed (its plugin does not save its state)");
+      throw CheckpointError(std::string(what) +
+                            " cannot be checkpointed (its plugin does not save its state)");
     ar.bytes(inner.data());
   } else {
     const std::string bytes = ar.bytes();

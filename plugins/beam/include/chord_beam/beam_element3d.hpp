@@ -78,7 +78,7 @@ class BeamElement3d : public Element {
 
   /// The local law's events (plastic-hinge laws: hinges formed and closed).
   std::vector<std::string> take_events() override {
-    if constexpr (requires(Local& l) { l.take_events(); })
+    if constexpr (requires(Local & l) { l.take_events(); })
       return local_.take_events();
     else
       return {};

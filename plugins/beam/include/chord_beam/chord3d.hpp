@@ -17,11 +17,9 @@
 ///   φ   = twist: rotation of end 2 relative to end 1 about +x (right-handed).
 /// Chord forces f are conjugate: (M1y, M1z, M2y, M2z, F, T).
 
-#include <chord_beam/types.hpp>
-
 #include <Eigen/Core>
-
 #include <array>
+#include <chord_beam/types.hpp>
 
 namespace chord::beam {
 

@@ -13,9 +13,8 @@
 ///   k   = (EI/L)[[4, 2], [2, 4]] ⊕ 0 + (F·L/30)[[4, −1], [−1, 4]] ⊕ 0 + EA·L·e·eᵀ,
 ///         e = ∂ε/∂(θ1, θ2, Δ) = ((4θ1 − θ2)/30, (4θ2 − θ1)/30, 1/L).
 
-#include <chord_beam/types.hpp>
-
 #include <Eigen/Core>
+#include <chord_beam/types.hpp>
 
 namespace chord::beam {
 

@@ -6,11 +6,9 @@
 /// (eq. 2.18/2.20); t solved internally from T = 0 (eq. 2.26) and statically condensed
 /// (eq. 2.29). Chord system x ∈ [−L/2, L/2], L the initial length.
 
-#include <chord_beam/types.hpp>
-
 #include <Eigen/Core>
-
 #include <array>
+#include <chord_beam/types.hpp>
 #include <string>
 #include <utility>
 #include <vector>

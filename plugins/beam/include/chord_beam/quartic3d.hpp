@@ -12,12 +12,10 @@
 /// Forces (M1y, M1z, M2y, M2z, F, T, Ty, Tz) (eq. 2.25); (ty, tz) are solved from
 /// Ty = Tz = 0 (eq. 2.26) and statically condensed (eq. 2.29).
 
+#include <Eigen/Core>
+#include <array>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/types.hpp>
-
-#include <Eigen/Core>
-
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>
