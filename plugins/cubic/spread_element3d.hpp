@@ -108,15 +108,10 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
 
   Refinement refine(RefinementContext& ctx) override {
     if (!subdivide_ || cells_.empty()) return {};
-    std::vector<bool> yielded(cells_.size(), false);
     double worst = 0.0;
-    bool any = false;
-    for (std::size_t k = 0; k < cells_.size(); ++k) {
-      const double u = utilisation(cells_[k]);
-      worst = std::max(worst, u);
-      if (u >= 1.0) any = yielded[k] = true;
-    }
-    if (!any) return {};
+    const std::vector<bool> yielded = yielded_cells(
+        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); }, worst);
+    if (std::find(yielded.begin(), yielded.end(), true) == yielded.end()) return {};
     return refine_cells(ctx, yielded, worst);
   }
 

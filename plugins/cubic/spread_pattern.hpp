@@ -6,6 +6,7 @@
 /// yielded potential cubic, one elastic quartic over each stretch between, which keeps the
 /// potential cubics it still has to check).
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -74,6 +75,21 @@ inline std::vector<SpreadPiece> spread_pieces(const std::vector<PotentialCubic>&
       pieces[p].cells.push_back({(c.a - pieces[p].a) / w, (c.b - pieces[p].a) / w});
   }
   return pieces;
+}
+
+/// The potential cubics whose Gauss sections yield at the trial (utilisation ≥ 1, the
+/// extreme-fibre check of 3.4.2.1), and the largest utilisation; no flags set: none yields.
+template <class Utilisation>
+std::vector<bool> yielded_cells(const std::vector<PotentialCubic>& cells,
+                                const Utilisation& utilisation, double& worst) {
+  std::vector<bool> yielded(cells.size(), false);
+  worst = 0.0;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const double u = utilisation(cells[k]);
+    worst = std::max(worst, u);
+    yielded[k] = u >= 1.0;
+  }
+  return yielded;
 }
 
 }  // namespace chord::cubic

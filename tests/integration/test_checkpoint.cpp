@@ -80,6 +80,9 @@ void expect_bit_identical_resume(const std::string& config, const std::string& n
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(read_text(killed + "/history.csv"), read_text(reference + "/history.csv"))
       << config << ": killed with " << left << " of " << total << " lines";
+  if (fs::exists(fs::path(reference) / "steps.pvd")) {  // the ParaView series continues too
+    EXPECT_EQ(read_text(killed + "/steps.pvd"), read_text(reference + "/steps.pvd")) << config;
+  }
   EXPECT_EQ(summary_field(killed, "status"), "completed");
   EXPECT_EQ(summary_field(killed, "steps"), summary_field(reference, "steps"));
   EXPECT_EQ(summary_field(killed, "iterations"), summary_field(reference, "iterations"));
