@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include "run_chord.hpp"
 
@@ -57,8 +58,18 @@ bool run_and_kill(const std::string& file, const std::string& out, int every, lo
 }
 
 /// The kill-and-resume check of one run file: reference run, killed run, resume, compare.
-void expect_bit_identical_resume(const std::string& config, const std::string& name, int every) {
-  const std::string file = source_path(config);
+/// `shorter`: a stop condition replacing the run file's (to keep the sanitizer build's suite
+/// short), as {text in the file, replacement}.
+void expect_bit_identical_resume(const std::string& config, const std::string& name, int every,
+                                 const std::pair<std::string, std::string>& shorter = {}) {
+  std::string file = source_path(config);
+  if (!shorter.first.empty()) {
+    std::string text = read_text(file);
+    const auto at = text.find(shorter.first);
+    ASSERT_NE(at, std::string::npos) << config;
+    text.replace(at, shorter.first.size(), shorter.second);
+    file = write_file(name + ".yaml", text);
+  }
   const std::string reference = output_path(name + "_reference");
   fs::remove_all(reference);
   const RunResult r = run_chord("run '" + file + "' --quiet --out '" + reference + "'");
@@ -98,13 +109,17 @@ void expect_bit_identical_resume(const std::string& config, const std::string& n
 // Static proportional loading, automatic displacement control, plastic hinges with automatic
 // subdivision (both diagonals split: the journal replays them on resume).
 TEST(Checkpoint, KilledStaticAutomaticRunWithSubdivisionResumesBitIdentical) {
-  expect_bit_identical_resume("configs/plastic_hinge/k_frame_subdivision.yaml", "ckp_k_hinge", 7);
+  // Stopped at -120 mm instead of -300 mm: past the peak, both splits and the post-buckling
+  // hinge sequence, at a quarter of the run time.
+  expect_bit_identical_resume("configs/plastic_hinge/k_frame_subdivision.yaml", "ckp_k_hinge", 7,
+                              {"between: [-300, 0]", "between: [-120, 0]"});
 }
 
 // The same frame in 3D: end vectors of the incremental chord system (eq. 2.12) and the 3D
 // hinge split replayed.
 TEST(Checkpoint, KilledSpaceFrameRunWithSubdivisionResumesBitIdentical) {
-  expect_bit_identical_resume("configs/plastic_hinge/k_frame_3d_subdivision.yaml", "ckp_k_3d", 7);
+  expect_bit_identical_resume("configs/plastic_hinge/k_frame_3d_subdivision.yaml", "ckp_k_3d", 7,
+                              {"between: [-300, 0]", "between: [-120, 0]"});
 }
 
 // Distributed plasticity: quartic_spread elements refined into cubic elements whose

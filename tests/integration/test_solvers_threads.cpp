@@ -67,11 +67,11 @@ std::string generated(const std::string& name, const std::string& arguments) {
 // these frames are large enough for two threads to run; the catalogue runs (serial below
 // that size, whatever `threads`) check that the key leaves small models as they are.
 TEST(Threads, HingeFramePushoverIsBitwiseTheSame) {
-  // 2D 10 storeys x 26 bays of quartic_hinge members (530 elements) pushed to 4 % drift:
-  // plastic hinges and their unsymmetric consistent tangent.
+  // 2D 10 storeys x 26 bays of quartic_hinge members (530 elements) pushed to 2 % drift in 3
+  // steps: 286 plastic hinges form, with their unsymmetric consistent tangent.
   expect_same_bytes(generated("threads_hinge.yaml",
                               "--dim 2 --storeys 10 --bays 26 --elements quartic_hinge "
-                              "--analysis pushover --drift 0.04 --steps 5"));
+                              "--analysis pushover --drift 0.02 --steps 3"));
 }
 
 TEST(Threads, GroundMotionIsBitwiseTheSame) {
