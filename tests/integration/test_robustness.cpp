@@ -161,6 +161,36 @@ std::vector<Broken> broken_run_files() {
       {"stage_zero_steps", replace(time_history, "steps: 4", "steps: 0"), ":19:", "stage 1"},
       {"stage_absurd_steps", replace(time_history, "steps: 4", "steps: 1000000000"),
        ":19:", "'steps' must be <= 1e+07"},
+      {"unknown_solver",
+       replace(c, "  solution: {tolerance: 1.0e-6, iterations: 10}\n",
+               "  solution: {tolerance: 1.0e-6, iterations: 10}\n  solver: {type: sprase}\n"),
+       ":22:18", "unknown solver 'sprase' (did you mean 'sparse'?)"},
+      {"zero_threads", replace(c, "iterations: 10}", "iterations: 10, threads: 0}"), ":21:58",
+       "'threads' must be >= 1"},
+      {"absurd_threads", replace(c, "iterations: 10}", "iterations: 10, threads: 100000}"),
+       ":21:58", "'threads' must be <= 256"},
+      {"negative_max_norm", replace(c, "iterations: 10}", "iterations: 10, max_norm: -1}"),
+       ":21:59", "'max_norm' must be > 0"},
+      {"unknown_element_parameter", replace(c, "nodes: [1, 2]}", "nodes: [1, 2], colour: red}"),
+       ":10:62", "element 1 (elastic_beam): unknown key 'colour'"},
+      {"negative_area", replace(c, "A: 100.0", "A: -100.0"), ":4:40",
+       "section 'bar': 'A' must be > 0"},
+      {"unknown_control", replace(c, "control: load", "control: lode"), ":20:17",
+       "did you mean 'load'?"},
+      {"negative_steps", replace(c, "steps: 2", "steps: -3"), ":20:46",
+       "phase 1: 'steps' must be >= 1"},
+      {"bad_dimension", replace(c, "dimension: 2", "dimension: 4"), ":2:12",
+       "must be 2 (plane) or 3 (space)"},
+      {"element_without_nodes", replace(c, "section: bar, nodes: [2, 3]}", "section: bar}"),
+       ":11:5", "element 2 (elastic_beam): 'nodes' is required"},
+      {"unknown_restraint_freedom", replace(c, "dofs: all", "dofs: alll"), ":13:21",
+       "unknown freedom 'alll'"},
+      {"node_id_not_a_number", replace(c, "nodes: [2, 3]", "nodes: [2, x]"), ":11:58",
+       "expected an integer, found 'x'"},
+      {"unknown_load_key", replace(c, "force: -1.0}", "force: -1.0, torque: 2}"), ":16:39",
+       "reference load: unknown key 'torque'"},
+      {"unknown_analysis_type", replace(c, "type: static", "type: statik"), ":18:9",
+       "unknown analysis type 'statik'"},
   };
 }
 
@@ -207,7 +237,7 @@ TEST(Robustness, EveryBrokenRunFileIsBadInputWithPlaceAndEntity) {
     ASSERT_EQ(r.exit_code, 0) << r.output;  // the unbroken files pass
   }
   const auto cases = broken_run_files();
-  EXPECT_GE(cases.size(), 28u);
+  EXPECT_GE(cases.size(), 40u);  // issue 11: a corpus of at least 40
   for (const Broken& b : cases) {
     const std::string file = std::string("robust_") + b.name + ".yaml";
     const RunResult r = run_chord("check '" + write_file(file, b.text) + "'");
