@@ -92,6 +92,26 @@ double extreme_fibre(const chord::SectionOutline& outline) {
   return c;
 }
 
+/// The section's material and its first-yield stress for a spread section (2D or 3D);
+/// `has_geometry`: the section has monitoring points and an outline to check yield on.
+template <class SpreadSectionData>
+void set_spread_material(SpreadSectionData& s, const chord::Section& section,
+                         const chord::ParamSet& params, bool has_geometry) {
+  const std::string& name = params.string("section");
+  std::unique_ptr<chord::UniaxialMaterial> material = section.material();
+  if (!material || !has_geometry)
+    params.fail("section", "section '" + name +
+                               "' has no geometry or no material: quartic_spread checks yield at "
+                               "the extreme fibres and inserts cubic elements, so it needs a "
+                               "rectangular, circular_hollow or i_section section");
+  s.yield_stress = material->yield_stress();
+  if (!(s.yield_stress > 0.0))
+    params.fail("section", "the material of section '" + name +
+                               "' has no yield stress (elastic?): quartic_spread would never "
+                               "refine; use quartic");
+  s.material = std::move(material);
+}
+
 /// The spread elements of one definition share their section data (ctx.shared).
 std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::ElementContext& ctx,
                                                                   const chord::ParamSet& params) {
@@ -104,18 +124,7 @@ std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::E
   s->inertia = r.Iz;
   s->extreme_fibre = extreme_fibre(section.outline());
   s->points = points_of(section, params, 2);
-  std::unique_ptr<chord::UniaxialMaterial> material = section.material();
-  if (!material || s->points.empty() || !(s->extreme_fibre > 0.0))
-    params.fail("section", "section '" + name +
-                               "' has no geometry or no material: quartic_spread checks yield at "
-                               "the extreme fibres and inserts cubic elements, so it needs a "
-                               "rectangular, circular_hollow or i_section section");
-  s->yield_stress = material->yield_stress();
-  if (!(s->yield_stress > 0.0))
-    params.fail("section", "the material of section '" + name +
-                               "' has no yield stress (elastic?): quartic_spread would never "
-                               "refine; use quartic");
-  s->material = std::move(material);
+  set_spread_material(*s, section, params, !s->points.empty() && s->extreme_fibre > 0.0);
   return s;
 }
 
@@ -132,18 +141,7 @@ std::shared_ptr<const chord::cubic::SpreadSection3d> spread_section_3d(
   s->inertia_z = r.Iz;
   s->outline = section.outline();
   s->points = points_of(section, params, 3);
-  std::unique_ptr<chord::UniaxialMaterial> material = section.material();
-  if (!material || s->points.empty() || s->outline.empty())
-    params.fail("section", "section '" + name +
-                               "' has no geometry or no material: quartic_spread checks yield at "
-                               "the extreme fibres and inserts cubic elements, so it needs a "
-                               "rectangular, circular_hollow or i_section section");
-  s->yield_stress = material->yield_stress();
-  if (!(s->yield_stress > 0.0))
-    params.fail("section", "the material of section '" + name +
-                               "' has no yield stress (elastic?): quartic_spread would never "
-                               "refine; use quartic");
-  s->material = std::move(material);
+  set_spread_material(*s, section, params, !s->points.empty() && !s->outline.empty());
   return s;
 }
 
