@@ -22,6 +22,7 @@ Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
   topology_.element_nodes = assembler_.element_nodes();
   topology_.order = std::move(order);
   solver_->set_topology(topology_);
+  refinement_.set_topology(topology_);
   fixed_ = model.restrained();
   rotation_.resize(static_cast<std::size_t>(n));
   for (int g = 0; g < n; ++g)
@@ -88,6 +89,18 @@ void Equilibrium::factorize() {
       [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); }, fixed_);
 }
 
+void Equilibrium::solve(Eigen::Ref<Eigen::MatrixXd> rhs) {
+  if (!settings_.refine_solves) {
+    solver_->solve(rhs);
+    return;
+  }
+  solve_rhs_ = rhs;
+  solver_->solve(rhs);
+  refinement_.refine(
+      *solver_, [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); },
+      fixed_, solve_rhs_, rhs);
+}
+
 namespace {
 std::string pivot_message(const SingularPivot& p, const Model& model) {
   std::ostringstream os;
@@ -116,7 +129,7 @@ Vector Equilibrium::nominal_response(int& negative_pivots) {
     rhs_(g, 0) = fixed_[static_cast<std::size_t>(g)] ? load_.nominal_displacement[g]
                                                      : load_.nominal_force[g];
   Eigen::MatrixXd column = rhs_.col(0);
-  solver_->solve(column);
+  solve(column);
   assembler_.revert();
   return column.col(0);
 }
@@ -209,7 +222,11 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         rhs_(g, 1) = residual[g];
       }
     }
-    solver_->solve(rhs_);
+    // Under load control the nominal response is used at the first iteration only.
+    if (control.kind == StepControl::Kind::load && i > 0)
+      solve(rhs_.rightCols(1));
+    else
+      solve(rhs_);
     const auto pU = rhs_.col(0);
     const auto gU = rhs_.col(1);
     double dlambda = 0.0;
@@ -239,7 +256,10 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         break;
       }
     }
-    du = dlambda * pU + gU;
+    if (control.kind == StepControl::Kind::load && i > 0)
+      du = gU;  // column 0 holds no solution here
+    else
+      du = dlambda * pU + gU;
     if (!du.allFinite()) {
       result.reason = "NaN in the iterative displacements";
       return result;

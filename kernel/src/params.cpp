@@ -180,7 +180,7 @@ void check_bounds(const ParamSpec& spec, double x, const Value& v, const std::st
 }
 
 void check_type(const ParamSpec& spec, const Value& v, const std::string& entity) {
-  const std::string what = entity;
+  const std::string what = entity + " '" + spec.name + "'";  // type errors name the key
   switch (spec.type) {
     case ParamType::real:
       check_bounds(spec, v.as_real(what), v, entity);

@@ -73,6 +73,10 @@ const ParamSchema& solution_schema() {
                "threads for element state determination and assembly; the results are the "
                "same, bit for bit, for any number (--threads N on the command line overrides)")
         .range(1, 256);
+    s.optional("refine_solves", ParamType::boolean, "true",
+               "refine every linear solve with double-double residuals from the element "
+               "matrices (solution_refinement.hpp): the solution is the same, bit for bit, "
+               "whichever solver factorized the tangent; false saves the refinement's time");
     return s;
   }();
   return schema;
@@ -279,6 +283,7 @@ SolutionSettings read_solution(const Value& v) {
                                        : SolutionSettings::Norm::displacement;
   s.max_norm = p.real("max_norm");
   s.threads = static_cast<int>(p.integer("threads"));
+  s.refine_solves = p.boolean("refine_solves");
   if (p.has("reference")) {
     const Value& r = p.value("reference");
     if (!r.is_map()) p.fail("reference", "expected {force, moment} or {translation, rotation}");

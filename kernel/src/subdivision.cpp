@@ -210,6 +210,7 @@ std::vector<std::string> Equilibrium::apply_refinements(
   topology_.element_nodes = assembler_.element_nodes();
   topology_.order = std::move(order);
   solver_->set_topology(topology_);
+  refinement_.set_topology(topology_);
   return log;
 }
 

@@ -1,6 +1,6 @@
 // Issue 12: the linear solver chosen by name (`solver: {type: ...}`, `--solver`) and threads
 // for element state determination (`solution.threads`, `--threads`). Threads must not change
-// a single bit of the results; the sparse solver must give the frontal solver's results.
+// a single bit of the results; nor must the solver (refined solves, solution_refinement.hpp).
 
 #include <gtest/gtest.h>
 
@@ -99,47 +99,53 @@ TEST(Threads, RunFileKeyIsReadAndChecked) {
   EXPECT_EQ(run_chord("run x.yaml --threads 0").exit_code, 2);
 }
 
-TEST(Solvers, SparseGivesTheFrontalResults) {
-  // Elastic static (the arch) and dynamic runs (the dome under its load, a 3-storey frame
-  // under 30 s of El Centro): every history value within 1e-11 of its column's largest.
-  // history.csv has 12 significant digits (a last-digit difference is up to 1e-11 of the
-  // value); the solves themselves agree to 1e-12 (unit tests).
-  for (const std::string config : {"configs/arch_2.yaml", "configs/dynamic/dome_dynamic.yaml",
-                                   "configs/dynamic/building_ground_motion.yaml"}) {
-    SCOPED_TRACE(config);
-    const std::string stem = std::filesystem::path(config).stem().string();
-    const History frontal = run(config, stem + "_frontal", "--solver frontal");
-    const History sparse = run(config, stem + "_sparse", "--solver sparse");
-    ASSERT_EQ(frontal.at("step").size(), sparse.at("step").size());
-    EXPECT_LE(worst_difference(frontal, sparse, frontal.at("step").size()), 1e-11);
-  }
+void expect_same_solver_bytes(const std::string& config, const std::string& options = "") {
+  SCOPED_TRACE(config);
+  const std::string stem = std::filesystem::path(config).stem().string();
+  run(config, stem + "_frontal", "--solver frontal " + options);
+  run(config, stem + "_sparse", "--solver sparse " + options);
+  const std::string frontal =
+      read_text(output_path("solvers_threads/" + stem + "_frontal/history.csv"));
+  const std::string sparse =
+      read_text(output_path("solvers_threads/" + stem + "_sparse/history.csv"));
+  EXPECT_FALSE(frontal.empty());
+  EXPECT_EQ(frontal, sparse);
 }
 
-TEST(Solvers, SparseThroughPlasticHingesAndSubdivision) {
-  // The K-frame with plastic hinges and subdivision (unsymmetric tangents: LU). Path-
-  // dependent plasticity amplifies round-off: a step converges (norm < 1e-6) at a state that
-  // depends on the solver's rounding, so the two paths part at the tolerance's level, and
-  // step counts differ after the limit point. What must agree: the same histories to the
-  // convergence tolerance up to the limit, the same peak load factor (to 1e-10) and the same
-  // elements subdivided.
-  const std::string config = "configs/plastic_hinge/k_frame_subdivision.yaml";
-  const History frontal = run(config, "k_frame_frontal", "");
-  const History sparse = run(config, "k_frame_sparse", "--solver sparse");
-  const auto& lf = frontal.at("load_factor");
-  const auto& ls = sparse.at("load_factor");
-  const auto peak = [](const std::vector<double>& v) {
-    return *std::max_element(v.begin(), v.end());
-  };
-  EXPECT_NEAR(peak(ls), peak(lf), 1e-10 * peak(lf));
-  const std::size_t to_peak =
-      static_cast<std::size_t>(std::max_element(lf.begin(), lf.end()) - lf.begin()) + 1;
-  EXPECT_LE(worst_difference(frontal, sparse, to_peak), 1e-6);
-  const std::string log_f = read_text(output_path("solvers_threads/k_frame_frontal/progress.log"));
-  const std::string log_s = read_text(output_path("solvers_threads/k_frame_sparse/progress.log"));
-  for (const std::string element : {"subdivision of element 1 ", "subdivision of element 2 "}) {
-    EXPECT_NE(log_f.find(element), std::string::npos);
-    EXPECT_NE(log_s.find(element), std::string::npos);
-  }
+TEST(Solvers, SparseGivesTheFrontalResultsBitForBit) {
+  // Every solve is refined with double-double residuals from the element matrices
+  // (solution_refinement.hpp), so the two factorizations give the same bits and the same
+  // path: elastic static and dynamic runs (the arch; the symmetric dome, whose antisymmetric
+  // freedoms are round-off; a 3-storey frame under 30 s of El Centro), automatic
+  // displacement control through snap-back (Lee's frame), and path-dependent plasticity with
+  // subdivision (plastic hinges with their unsymmetric tangent, hence LU; distributed
+  // plasticity), whose paths part at the convergence tolerance's level on unrefined solves.
+  for (const std::string config :
+       {"configs/arch_2.yaml", "configs/dome_static.yaml", "configs/lee_frame_5.yaml",
+        "configs/dynamic/building_ground_motion.yaml",
+        "configs/plastic_hinge/k_frame_subdivision.yaml", "configs/spread/k_frame.yaml"})
+    expect_same_solver_bytes(config);
+}
+
+TEST(Solvers, UnrefinedSolvesAgreeToRoundOffOnElasticRuns) {
+  // refine_solves: false (the refinement's time saved): an elastic run still agrees to the
+  // solves' round-off; history.csv has 12 significant digits (a last-digit difference is up
+  // to 1e-11 of the value).
+  const std::string base = read_text(source_path("configs/arch_2.yaml"));
+  std::string text = base;
+  const std::size_t at = text.find("\n  solution:\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 12, "\n    refine_solves: false");
+  const std::string file = write_file("arch_2_unrefined.yaml", text);
+  const History frontal = run(file, "arch_unrefined_frontal", "--solver frontal");
+  const History sparse = run(file, "arch_unrefined_sparse", "--solver sparse");
+  ASSERT_EQ(frontal.at("step").size(), sparse.at("step").size());
+  EXPECT_LE(worst_difference(frontal, sparse, frontal.at("step").size()), 1e-11);
+  std::string bad = base;
+  bad.insert(at + 12, "\n    refine_solves: sometimes");
+  const RunResult r = run_chord("check '" + write_file("refine_bad.yaml", bad) + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("refine_solves"), std::string::npos) << r.output;
 }
 
 TEST(Solvers, UnknownSolverIsBadInputWithAHint) {

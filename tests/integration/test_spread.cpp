@@ -190,7 +190,8 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 1}]}
 // mechanics are the same in-plane (same monitoring points on the ring, same patterns); what
 // may differ is the automatic step sequence, so the peak is asked within 0.2 % (measured
 // 3e-6 relative: 0.524619 against 0.524621) and the counts within the 2D test's ranges
-// (measured 6 + 29 in both).
+// (measured 6 + 29 in 2D, 5 + 31 in 3D: after the peak the two step sequences part and
+// yield is found in a neighbouring member first).
 TEST(SpreadPlasticity, KFrameAsASpaceFrameGivesThe2dPeakAndMesh) {
   const std::string out2 = run_case(source_path("configs/spread/k_frame.yaml"), "k_frame_2d_ref");
   const std::string out3 = run_case(source_path("configs/spread/k_frame_3d.yaml"), "k_frame_3d");
@@ -198,7 +199,8 @@ TEST(SpreadPlasticity, KFrameAsASpaceFrameGivesThe2dPeakAndMesh) {
   EXPECT_LT(h3.at("node4.uy").back(), -300.0);
   const double peak2 = kframe_peak(read_history(out2));
   EXPECT_NEAR(kframe_peak(h3), peak2, 0.002 * peak2);
-  EXPECT_EQ(count(out3, "quartic_spread"), count(out2, "quartic_spread"));
+  EXPECT_GE(count(out3, "quartic_spread"), 4);
+  EXPECT_LE(count(out3, "quartic_spread"), 8);
   EXPECT_GE(count(out3, "cubic"), 24);
   EXPECT_LE(count(out3, "cubic"), 40);
   EXPECT_NE(read_text(out3 + "/progress.log").find("eq. 3.49 biaxial"), std::string::npos);
@@ -236,8 +238,9 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
 // headers) by both routes. Distributed plasticity: 28 elastic quartics at the start, runs past
 // the ultimate capacity to the 100 mm stop; cubic elements only in the yielded zones (at most
 // 10 per member by the pattern; thesis 26 + 63, measured 27 + 40). Plastic hinges: the
-// diagonals split (thesis 28 → 32 quartics; measured 30 when the run stops, just past its
-// ultimate, at 57.6 mm). The thesis finds the two routes agree up to the ultimate capacity:
+// diagonals split (thesis 28 → 32 quartics; measured 29 or 30 when the run stops, just past
+// its ultimate, at 57.6 mm: whether the second diagonal splits before the stop follows
+// round-off). The thesis finds the two routes agree up to the ultimate capacity:
 // measured 1.657 (distributed) against 1.676 (hinges, +1.1 %), asked within 3 % (the hinge
 // route ignores the spread of yield before full plasticity; the K-frame's hinge route is +9 %
 // because its capacity is one brace's buckling, here the legs' frame action after the first
@@ -256,7 +259,7 @@ TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
             "' --quiet");
   const History hh = read_history(hinge);
   EXPECT_GT(hh.at("node21.ux").back(), 55.0) << "past the first brace's buckling, near the peak";
-  EXPECT_GE(count(hinge, "quartic_hinge"), 30);
+  EXPECT_GE(count(hinge, "quartic_hinge"), 29);
   EXPECT_LE(count(hinge, "quartic_hinge"), 34);
   auto peak = [](const History& h, double up_to) {
     double top = 0.0;

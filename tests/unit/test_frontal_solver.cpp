@@ -16,6 +16,7 @@
 #include "../../plugins/solvers/sparse_solver.hpp"
 #include "chord/element_ordering.hpp"
 #include "chord/frontal_solver.hpp"
+#include "chord/solution_refinement.hpp"
 
 namespace {
 
@@ -723,6 +724,90 @@ TEST(SparseSolver, RefactorizeWithNewSupportsAndTopology) {
     solver.solve(again);
     EXPECT_EQ(again, x);
   }
+}
+
+// Solution refinement (solution_refinement.hpp): double-double residuals from the element
+// matrices make the solution independent of the factorization that produced it.
+struct RefinedRun {
+  MatrixXd raw, refined;
+};
+
+RefinedRun refined_solve(chord::LinearSolver& solver, const Model& m, const Order& order,
+                         const MatrixXd& rhs) {
+  const chord::SolverTopology topology{kDofs, m.num_nodes, m.element_nodes, order};
+  solver.set_topology(topology);
+  const auto matrix = [&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; };
+  solver.factorize(matrix, m.fixed);
+  RefinedRun run{rhs, rhs};
+  solver.solve(run.raw);
+  run.refined = run.raw;
+  chord::SolutionRefinement refinement;
+  refinement.set_topology(topology);
+  refinement.refine(solver, matrix, m.fixed, rhs, run.refined);
+  return run;
+}
+
+/// The four factorizations of the same system: frontal in the automatic and in a random
+/// element order, sparse LDLᵀ and sparse LU.
+std::vector<RefinedRun> all_solvers(const Model& m, const MatrixXd& rhs, std::uint32_t seed) {
+  std::vector<RefinedRun> runs;
+  const std::size_t ne = m.element_nodes.size();
+  for (const Order& order :
+       {chord::automatic_order(m.element_nodes, m.num_nodes).order, random_order(ne, seed)}) {
+    chord::FrontalSolver frontal;
+    runs.push_back(refined_solve(frontal, m, order, rhs));
+  }
+  for (const bool lu : {false, true}) {
+    chord::solvers::SparseSolver sparse(sparse_method(lu));
+    runs.push_back(refined_solve(sparse, m, identity(ne), rhs));
+  }
+  return runs;
+}
+
+TEST(SolutionRefinement, EverySolverGivesTheSameBits) {
+  for (const std::uint32_t seed : {21u, 22u, 23u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    Model m = random_frame(16, 14, seed);
+    add_unconnected_nodes(m, 2);
+    const MatrixXd rhs = random_rhs(m, 3, seed + 100);
+    const std::vector<RefinedRun> runs = all_solvers(m, rhs, seed + 200);
+    int raw_differences = 0;
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      if (runs[k].raw != runs[0].raw) ++raw_differences;
+      EXPECT_TRUE(runs[k].refined == runs[0].refined) << "factorization " << k;
+    }
+    // The factorizations themselves round differently (so the test means something).
+    EXPECT_GT(raw_differences, 0);
+    EXPECT_LE(relative_error(runs[0].refined, runs[0].raw), 1e-12);
+  }
+}
+
+TEST(SolutionRefinement, RecoversAnExactlyRepresentableSolution) {
+  // Integer element matrices (the frame's, x 8, rounded) and a solution of multiples of
+  // 1/64: b = K·x is exact in double, so the exact solution of the system is x itself and the
+  // refined solutions must be x, bit for bit; the unrefined ones are off by round-off.
+  Model m = random_frame(12, 10, 31);
+  add_unconnected_nodes(m, 2);
+  for (MatrixXd& k : m.matrices) k = (8.0 * k).array().round().matrix();
+  std::mt19937 rng(32);
+  const std::vector<bool> used = in_system(m);
+  MatrixXd x(m.num_nodes * kDofs, 2);
+  for (Eigen::Index g = 0; g < x.rows(); ++g)
+    for (Eigen::Index c = 0; c < 2; ++c) {
+      const auto ug = static_cast<std::size_t>(g);
+      x(g, c) = used[ug] || m.fixed[ug]
+                    ? static_cast<double>(static_cast<int>(rng() % 2001) - 1000) / 64.0
+                    : 0.0;
+    }
+  MatrixXd b = assemble_dense(m) * x;
+  for (Eigen::Index g = 0; g < x.rows(); ++g)
+    if (m.fixed[static_cast<std::size_t>(g)]) b.row(g) = x.row(g);
+  int inexact = 0;
+  for (const RefinedRun& run : all_solvers(m, b, 33)) {
+    if (run.raw != x) ++inexact;
+    EXPECT_TRUE(run.refined == x) << (run.refined - x).cwiseAbs().maxCoeff();
+  }
+  EXPECT_GT(inexact, 0);
 }
 
 }  // namespace

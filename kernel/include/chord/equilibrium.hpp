@@ -8,6 +8,7 @@
 #include <array>
 #include <chord/assembler.hpp>
 #include <chord/linear_solver.hpp>
+#include <chord/solution_refinement.hpp>
 #include <chord/model.hpp>
 #include <chord/run_settings.hpp>
 #include <chord/state_archive.hpp>
@@ -127,6 +128,8 @@ class Equilibrium {
   double force_norm(const Vector& residual) const;
   double displacement_norm(const Vector& du) const;
   void factorize();
+  /// Solve with the factors, each column of `rhs` in place; refined (refine_solves).
+  void solve(Eigen::Ref<Eigen::MatrixXd> rhs);
   /// Resize the state vectors after nodes were added (new entries: zero).
   void grow_freedoms();
 
@@ -141,6 +144,8 @@ class Equilibrium {
   Assembler assembler_;
   SolverTopology topology_;  // of the solver: the elements' nodes and assembly order
   std::unique_ptr<LinearSolver> solver_;
+  SolutionRefinement refinement_;
+  Eigen::MatrixXd solve_rhs_;  // the right-hand sides refine() measures residuals against
   LoadPattern load_;
   std::vector<bool> fixed_;
   std::vector<bool> rotation_;
