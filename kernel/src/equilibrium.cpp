@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace chord {
 
@@ -12,6 +15,11 @@ Equilibrium::Equilibrium(Model& model, const SolutionSettings& settings,
     : model_(model), settings_(settings), assembler_(model) {
   const int n = model.num_freedoms();
   assembler_.set_threads(settings.threads);
+#ifdef _OPENMP
+  // `threads` also bounds Eigen's matrix products (the front's rank-k updates), which
+  // otherwise take every core: the analysing thread's own OpenMP setting, not a global one.
+  omp_set_num_threads(std::max(1, settings.threads));
+#endif
   // The solver chosen in the run file (a registry entry); without one, the kernel's own.
   if (settings.solver.entry)
     solver_ = std::get<SolverFactory>(settings.solver.entry->factory)(settings.solver.params);

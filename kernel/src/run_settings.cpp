@@ -70,7 +70,8 @@ const ParamSchema& solution_schema() {
                "a norm above this terminates the step at once (eq. 7.22)")
         .positive();
     s.optional("threads", ParamType::integer, "1",
-               "threads for element state determination and assembly; the results are the "
+               "threads for element state determination, assembly and the factorization's "
+               "matrix products (1: a serial run); with refine_solves the results are the "
                "same, bit for bit, for any number (--threads N on the command line overrides)")
         .range(1, 256);
     s.optional("refine_solves", ParamType::boolean, "true",
