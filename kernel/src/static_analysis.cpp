@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
+#include <chord/step_record.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/static_analysis.hpp>
 #include <chord/step_reduction.hpp>
@@ -25,12 +26,6 @@ struct PhaseProgress {
     ar(self.steps_done, self.control, self.levels);
   }
 };
-
-std::string fmt(double x, int precision = 6) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << x;
-  return os.str();
-}
 
 class ProportionalLoading {
  public:
@@ -101,8 +96,8 @@ void ProportionalLoading::record(int phase, int level, const StepResult& step) {
   summary_.min_load_factor = std::min(summary_.min_load_factor, lambda);
   std::ostringstream line;
   line << "step " << std::setw(5) << step_ << "  phase " << phase << "  level " << level
-       << "  load factor " << std::setw(13) << fmt(lambda, 8) << "  iterations " << std::setw(2)
-       << step.iterations << "  norm " << fmt(step.norm, 3);
+       << "  load factor " << std::setw(13) << log_number(lambda, 8) << "  iterations " << std::setw(2)
+       << step.iterations << "  norm " << log_number(step.norm, 3);
   results_.log_file_only(line.str());
   HistoryRow row;
   row.step = step_;
@@ -112,11 +107,7 @@ void ProportionalLoading::record(int phase, int level, const StepResult& step) {
   row.level = level;
   row.iterations = step.iterations;
   row.norm = step.norm;
-  if (step_ % settings_.output.every == 0) {
-    for (const Track& t : settings_.output.track) row.tracked.push_back(equilibrium_.tracked(t));
-    results_.write_step(row);
-  }
-  results_.write_state(row, model_, DrawnState{&equilibrium_.displacements()});
+  write_converged_step(results_, settings_.output, equilibrium_, model_, row, DrawnState{&equilibrium_.displacements()});
   ProgressState progress;
   progress.steps = step_;
   progress.fraction =
@@ -135,7 +126,7 @@ bool ProportionalLoading::stop_reached(const Phase& phase, std::string& which) c
                          ? equilibrium_.load_factor()
                          : equilibrium_.displacements()[c.freedom];
     if (x < c.lower || x > c.upper) {
-      which = c.label + " = " + fmt(x) + " left [" + fmt(c.lower) + ", " + fmt(c.upper) + "]";
+      which = c.label + " = " + log_number(x) + " left [" + log_number(c.lower) + ", " + log_number(c.upper) + "]";
       return true;
     }
   }
@@ -200,7 +191,7 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
   StepControl& control = progress.control;
   ReductionLevels& levels = progress.levels;
   if (!resumed)
-    results_.log(phase.label + ": start at load factor " + fmt(equilibrium_.load_factor()));
+    results_.log(phase.label + ": start at load factor " + log_number(equilibrium_.load_factor()));
 
   if (!resumed) switch (phase.control) {
       case Phase::Control::load:
@@ -231,7 +222,7 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
         }
         results_.log("  automatic control: " + freedom_label(control.freedom) +
                      (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
-                     ", increment " + fmt(control.displacement_increment));
+                     ", increment " + log_number(control.displacement_increment));
         break;
       }
     }
@@ -289,13 +280,13 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
           levels.reset();
           results_.log("  control switched to " + freedom_label(control.freedom) +
                        (control.freedom2 >= 0 ? " − " + freedom_label(control.freedom2) : "") +
-                       ", increment " + fmt(control.displacement_increment) +
+                       ", increment " + log_number(control.displacement_increment) +
                        " (after: " + r.reason + ")");
           continue;
         }
       }
       summary_.message = phase.label + " terminated at reduction level 3 at load factor " +
-                         fmt(equilibrium_.load_factor()) + ": " + r.reason;
+                         log_number(equilibrium_.load_factor()) + ": " + r.reason;
       results_.log(summary_.message);
       return PhaseEnd::terminated;
     }
@@ -333,7 +324,7 @@ PhaseEnd ProportionalLoading::run_phase(const Phase& phase, int number,
     if (checkpoints_.due(step_)) write_checkpoint(number, progress);
   }
   results_.log(phase.label + ": " + std::to_string(phase.steps) + " steps done at load factor " +
-               fmt(equilibrium_.load_factor()));
+               log_number(equilibrium_.load_factor()));
   return PhaseEnd::steps_done;
 }
 
@@ -363,7 +354,7 @@ void ProportionalLoading::run() {
     resumed = read_checkpoint(*checkpoint, first_phase);
     results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (phase " +
                  std::to_string(first_phase) + ", load factor " +
-                 fmt(equilibrium_.load_factor(), 8) + ")");
+                 log_number(equilibrium_.load_factor(), 8) + ")");
   } else {
     if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
       summary_.status = "stopped";

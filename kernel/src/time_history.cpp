@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
+#include <chord/step_record.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/step_reduction.hpp>
 #include <chord/subdivision.hpp>
@@ -12,12 +13,6 @@
 
 namespace chord {
 namespace {
-
-std::string fmt(double x, int precision = 6) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << x;
-  return os.str();
-}
 
 class TimeStepping {
  public:
@@ -129,8 +124,8 @@ void TimeStepping::record(int stage, int level, double time, const StepResult& s
   summary_.iterations += step.iterations;
   std::ostringstream line;
   line << "step " << std::setw(6) << step_ << "  stage " << stage << "  level " << level
-       << "  time " << std::setw(12) << fmt(time, 8) << "  iterations " << std::setw(2)
-       << step.iterations << "  norm " << fmt(step.norm, 3);
+       << "  time " << std::setw(12) << log_number(time, 8) << "  iterations " << std::setw(2)
+       << step.iterations << "  norm " << log_number(step.norm, 3);
   results_.log_file_only(line.str());
   HistoryRow row;
   row.step = step_;
@@ -140,11 +135,7 @@ void TimeStepping::record(int stage, int level, double time, const StepResult& s
   row.level = level;
   row.iterations = step.iterations;
   row.norm = step.norm;
-  if (step_ % settings_.output.every == 0) {
-    for (const Track& t : settings_.output.track) row.tracked.push_back(equilibrium_.tracked(t));
-    results_.write_step(row);
-  }
-  results_.write_state(row, model_, drawn_state());
+  write_converged_step(results_, settings_.output, equilibrium_, model_, row, drawn_state());
   ProgressState progress;
   progress.steps = step_;
   const double span = settings_.stages.back().end - settings_.start_time;
@@ -217,7 +208,7 @@ void TimeStepping::run() {
       in.fail("stage " + std::to_string(progress.stage + 1) + " is not in the run file");
     resumed = true;
     results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (stage " +
-                 std::to_string(progress.stage + 1) + ", t = " + fmt(progress.time, 10) + ")");
+                 std::to_string(progress.stage + 1) + ", t = " + log_number(progress.time, 10) + ")");
   } else {
     HistoryRow initial;  // step 0: the initial state at the start time
     initial.time = progress.time;
@@ -232,8 +223,8 @@ void TimeStepping::run() {
       progress.dt = (stage.end - time) / stage.steps;
       progress.levels = ReductionLevels(nR);
       progress.steps_done = 0;
-      results_.log("stage " + std::to_string(number) + ": to t = " + fmt(stage.end) + " in " +
-                   std::to_string(stage.steps) + " steps of " + fmt(progress.dt));
+      results_.log("stage " + std::to_string(number) + ": to t = " + log_number(stage.end) + " in " +
+                   std::to_string(stage.steps) + " steps of " + log_number(progress.dt));
     }
     resumed = false;
     const double dt = progress.dt;
@@ -255,7 +246,7 @@ void TimeStepping::run() {
         if (levels.reduce()) continue;
         summary_.status = "stopped";
         summary_.message = "stage " + std::to_string(number) +
-                           ": no convergence at reduction level 3 at t = " + fmt(time) + " (" +
+                           ": no convergence at reduction level 3 at t = " + log_number(time) + " (" +
                            r.reason + ")" +
                            (dynamic_ ? "" : "; a static time history cannot pass a limit point");
         results_.log(summary_.message);
@@ -274,7 +265,7 @@ void TimeStepping::run() {
       record(number, level, time, r);
       if (!dynamic_ && equilibrium_.front().negative_pivots > 0) {
         summary_.status = "stopped";
-        summary_.message = "static limit point passed at t = " + fmt(time) +
+        summary_.message = "static limit point passed at t = " + log_number(time) +
                            " (the tangent has a negative pivot); a static time history cannot "
                            "follow it: use proportional loading with automatic control, or "
                            "dynamic analysis";
@@ -287,7 +278,7 @@ void TimeStepping::run() {
     time = stage.end;  // no drift from summing sub-steps
   }
   summary_.status = "completed";
-  summary_.message = "all stages completed at t = " + fmt(time);
+  summary_.message = "all stages completed at t = " + log_number(time);
 }
 
 }  // namespace

@@ -14,9 +14,6 @@ namespace {
 // S = [[8, 2.5, −8], [2.5, 8, 8], [−8, 8, 512]].
 constexpr double kS[3][3] = {{8.0, 2.5, -8.0}, {2.5, 8.0, 8.0}, {-8.0, 8.0, 512.0}};
 
-// Newton iteration limits for T = 0 (eq. 2.26).
-constexpr int kMaxIterations = 60;
-constexpr int kMaxHalvings = 30;
 
 }  // namespace
 
@@ -131,7 +128,7 @@ double Quartic2d::solve_t(const Eigen::Vector3d& q) const {
                                   std::abs(imperfection_.theta2));
   double slope = 0.0;
   double r = residual(q4, &slope);
-  for (int it = 0; it < kMaxIterations; ++it) {
+  for (int it = 0; it < QuarticIteration::max_iterations; ++it) {
     if (!std::isfinite(r) || !std::isfinite(slope) || slope == 0.0) break;
     double step = -r / slope;
     // Converged when the full Newton step is small; taking it brings t to round-off.
@@ -143,7 +140,7 @@ double Quartic2d::solve_t(const Eigen::Vector3d& q) const {
     Vector4d trial = q4;
     trial(3) += step;
     double r_new = residual(trial, &slope);
-    for (int k = 0; k < kMaxHalvings && !(std::abs(r_new) <= std::abs(r)); ++k) {
+    for (int k = 0; k < QuarticIteration::max_halvings && !(std::abs(r_new) <= std::abs(r)); ++k) {
       step *= 0.5;
       trial(3) = q4(3) + step;
       r_new = residual(trial, &slope);

@@ -2,6 +2,7 @@
 // docs/derivations/chord3d.md. The per-plane algebra is the 2D quartic's (Quartic2d).
 
 #include <chord/errors.hpp>
+#include <chord_beam/chord3d.hpp>
 #include <chord_beam/quartic3d.hpp>
 
 #include <Eigen/LU>
@@ -19,13 +20,9 @@ using Vector8d = Quartic3d::Vector8d;
 using Matrix8d = Quartic3d::Matrix8d;
 
 // Positions in q8 of each plane's 2D freedoms (θ1, θ2, t) = 2D q4 positions (0, 1, 3).
-constexpr int kPlane[2][3] = {{0, 2, 6}, {1, 3, 7}};  // plane y (x–y), plane z (x–z)
+constexpr int kQuarticPlane[2][3] = {{0, 2, 6}, {1, 3, 7}};  // plane y (x–y), plane z (x–z)
 constexpr int k2d[3] = {0, 1, 3};
-constexpr int kDelta = 4, kTwist = 5;
 
-// Newton iteration limits for Ty = Tz = 0 (eq. 2.26).
-constexpr int kMaxIterations = 60;
-constexpr int kMaxHalvings = 30;
 
 BeamSection3d checked(const BeamSection3d& s, double L) {
   if (!(s.EA > 0.0) || !(s.EIy > 0.0) || !(s.EIz > 0.0) || !(s.GJ > 0.0) || !(L > 0.0) ||
@@ -36,7 +33,7 @@ BeamSection3d checked(const BeamSection3d& s, double L) {
 
 // The 2D freedoms (θ1, θ2, Δ = 0, t) of one plane.
 Vector4d plane_q4(const Vector8d& q8, int p) {
-  return {q8(kPlane[p][0]), q8(kPlane[p][1]), 0.0, q8(kPlane[p][2])};
+  return {q8(kQuarticPlane[p][0]), q8(kQuarticPlane[p][1]), 0.0, q8(kQuarticPlane[p][2])};
 }
 
 }  // namespace
@@ -59,16 +56,16 @@ Quartic3d::Quartic3d(BeamSection3d section, double L, QuarticImperfection3d impe
     const Matrix4d h = planes[p]->strain_hessian();
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        bending_stiffness_(kPlane[p][i], kPlane[p][j]) = kb(k2d[i], k2d[j]);
-        strain_hessian_(kPlane[p][i], kPlane[p][j]) = h(k2d[i], k2d[j]);
+        bending_stiffness_(kQuarticPlane[p][i], kQuarticPlane[p][j]) = kb(k2d[i], k2d[j]);
+        strain_hessian_(kQuarticPlane[p][i], kQuarticPlane[p][j]) = h(k2d[i], k2d[j]);
       }
   }
-  bending_stiffness_(kTwist, kTwist) = section.GJ / L;
+  bending_stiffness_(Chord3dIndex::twist, Chord3dIndex::twist) = section.GJ / L;
 }
 
 double Quartic3d::axial_strain(const Vector8d& q8) const {
   // ε = Δ/L + bowing(x–y) + bowing(x–z), each with its imperfection coupling (eq. 2.20).
-  return q8(kDelta) / length_ + plane_y_.axial_strain(plane_q4(q8, 0)) +
+  return q8(Chord3dIndex::delta) / length_ + plane_y_.axial_strain(plane_q4(q8, 0)) +
          plane_z_.axial_strain(plane_q4(q8, 1));
 }
 
@@ -77,9 +74,9 @@ Vector8d Quartic3d::strain_gradient(const Vector8d& q8) const {
   const Quartic2d* planes[2] = {&plane_y_, &plane_z_};
   for (int p = 0; p < 2; ++p) {
     const Vector4d gp = planes[p]->strain_gradient(plane_q4(q8, p));
-    for (int i = 0; i < 3; ++i) g(kPlane[p][i]) = gp(k2d[i]);
+    for (int i = 0; i < 3; ++i) g(kQuarticPlane[p][i]) = gp(k2d[i]);
   }
-  g(kDelta) = 1.0 / length_;
+  g(Chord3dIndex::delta) = 1.0 / length_;
   return g;
 }
 
@@ -87,7 +84,7 @@ Vector8d Quartic3d::forces(const Vector8d& q8) const {
   // Virtual work of U = ½EA·L·ε² + ½EIz∫v''² + ½EIy∫w''² + ½(GJ/L)φ² (eq. 2.24–2.25).
   const double F = section_.EA * axial_strain(q8);
   Vector8d f = bending_stiffness_ * q8 + (F * length_) * strain_gradient(q8);
-  f(kDelta) = F;  // exact: F·L·(1/L)
+  f(Chord3dIndex::delta) = F;  // exact: F·L·(1/L)
   return f;
 }
 
@@ -118,11 +115,11 @@ Eigen::Vector2d Quartic3d::solve_t(const Vector6d& q) const {
   const QuarticShape2d* imp[2] = {&imperfection_.y, &imperfection_.z};
   double scale[2];
   for (int p = 0; p < 2; ++p)
-    scale[p] = std::abs(imp[p]->t) + L * (std::abs(q(kPlane[p][0])) + std::abs(q(kPlane[p][1])) +
+    scale[p] = std::abs(imp[p]->t) + L * (std::abs(q(kQuarticPlane[p][0])) + std::abs(q(kQuarticPlane[p][1])) +
                                           std::abs(imp[p]->theta1) + std::abs(imp[p]->theta2));
   Eigen::Matrix2d jac;
   Eigen::Vector2d r = residual(q8, &jac);
-  for (int it = 0; it < kMaxIterations; ++it) {
+  for (int it = 0; it < QuarticIteration::max_iterations; ++it) {
     const double det = jac.determinant();
     if (!r.allFinite() || !jac.allFinite() || det == 0.0) break;
     Eigen::Vector2d step = -jac.inverse() * r;
@@ -137,7 +134,7 @@ Eigen::Vector2d Quartic3d::solve_t(const Vector6d& q) const {
     Vector8d trial = q8;
     trial.tail<2>() += step;
     Eigen::Vector2d r_new = residual(trial, &jac);
-    for (int k = 0; k < kMaxHalvings && !(r_new.norm() <= r.norm()); ++k) {
+    for (int k = 0; k < QuarticIteration::max_halvings && !(r_new.norm() <= r.norm()); ++k) {
       step *= 0.5;
       trial.tail<2>() = q8.tail<2>() + step;
       r_new = residual(trial, &jac);

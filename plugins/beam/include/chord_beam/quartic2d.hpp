@@ -15,6 +15,13 @@
 
 namespace chord::beam {
 
+/// Newton iteration limits of the quartic's solution for its internal freedoms
+/// (T = 0 in 2D, Ty = Tz = 0 in 3D: eq. 2.26), with step halvings on a rising residual.
+struct QuarticIteration {
+  static constexpr int max_iterations = 60;
+  static constexpr int max_halvings = 30;
+};
+
 /// Quartic-form freedoms (θ1, θ2, t) of a transverse shape; used for imperfections.
 struct QuarticShape2d {
   double theta1 = 0.0;
