@@ -3,7 +3,7 @@
 /// The plugin ABI version: bump whenever a header in chord/ changes a class layout or a
 /// virtual interface. Plugins built against another version are refused at load time.
 
-#define CHORD_ABI_VERSION 4
+#define CHORD_ABI_VERSION 5
 
 // Objects cross the kernel–plugin boundary (Eigen vectors allocated on one side, freed on
 // the other), so a plugin must also agree on the address-sanitizer build, which changes
