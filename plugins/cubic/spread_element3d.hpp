@@ -107,12 +107,12 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    if (!subdivide_ || cells_.empty()) return {};
-    double worst = 0.0;
-    const std::vector<bool> yielded = yielded_cells(
-        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); }, worst);
-    if (std::find(yielded.begin(), yielded.end(), true) == yielded.end()) return {};
-    return refine_cells(ctx, yielded, worst);
+    if (!subdivide_) return {};
+    return refine_where_yielded(
+        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
+        [&](const std::vector<bool>& yielded, double worst) {
+          return refine_cells(ctx, yielded, worst);
+        });
   }
 
   /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,

@@ -7,6 +7,7 @@
 /// potential cubics it still has to check).
 
 #include <algorithm>
+#include <chord/element.hpp>
 #include <cstddef>
 #include <vector>
 
@@ -90,6 +91,18 @@ std::vector<bool> yielded_cells(const std::vector<PotentialCubic>& cells,
     yielded[k] = u >= 1.0;
   }
   return yielded;
+}
+
+/// The subdivision check of both quartic_spread elements (3.4.2.1): where any potential
+/// cubic yields, `replace(yielded, worst)` gives the replacement; otherwise none.
+template <class Utilisation, class Replace>
+Refinement refine_where_yielded(const std::vector<PotentialCubic>& cells,
+                                const Utilisation& utilisation, const Replace& replace) {
+  if (cells.empty()) return {};
+  double worst = 0.0;
+  const std::vector<bool> yielded = yielded_cells(cells, utilisation, worst);
+  if (std::find(yielded.begin(), yielded.end(), true) == yielded.end()) return {};
+  return replace(yielded, worst);
 }
 
 }  // namespace chord::cubic
