@@ -40,71 +40,55 @@ void Registry::add(RegistryEntry entry) {
   entries_.emplace(key, std::move(entry));
 }
 
-void Registry::add_element(std::string name, std::string description, ElementShape shape,
-                           ParamSchema schema, ElementFactory factory) {
+namespace {
+RegistryEntry make_entry(PluginKind kind, std::string name, std::string description,
+                         ParamSchema schema, decltype(RegistryEntry::factory) factory) {
   RegistryEntry e;
   e.name = std::move(name);
-  e.kind = PluginKind::element;
+  e.kind = kind;
   e.description = std::move(description);
   e.schema = std::move(schema);
-  e.shape = shape;
   e.factory = std::move(factory);
+  return e;
+}
+}  // namespace
+
+void Registry::add_element(std::string name, std::string description, ElementShape shape,
+                           ParamSchema schema, ElementFactory factory) {
+  RegistryEntry e = make_entry(PluginKind::element, std::move(name), std::move(description),
+                               std::move(schema), std::move(factory));
+  e.shape = shape;
   add(std::move(e));
 }
 
 void Registry::add_material(std::string name, std::string description, ParamSchema schema,
                             MaterialFactory factory) {
-  RegistryEntry e;
-  e.name = std::move(name);
-  e.kind = PluginKind::material;
-  e.description = std::move(description);
-  e.schema = std::move(schema);
-  e.factory = std::move(factory);
-  add(std::move(e));
+  add(make_entry(PluginKind::material, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
 }
 
 void Registry::add_section(std::string name, std::string description, ParamSchema schema,
                            SectionFactory factory) {
-  RegistryEntry e;
-  e.name = std::move(name);
-  e.kind = PluginKind::section;
-  e.description = std::move(description);
-  e.schema = std::move(schema);
-  e.factory = std::move(factory);
-  add(std::move(e));
+  add(make_entry(PluginKind::section, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
 }
 
 void Registry::add_integrator(std::string name, std::string description, ParamSchema schema,
                               IntegratorFactory factory) {
-  RegistryEntry e;
-  e.name = std::move(name);
-  e.kind = PluginKind::integrator;
-  e.description = std::move(description);
-  e.schema = std::move(schema);
-  e.factory = std::move(factory);
-  add(std::move(e));
+  add(make_entry(PluginKind::integrator, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
 }
 
 void Registry::add_joint_curve(std::string name, std::string description, ParamSchema schema,
                                JointCurveFactory factory) {
-  RegistryEntry e;
-  e.name = std::move(name);
-  e.kind = PluginKind::joint_curve;
-  e.description = std::move(description);
-  e.schema = std::move(schema);
-  e.factory = std::move(factory);
-  add(std::move(e));
+  add(make_entry(PluginKind::joint_curve, std::move(name), std::move(description),
+                 std::move(schema), std::move(factory)));
 }
 
 void Registry::add_solver(std::string name, std::string description, ParamSchema schema,
                           SolverFactory factory) {
-  RegistryEntry e;
-  e.name = std::move(name);
-  e.kind = PluginKind::solver;
-  e.description = std::move(description);
-  e.schema = std::move(schema);
-  e.factory = std::move(factory);
-  add(std::move(e));
+  add(make_entry(PluginKind::solver, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
 }
 
 const RegistryEntry* Registry::find(PluginKind kind, const std::string& name) const {
