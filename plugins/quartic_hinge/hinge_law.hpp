@@ -9,9 +9,12 @@
 ///
 /// One increment δq of chord displacements (from the committed q) is applied as:
 ///  1. hinges plastic at the start (and not suppressed, 3.2.4.3) flow: b from eq. 3.11–3.12
-///     with the normals and elastic tangent at the start; a negative b is elastic unloading
-///     (the hinge turns rigid, b of the other recomputed); then the stress states are
-///     corrected back to the surface by b ← b + D⁻¹(φ − 1) (eq. 3.13–3.16);
+///     with the normals and elastic tangent at the start, plus D⁻¹(φ − 1) for a hinge that
+///     starts outside the surface (after its suppressed step); a negative b is elastic
+///     unloading (the hinge turns rigid, b of the other recomputed; if the other's flow
+///     would then load it past the surface, the other hinge sets are tried); then the stress
+///     states are corrected back to the surface by b ← b + D⁻¹(φ − 1) (eq. 3.13–3.16). A
+///     rest of the increment at rounding level is applied elastically;
 ///  2. sub-increments: the step is applied once, then split into n pieces from the change of
 ///     the normalized stress states and normals (eq. 3.17–3.19);
 ///  3. a rigid hinge that ends outside the surface scales the piece back by a reduction
@@ -279,23 +282,89 @@ class HingeLaw {
   /// Result of one piece with constant normals.
   enum class Outcome { ok, beyond_capacity };
 
+  using Normals = Eigen::Matrix<double, D::n, Eigen::Dynamic>;
+
+  /// How far end h starts outside the surface, when noticeably (a hinge that was suppressed
+  /// in the last step, 3.2.4.3, or an element just split): φ − 1 above the tolerance, else 0.
+  double start_excess(const State& s, int h) const {
+    const double e = interaction(s.force, h) - 1.0;
+    return e > options_.surface_tolerance ? e : 0.0;
+  }
+
+  /// Flow magnitudes b of the hinges `act` for dq from s with the normals N0 at s: eq. 3.12,
+  /// b = D⁻¹ N0ᵀ ke δq, plus the first correction of eq. 3.13–3.16 for a hinge that starts
+  /// outside the surface, D⁻¹ (φ − 1). Without that term such a hinge, activated again after
+  /// its suppressed step, would be judged unloading (b < 0) by an increment too small to bring
+  /// it back inside and close outside the surface.
+  Eigen::VectorXd flow_magnitudes(const State& s, const Vec& dq, const std::vector<int>& act,
+                                  const Normals& N0) const {
+    Eigen::VectorXd rhs = N0.transpose() * s.ke * dq;
+    for (std::size_t k = 0; k < act.size(); ++k)
+      rhs(static_cast<Eigen::Index>(k)) += start_excess(s, act[k]);
+    return (N0.transpose() * s.ke * N0).fullPivLu().solve(rhs);
+  }
+
+  /// True when the hinges of `candidates` left out of `act` unload: the linearized φ at the
+  /// end of dq, with the hinges `act` flowing by b, stays within the tolerance of the surface.
+  bool others_unload(const State& s, const Vec& dq, const std::vector<int>& candidates,
+                     const std::vector<int>& act, const Normals& N0,
+                     const Eigen::VectorXd& b) const {
+    Vec dqe = dq;
+    if (!act.empty()) dqe -= N0 * b;
+    for (int h : candidates)
+      if (std::find(act.begin(), act.end(), h) == act.end() &&
+          interaction(s.force, h) + normal(s.force, h).dot(s.ke * dqe) >
+              1.0 + options_.surface_tolerance)
+        return false;
+    return true;
+  }
+
+  /// The hinges that flow in dq from s, their normals N0 and flow magnitudes b (eq. 3.11–3.12).
+  /// The thesis's rule first: a hinge with negative b unloads (turns rigid) and b of the other
+  /// is recomputed. When the other's flow would then load the unloaded hinge past the surface,
+  /// the rule is inconsistent; the other sets (one hinge, none) are tried, the first with b ≥ 0
+  /// and the left-out hinges unloading is taken (the thesis's choice is kept when none is).
+  std::vector<int> flowing_hinges(const State& s, const Vec& dq, Normals& N0,
+                                  Eigen::VectorXd& b) const {
+    const std::vector<int> candidates = active(s);
+    std::vector<int> act = candidates;
+    while (!act.empty()) {
+      N0 = normals(s.force, act);
+      b = flow_magnitudes(s, dq, act, N0);
+      Eigen::Index worst = 0;
+      if (b.minCoeff(&worst) >= 0.0) break;
+      act.erase(act.begin() + worst);
+    }
+    if (act.size() == candidates.size() || others_unload(s, dq, candidates, act, N0, b)) return act;
+    const std::vector<std::vector<int>> options =
+        candidates.size() == 2 ? std::vector<std::vector<int>>{{candidates[0]}, {candidates[1]}, {}}
+                               : std::vector<std::vector<int>>{{}};
+    for (const auto& trial : options) {
+      if (trial == act) continue;
+      Normals Nt = normals(s.force, trial);
+      Eigen::VectorXd bt;
+      if (!trial.empty()) {
+        bt = flow_magnitudes(s, dq, trial, Nt);
+        if (bt.minCoeff() < 0.0) continue;
+      }
+      if (others_unload(s, dq, candidates, trial, Nt, bt)) {
+        N0 = Nt;
+        b = bt;
+        return trial;
+      }
+    }
+    return act;
+  }
+
   /// Apply dq from s with the normals of s (steps 1 of the file comment). On success `t` is
   /// the end state (hinges that unloaded are rigid in it).
   Outcome plastic_piece(const State& s, const Vec& dq, State& t) const {
     t = s;
-    std::vector<int> act = active(s);
     Eigen::VectorXd b;
-    Eigen::Matrix<double, D::n, Eigen::Dynamic> N0;
-    // Eq. 3.11–3.12, dropping hinges with negative b (elastic unloading).
-    while (!act.empty()) {
-      N0 = normals(s.force, act);
-      const Eigen::MatrixXd Dm = N0.transpose() * s.ke * N0;
-      b = Dm.fullPivLu().solve(N0.transpose() * s.ke * dq);
-      Eigen::Index worst = 0;
-      if (b.minCoeff(&worst) >= 0.0) break;
-      t.plastic[act[static_cast<std::size_t>(worst)]] = false;
-      act.erase(act.begin() + worst);
-    }
+    Normals N0;
+    const std::vector<int> act = flowing_hinges(s, dq, N0, b);
+    for (int h : active(s))
+      if (std::find(act.begin(), act.end(), h) == act.end()) t.plastic[h] = false;
     t.flow.setZero();
     if (act.empty()) {
       t.qe = s.qe + dq;
@@ -503,6 +572,10 @@ class HingeLaw {
   /// Apply the whole increment dq to s (the file comment's steps 1–4).
   void advance(State& s, Vec rest) const {
     const double tol = options_.surface_tolerance;
+    // What is left of the increment after an event at r ≈ 1 can be rounding noise; its flow
+    // direction (the sign of b) is noise too and would close hinges at random: it is applied
+    // elastically.
+    const double noise = 1e-12 * rest.cwiseAbs().maxCoeff();
     // A plastic hinge found inside the surface (an element just created by subdivision
     // takes the parent's hinge states with its own, slightly different, forces) is rigid
     // until it reaches the surface again; otherwise the return would jump onto it.
@@ -510,7 +583,13 @@ class HingeLaw {
       if (s.plastic[h] && s.axial == 0 && interaction(s.force, h) < 1.0 - 10 * tol)
         s.plastic[h] = false;
     for (int event = 0; event < 50; ++event) {
-      if (rest.cwiseAbs().maxCoeff() == 0.0) return;
+      if (rest.cwiseAbs().maxCoeff() <= noise) {
+        if (rest.cwiseAbs().maxCoeff() > 0.0) {
+          s.qe += rest;
+          evaluate(s);
+        }
+        return;
+      }
       if (s.axial != 0) {
         if (tip_holds(s, rest)) return;
         if (unloads_from_tip(s, rest)) return;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "run_chord.hpp"
 
@@ -238,14 +239,17 @@ analysis: {type: static, phases: [{control: load, increment: 0.1, steps: 8}]}
 // headers) by both routes. Distributed plasticity: 28 elastic quartics at the start, runs past
 // the ultimate capacity to the 100 mm stop; cubic elements only in the yielded zones (at most
 // 10 per member by the pattern; thesis 26 + 63, measured 27 + 40). Plastic hinges: the
-// diagonals split (thesis 28 → 32 quartics; measured 29 or 30 when the run stops, just past
-// its ultimate, at 57.6 mm: whether the second diagonal splits before the stop follows
-// round-off). The thesis finds the two routes agree up to the ultimate capacity:
-// measured 1.657 (distributed) against 1.676 (hinges, +1.1 %), asked within 3 % (the hinge
-// route ignores the spread of yield before full plasticity; the K-frame's hinge route is +9 %
-// because its capacity is one brace's buckling, here the legs' frame action after the first
-// brace buckles governs). The first limit point, brace 18's buckling, shows the hinge route's
-// overestimate: 1.310 against 1.186 (+10 %, as the K-frame's), asked between +3 % and +20 %.
+// diagonals 18 and 21 split (thesis 28 → 32 quartics; measured 30), and the run follows the
+// post-ultimate path to node 21 ux = 96 mm: at diagonal 21's buckling (load factor 1.667 at
+// 57.1 mm) node 21 ux snaps back (measured to 55.66 mm, 1.45 mm back), so the config controls
+// node 14 ux past it; the load then rises again to the ultimate 1.679 at 65.3 mm while the
+// tension diagonals yield, and falls to 1.621 at 96.1 mm. The thesis finds the two routes
+// agree up to the ultimate capacity: measured 1.657 (distributed) against 1.679 (hinges,
+// +1.3 %), asked within 3 % (the hinge route ignores the spread of yield before full
+// plasticity; the K-frame's hinge route is +9 % because its capacity is one brace's
+// buckling, here the legs' frame action after the first brace buckles governs). The first
+// limit point, brace 18's buckling, shows the hinge route's overestimate: 1.310 against 1.186
+// (+10 %, as the K-frame's), asked between +3 % and +20 %.
 TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
   const std::string spread = run_case(source_path("configs/spread/jacket_3d.yaml"), "jacket");
   const History hs = read_history(spread);
@@ -257,18 +261,33 @@ TEST(SpreadPlasticity, JacketBothRoutesAgreeUpToTheUltimateCapacity) {
   const std::string hinge = output_path("spread_jacket_hinge");
   run_chord("run '" + source_path("configs/plastic_hinge/jacket_3d.yaml") + "' --out '" + hinge +
             "' --quiet");
+  EXPECT_EQ(summary_field(hinge, "status"), "completed");
   const History hh = read_history(hinge);
-  EXPECT_GT(hh.at("node21.ux").back(), 55.0) << "past the first brace's buckling, near the peak";
-  EXPECT_GE(count(hinge, "quartic_hinge"), 29);
-  EXPECT_LE(count(hinge, "quartic_hinge"), 34);
+  const std::vector<double>& ux = hh.at("node21.ux");
+  const std::vector<double>& lf = hh.at("load_factor");
+  EXPECT_GT(ux.back(), 96.0) << "to the config's stop, well past the ultimate";
+  // Both buckled diagonals split, no more than the thesis's 4 splits.
+  EXPECT_GE(count(hinge, "quartic_hinge"), 30);
+  EXPECT_LE(count(hinge, "quartic_hinge"), 32);
+  // The snap-back at diagonal 21's buckling: node 21 ux falls back after its first maximum
+  // (measured 1.45 mm; asked > 0.5 mm, far above the convergence noise, ~1e-6 mm).
+  std::size_t first_max = 0;
+  while (first_max + 1 < ux.size() && ux[first_max + 1] >= ux[first_max]) ++first_max;
+  const double back = ux[first_max] - *std::min_element(ux.begin() + first_max, ux.end());
+  EXPECT_GT(ux[first_max], 55.0);
+  EXPECT_LT(ux[first_max], 60.0);
+  EXPECT_GT(back, 0.5);
   auto peak = [](const History& h, double up_to) {
     double top = 0.0;
     for (std::size_t i = 0; i < h.at("node21.ux").size() && h.at("node21.ux")[i] < up_to; ++i)
       top = std::max(top, h.at("load_factor")[i]);
     return top;
   };
-  const double ultimate = peak(hs, 1e9);
-  EXPECT_NEAR(peak(hh, 1e9), ultimate, 0.03 * ultimate);
+  const double ultimate = peak(hs, 1e9), hinge_ultimate = peak(hh, 1e9);
+  EXPECT_NEAR(hinge_ultimate, ultimate, 0.03 * ultimate);
+  // Past the ultimate the load falls (measured to 1.621 at 96 mm, -3.4 %; the distributed
+  // route falls to 1.358 at 102 mm): asked at least 1 % below the peak.
+  EXPECT_LT(lf.back(), 0.99 * hinge_ultimate);
   const double first_spread = peak(hs, 25.0), first_hinge = peak(hh, 25.0);
   EXPECT_GT(first_hinge, 1.03 * first_spread);
   EXPECT_LT(first_hinge, 1.20 * first_spread);

@@ -9,6 +9,7 @@
 #include <chord_beam/quartic3d.hpp>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "../../plugins/quartic_hinge/hinge_law.hpp"
 
@@ -109,7 +110,8 @@ TEST(QuarticHinge, ReversalUnloadsElastically) {
   // Unloading: no new plastic deformation, and the moment drops by the elastic 6EI/L·Δθ
   // (to the quartic's geometric nonlinearity, < 1 % here).
   EXPECT_NEAR((law.committed_plastic_displacement() - qp).norm(), 0.0, 1e-15);
-  EXPECT_NEAR(r.force(0) - f0(0), 6 * kE * kI / kL * back, 0.01 * std::abs(6 * kE * kI / kL * back));
+  EXPECT_NEAR(r.force(0) - f0(0), 6 * kE * kI / kL * back,
+              0.01 * std::abs(6 * kE * kI / kL * back));
   const auto events = law.take_events();
   ASSERT_EQ(events.size(), 2u);
   EXPECT_NE(events[0].find("P.H.C."), std::string::npos);
@@ -204,6 +206,52 @@ TEST(QuarticHinge, SuppressedHingeStaysRigidForItsStep) {
   law.commit();
   EXPECT_TRUE(law.committed_plastic(1));
   EXPECT_NEAR(law.interaction(law.committed_force(), 1), 1.0, 1e-6);
+}
+
+// A plastic hinge held rigid for a step (3.2.4.3) ends it outside the surface; activated
+// again, it must return onto the surface (eq. 3.13–3.16) even when the new increment alone
+// would unload it: its flow magnitude b includes the return D⁻¹(φ − 1). Before the fix b came
+// from the increment only (eq. 3.12), was negative, and the hinge closed with φ well above 1
+// (the 3D jacket's diagonal at its pinned base closed at φ = 1.10).
+TEST(QuarticHinge, HingeActivatedOutsideTheSurfaceNeverClosesOutsideIt) {
+  chord::quartic_hinge::HingeOptions o;
+  o.suppression = {-1, 1};  // end 2 held rigid in odd steps
+  const double th = theta_for_moment(kMp);
+  auto outside = [&] {
+    HingeLaw<Plane> law(chord::beam::Quartic2d({kE * kA, kE * kI}, kL), rectangle_surface(), o);
+    law.compute(Eigen::Vector3d(1.5 * th, 1.5 * th, 0.0));  // step 0: both hinges form
+    law.commit();
+    law.compute(Eigen::Vector3d(1.8 * th, 1.8 * th, 0.0));  // step 1: end 2 suppressed
+    law.commit();
+    law.take_events();
+    return law;
+  };
+  {
+    auto law = outside();
+    const double phi = law.interaction(law.committed_force(), 1);
+    ASSERT_TRUE(law.committed_plastic(1));
+    ASSERT_GT(phi, 1.1) << "the suppressed hinge is outside the surface (measured 1.15)";
+    // A reversal of a tenth of the excess: the hinge returns onto the surface and the rest
+    // of the reversal unloads it elastically (measured φ = 0.986); never rigid outside.
+    const double back = 0.1 * (phi - 1.0) * th;
+    law.compute(Eigen::Vector3d(1.8 * th - back, 1.8 * th - back, 0.0));
+    law.commit();
+    EXPECT_LE(law.interaction(law.committed_force(), 1), 1.0 + 1e-6);
+    EXPECT_GT(law.interaction(law.committed_force(), 1), 0.95);
+    for (const auto& e : law.take_events()) {
+      if (e.find("P.H.C.") != std::string::npos && e.find("end 2") != std::string::npos) {
+        EXPECT_NE(e.find("phi = 0.9"), std::string::npos) << e;
+      }
+    }
+  }
+  {
+    // Loading on: the hinge flows and is back on the surface, still plastic.
+    auto law = outside();
+    law.compute(Eigen::Vector3d(1.85 * th, 1.85 * th, 0.0));
+    law.commit();
+    EXPECT_TRUE(law.committed_plastic(1));
+    EXPECT_NEAR(law.interaction(law.committed_force(), 1), 1.0, 1e-6);
+  }
 }
 
 TEST(QuarticHinge, RevertRestoresTheCommittedState) {
