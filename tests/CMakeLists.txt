@@ -10,6 +10,11 @@ target_sources(chord_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/plugins/solvers/s
 target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_beam chord_warnings GTest::gtest_main)
 target_compile_definitions(chord_unit_tests PRIVATE
   CHORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)  # found by plugins/solvers
+  target_include_directories(chord_unit_tests SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(chord_unit_tests PRIVATE ${CHOLMOD_LIBRARY})
+  target_compile_definitions(chord_unit_tests PRIVATE CHORD_HAVE_CHOLMOD)
+endif()
 gtest_discover_tests(chord_unit_tests DISCOVERY_TIMEOUT 60)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt")

@@ -30,11 +30,13 @@ inline void accumulate(double& hi, double& lo, double a_hi, double a_lo) {
   fast_two_sum(s, e, hi, lo);
 }
 
-/// Components below this fraction of a solution's largest (4.5 units in its last place) are
-/// below what the element matrices, rounded to double, determine: the refinement resolves
-/// them but their last digits follow the factorization's rounding (e.g. the antisymmetric
-/// freedoms of a symmetric dome). Far below anything a displacement or rotation means.
-constexpr double kNoise = 1e-15;
+/// Components below this fraction of a solution's largest are zero. The refined solution's
+/// error floor is about 1e-31 of the largest component (double-double residuals, measured on
+/// the dome and the frames), so a component of 1e-15 of it is only resolved to its last
+/// place and would round as the factorization happens to leave it; from 1e-10 on the floor
+/// is under 1e-5 of a component's last place. 1e-10 of the largest displacement or
+/// rotation means nothing in a frame (0.1 nm a metre).
+constexpr double kNoise = 1e-10;
 
 template <class Matrix>
 double largest(const Matrix& m, Eigen::Index column) {

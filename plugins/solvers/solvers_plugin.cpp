@@ -31,6 +31,16 @@ void register_solvers(Registry& registry) {
       frontal_schema(), [](const ParamSet&) -> std::unique_ptr<LinearSolver> {
         return std::make_unique<FrontalSolver>();
       });
+  if (SparseSolver::has_supernodal())
+    registry.add_solver(
+        "cholmod",
+        "sparse direct solver with CHOLMOD (SuiteSparse): supernodal LLᵀ (dense blocks through "
+        "BLAS) for symmetric positive definite tangents, the sparse solver's LDLᵀ where the "
+        "tangent is indefinite (past a limit point) and its LU for unsymmetric ones; for the "
+        "widest fronts",
+        ParamSchema{}, [](const ParamSet&) -> std::unique_ptr<LinearSolver> {
+          return std::make_unique<SparseSolver>(SparseSolver::Method::supernodal);
+        });
   registry.add_solver(
       "sparse",
       "sparse direct solver (Eigen): LDLᵀ with the AMD ordering for symmetric tangents, LU with "

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace chord::solvers {
@@ -117,7 +118,61 @@ void SparseSolver::build_pattern(const std::vector<bool>& fixed) {
   fixed_ = fixed;
   pattern_ready_ = true;
   ldlt_analyzed_ = lu_analyzed_ = false;
+#ifdef CHORD_HAVE_CHOLMOD
+  supernodal_analyzed_ = false;
+#endif
 }
+
+bool SparseSolver::has_supernodal() {
+#ifdef CHORD_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+#ifdef CHORD_HAVE_CHOLMOD
+SparseSolver::Supernodal::Supernodal() {
+  cholmod().print = 0;  // "not positive definite" is an answer here, not a warning
+}
+
+double SparseSolver::Supernodal::smallest_pivot(int& equation) const {
+  // The factor's diagonal blocks (as Eigen's logDeterminant reads them): L_kk of pivot k,
+  // whose equation is Perm[k].
+  const cholmod_factor& f = *m_cholmodFactor;
+  const double* x = static_cast<const double*>(f.x);
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  const int* px = static_cast<const int*>(f.px);
+  const int* perm = static_cast<const int*>(f.Perm);
+  double smallest = std::numeric_limits<double>::infinity();
+  equation = -1;
+  for (std::size_t k = 0; k < f.nsuper; ++k) {
+    const int columns = super[k + 1] - super[k], rows = pi[k + 1] - pi[k];
+    for (int j = 0; j < columns; ++j) {
+      const double l = x[px[k] + j * (rows + 1)];
+      if (l * l < smallest) {
+        smallest = l * l;
+        equation = perm ? perm[super[k] + j] : super[k] + j;
+      }
+    }
+  }
+  return smallest;
+}
+
+bool SparseSolver::factorize_supernodal(double tolerance) {
+  if (!supernodal_analyzed_) {
+    supernodal_.analyzePattern(K_);
+    supernodal_analyzed_ = true;
+  }
+  supernodal_.factorize(K_);
+  if (supernodal_.info() != Eigen::Success) return false;
+  int equation = -1;
+  const double pivot = supernodal_.smallest_pivot(equation);
+  if (!(pivot > tolerance) && equation >= 0) singular(equation, pivot);
+  return true;
+}
+#endif
 
 void SparseSolver::singular(int equation, double pivot) const {
   const int g = freedom_of_[static_cast<std::size_t>(equation)];
@@ -178,8 +233,15 @@ void SparseSolver::factorize(const ElementMatrix& element_matrix, const std::vec
   const double tolerance = 1e-13 * largest_diagonal;
   const bool symmetric = asymmetry <= 1e-14 * largest;
   used_lu_ = method_ == Method::lu || !symmetric;
+  used_supernodal_ = false;
   if (K_.rows() > 0) {
-    if (!used_lu_) {
+#ifdef CHORD_HAVE_CHOLMOD
+    if (!used_lu_ && method_ == Method::supernodal)
+      used_supernodal_ = factorize_supernodal(tolerance);
+#endif
+    if (used_supernodal_) {
+      statistics_.negative_pivots = 0;  // positive definite
+    } else if (!used_lu_) {
       if (!ldlt_analyzed_) {
         ldlt_.analyzePattern(K_);
         ldlt_analyzed_ = true;
@@ -231,7 +293,12 @@ void SparseSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
     b_.noalias() -= C_ * x_;
   }
   if (nf > 0) {
-    if (used_lu_)
+#ifdef CHORD_HAVE_CHOLMOD
+    if (used_supernodal_)
+      x_ = supernodal_.solve(b_);
+    else
+#endif
+        if (used_lu_)
       x_ = lu_.solve(b_);
     else
       x_ = ldlt_.solve(b_);

@@ -15,6 +15,12 @@
 /// K_fc — the same solution as row replacement. A pivot of D with |d| <= 1e-13 x the largest
 /// free diagonal term of the element matrices is zero: SingularPivot names its node and
 /// freedom (a mechanism).
+///
+/// Supernodal (method `supernodal`, built with CHOLMOD from SuiteSparse): a symmetric tangent
+/// is factorized by CHOLMOD's supernodal LLᵀ (dense blocks through BLAS, the fastest for wide
+/// fronts); success proves it positive definite (no negative pivots), and its smallest pivot
+/// is checked as D's. Where it is not positive definite (past a limit point) that tangent
+/// falls back to the LDLᵀ above, for the solution and the exact inertia.
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
@@ -22,12 +28,17 @@
 #include <Eigen/SparseLU>
 #include <chord/linear_solver.hpp>
 #include <vector>
+#ifdef CHORD_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 namespace chord::solvers {
 
 class SparseSolver final : public LinearSolver {
  public:
-  enum class Method { automatic, lu };
+  enum class Method { automatic, lu, supernodal };
+  /// Whether this build has the supernodal method (CHOLMOD).
+  static bool has_supernodal();
   explicit SparseSolver(Method method) : method_(method) {}
 
   void set_topology(SolverTopology topology) override;
@@ -38,6 +49,8 @@ class SparseSolver final : public LinearSolver {
 
   /// Of the last factorization: LU (true) or LDLᵀ (false); nonzeros of K_ff.
   bool used_lu() const { return used_lu_; }
+  /// Of the last factorization: CHOLMOD's supernodal LLᵀ.
+  bool used_supernodal() const { return used_supernodal_; }
   Eigen::Index nonzeros() const { return K_.nonZeros(); }
 
  private:
@@ -65,6 +78,20 @@ class SparseSolver final : public LinearSolver {
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_, symmetric_part_;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
   bool ldlt_analyzed_ = false, lu_analyzed_ = false, used_lu_ = false;
+  bool used_supernodal_ = false;
+#ifdef CHORD_HAVE_CHOLMOD
+  /// CHOLMOD's supernodal LLᵀ with access to its factor's pivots.
+  class Supernodal : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
+   public:
+    Supernodal();
+    /// The smallest pivot L_kk² and the equation it belongs to.
+    double smallest_pivot(int& equation) const;
+  };
+  Supernodal supernodal_;
+  bool supernodal_analyzed_ = false;
+  /// Try the supernodal LLᵀ; false when K_ff is not positive definite.
+  bool factorize_supernodal(double tolerance);
+#endif
   mutable Eigen::MatrixXd b_, x_;
   SolverStatistics statistics_;
   bool factorized_ = false;

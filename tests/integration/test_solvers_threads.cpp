@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "run_chord.hpp"
 
@@ -99,27 +100,37 @@ TEST(Threads, RunFileKeyIsReadAndChecked) {
   EXPECT_EQ(run_chord("run x.yaml --threads 0").exit_code, 2);
 }
 
+/// The sparse solvers of this build: `sparse`, and `cholmod` where CHOLMOD was found.
+std::vector<std::string> sparse_solvers() {
+  std::vector<std::string> names{"sparse"};
+  if (run_chord("describe cholmod").exit_code == 0) names.push_back("cholmod");
+  return names;
+}
+
 void expect_same_solver_bytes(const std::string& config, const std::string& options = "") {
   SCOPED_TRACE(config);
   const std::string stem = std::filesystem::path(config).stem().string();
   run(config, stem + "_frontal", "--solver frontal " + options);
-  run(config, stem + "_sparse", "--solver sparse " + options);
   const std::string frontal =
       read_text(output_path("solvers_threads/" + stem + "_frontal/history.csv"));
-  const std::string sparse =
-      read_text(output_path("solvers_threads/" + stem + "_sparse/history.csv"));
   EXPECT_FALSE(frontal.empty());
-  EXPECT_EQ(frontal, sparse);
+  for (const std::string& solver : sparse_solvers()) {
+    SCOPED_TRACE(solver);
+    run(config, stem + "_" + solver, "--solver " + solver + " " + options);
+    EXPECT_EQ(frontal,
+              read_text(output_path("solvers_threads/" + stem + "_" + solver + "/history.csv")));
+  }
 }
 
 TEST(Solvers, SparseGivesTheFrontalResultsBitForBit) {
-  // Every solve is refined with double-double residuals from the element matrices
-  // (solution_refinement.hpp), so the two factorizations give the same bits and the same
-  // path: elastic static and dynamic runs (the arch; the symmetric dome, whose antisymmetric
-  // freedoms are round-off; a 3-storey frame under 30 s of El Centro), automatic
-  // displacement control through snap-back (Lee's frame), and path-dependent plasticity with
-  // subdivision (plastic hinges with their unsymmetric tangent, hence LU; distributed
-  // plasticity), whose paths part at the convergence tolerance's level on unrefined solves.
+  // The sparse solvers (Eigen's LDLᵀ/LU; CHOLMOD's supernodal LLᵀ). Every solve is refined with
+  // double-double residuals from the element matrices (solution_refinement.hpp), so the two
+  // factorizations give the same bits and the same path: elastic static and dynamic runs (the arch;
+  // the symmetric dome, whose antisymmetric freedoms are round-off; a 3-storey frame under 30 s of
+  // El Centro), automatic displacement control through snap-back (Lee's frame), and path-dependent
+  // plasticity with subdivision (plastic hinges with their unsymmetric tangent, hence LU;
+  // distributed plasticity), whose paths part at the convergence tolerance's level on unrefined
+  // solves.
   for (const std::string config :
        {"configs/arch_2.yaml", "configs/dome_static.yaml", "configs/lee_frame_5.yaml",
         "configs/dynamic/building_ground_motion.yaml",

@@ -689,6 +689,62 @@ TEST(SparseSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
   }
 }
 
+TEST(SparseSolver, SupernodalCholmodMatchesTheFrontalSolver) {
+  using chord::solvers::SparseSolver;
+  if (!SparseSolver::has_supernodal()) GTEST_SKIP() << "built without CHOLMOD";
+  const auto solve = [](const Model& m, const MatrixXd& rhs, SparseRun& run) {
+    SparseSolver solver(SparseSolver::Method::supernodal);
+    solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
+    solver.factorize([&m](std::size_t e) -> const MatrixXd& { return m.matrices[e]; }, m.fixed);
+    run = SparseRun{rhs, solver.statistics().negative_pivots, solver.used_lu()};
+    solver.solve(run.x);
+    return solver.used_supernodal();
+  };
+  // Positive definite: the supernodal LLᵀ, no negative pivots.
+  Model m = random_frame(16, 14, 11);
+  add_unconnected_nodes(m, 2);
+  MatrixXd rhs = random_rhs(m, 3, 111);
+  const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
+  FrontalRun frontal = frontal_solve(m, automatic, rhs);
+  SparseRun run;
+  EXPECT_TRUE(solve(m, rhs, run));
+  EXPECT_EQ(run.negative_pivots, 0);
+  EXPECT_LE(relative_error(run.x, frontal.x), 1e-12);
+  for (Eigen::Index g = 0; g < rhs.rows(); ++g)
+    if (m.fixed[static_cast<std::size_t>(g)]) {
+      EXPECT_EQ(run.x.row(g), rhs.row(g));
+    }
+  // Indefinite (10 negative eigenvalues): the LDLᵀ, its exact count.
+  Model shifted = random_frame(30, 7, 91);
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(free_free(shifted), Eigen::EigenvaluesOnly);
+  const double sigma = 0.5 * (eig.eigenvalues()(9) + eig.eigenvalues()(10));
+  for (int v = 0; v < shifted.num_nodes; ++v) {
+    shifted.element_nodes.push_back({v});
+    shifted.matrices.push_back(-sigma * MatrixXd::Identity(kDofs, kDofs));
+  }
+  rhs = random_rhs(shifted, 2, 93);
+  frontal = frontal_solve(shifted, random_order(shifted.element_nodes.size(), 94), rhs);
+  EXPECT_FALSE(solve(shifted, rhs, run));
+  EXPECT_EQ(run.negative_pivots, 10);
+  EXPECT_LE(relative_error(run.x, frontal.x), 1e-12);
+  // A mechanism (a node joined only by bars): the zero pivot named at its rotation.
+  Model bars = random_frame(8, 7, 71);
+  const int q = 3 * 8 + 4;
+  for (std::size_t e = 0; e < bars.element_nodes.size(); ++e) {
+    const auto& nodes = bars.element_nodes[e];
+    if (nodes[0] == q || nodes[1] == q)
+      bars.matrices[e] = beam_stiffness(bars.xy[static_cast<std::size_t>(nodes[0])],
+                                        bars.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
+  }
+  try {
+    solve(bars, random_rhs(bars, 1, 72), run);
+    ADD_FAILURE() << "no SingularPivot";
+  } catch (const chord::SingularPivot& e) {
+    EXPECT_EQ(e.node(), q);
+    EXPECT_EQ(e.freedom(), 2);
+  }
+}
+
 TEST(SparseSolver, RefactorizeWithNewSupportsAndTopology) {
   // Newton iterations (new matrices), a new support (pattern rebuilt), then a subdivided
   // topology (a node added in the middle of element 0): each time the frontal solution.
@@ -747,8 +803,8 @@ RefinedRun refined_solve(chord::LinearSolver& solver, const Model& m, const Orde
   return run;
 }
 
-/// The four factorizations of the same system: frontal in the automatic and in a random
-/// element order, sparse LDLᵀ and sparse LU.
+/// The factorizations of the same system: frontal in the automatic and in a random element
+/// order, sparse LDLᵀ, sparse LU, and CHOLMOD's supernodal LLᵀ where built.
 std::vector<RefinedRun> all_solvers(const Model& m, const MatrixXd& rhs, std::uint32_t seed) {
   std::vector<RefinedRun> runs;
   const std::size_t ne = m.element_nodes.size();
@@ -760,6 +816,10 @@ std::vector<RefinedRun> all_solvers(const Model& m, const MatrixXd& rhs, std::ui
   for (const bool lu : {false, true}) {
     chord::solvers::SparseSolver sparse(sparse_method(lu));
     runs.push_back(refined_solve(sparse, m, identity(ne), rhs));
+  }
+  if (chord::solvers::SparseSolver::has_supernodal()) {
+    chord::solvers::SparseSolver cholmod(chord::solvers::SparseSolver::Method::supernodal);
+    runs.push_back(refined_solve(cholmod, m, identity(ne), rhs));
   }
   return runs;
 }
