@@ -449,18 +449,23 @@ TEST(FrontalSolver, OneAndThreeNodeElements) {
   EXPECT_EQ(run.statistics.negative_pivots, 0);
 }
 
-TEST(FrontalSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
-  // A frame in which node q is connected by pin-ended bars only: its rotation has no
-  // stiffness at all (pivot exactly 0), whatever the order.
+// A frame in which node kBarNode is connected by pin-ended bars only (a mechanism).
+constexpr int kBarNode = 3 * 8 + 4;
+Model frame_with_bar_node() {
   Model m = random_frame(8, 7, 71);
-  const int q = 3 * 8 + 4;
   for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
     const auto& nodes = m.element_nodes[e];
-    if (nodes[0] == q || nodes[1] == q) {
+    if (nodes[0] == kBarNode || nodes[1] == kBarNode)
       m.matrices[e] = beam_stiffness(m.xy[static_cast<std::size_t>(nodes[0])],
                                      m.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
-    }
   }
+  return m;
+}
+
+TEST(FrontalSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
+  // Node q's rotation has no stiffness at all (pivot exactly 0), whatever the order.
+  const int q = kBarNode;
+  const Model m = frame_with_bar_node();
   const Order automatic = chord::automatic_order(m.element_nodes, m.num_nodes).order;
   const Order shuffled = random_order(m.element_nodes.size(), 72);
   for (const Order* order : {&automatic, &shuffled}) {
@@ -667,14 +672,8 @@ TEST(SparseSolver, UnsymmetricTangentUsesLuAndMatchesTheFrontalSolver) {
 }
 
 TEST(SparseSolver, NodeJoinedOnlyByBarsIsASingularPivotAtItsRotation) {
-  Model m = random_frame(8, 7, 71);
-  const int q = 3 * 8 + 4;
-  for (std::size_t e = 0; e < m.element_nodes.size(); ++e) {
-    const auto& nodes = m.element_nodes[e];
-    if (nodes[0] == q || nodes[1] == q)
-      m.matrices[e] = beam_stiffness(m.xy[static_cast<std::size_t>(nodes[0])],
-                                     m.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
-  }
+  const int q = kBarNode;
+  const Model m = frame_with_bar_node();
   for (const bool lu : {false, true}) {
     chord::solvers::SparseSolver solver(sparse_method(lu));
     solver.set_topology({kDofs, m.num_nodes, m.element_nodes, identity(m.element_nodes.size())});
@@ -728,14 +727,8 @@ TEST(SparseSolver, SupernodalCholmodMatchesTheFrontalSolver) {
   EXPECT_EQ(run.negative_pivots, 10);
   EXPECT_LE(relative_error(run.x, frontal.x), 1e-12);
   // A mechanism (a node joined only by bars): the zero pivot named at its rotation.
-  Model bars = random_frame(8, 7, 71);
-  const int q = 3 * 8 + 4;
-  for (std::size_t e = 0; e < bars.element_nodes.size(); ++e) {
-    const auto& nodes = bars.element_nodes[e];
-    if (nodes[0] == q || nodes[1] == q)
-      bars.matrices[e] = beam_stiffness(bars.xy[static_cast<std::size_t>(nodes[0])],
-                                        bars.xy[static_cast<std::size_t>(nodes[1])], 2e3, 0.0);
-  }
+  const Model bars = frame_with_bar_node();
+  const int q = kBarNode;
   try {
     solve(bars, random_rhs(bars, 1, 72), run);
     ADD_FAILURE() << "no SingularPivot";
