@@ -8,6 +8,8 @@
 /// result is the solution of the system the elements define, rounded once, whatever solver
 /// factorized it and in whatever order: the frontal and the sparse solvers give the same bits,
 /// so path-dependent runs (plasticity, subdivision, automatic control) follow the same path.
+/// Components below 1e-10 of a column's largest are set to zero (below the refinement's
+/// resolution they would round as the factorization leaves them).
 
 #include <Eigen/Core>
 #include <chord/linear_solver.hpp>
