@@ -92,10 +92,11 @@ double Equilibrium::displacement_norm(const Vector& du) const {
   return std::sqrt(sum);
 }
 
-void Equilibrium::factorize() {
-  solver_->factorize(
-      [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); }, fixed_);
+LinearSolver::ElementMatrix Equilibrium::tangents() const {
+  return [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); };
 }
+
+void Equilibrium::factorize() { solver_->factorize(tangents(), fixed_); }
 
 void Equilibrium::solve(Eigen::Ref<Eigen::MatrixXd> rhs) {
   if (!settings_.refine_solves) {
@@ -104,9 +105,7 @@ void Equilibrium::solve(Eigen::Ref<Eigen::MatrixXd> rhs) {
   }
   solve_rhs_ = rhs;
   solver_->solve(rhs);
-  refinement_.refine(
-      *solver_, [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); },
-      fixed_, solve_rhs_, rhs);
+  refinement_.refine(*solver_, tangents(), fixed_, solve_rhs_, rhs);
 }
 
 namespace {
@@ -231,10 +230,11 @@ StepResult Equilibrium::try_step(const StepControl& control) {
       }
     }
     // Under load control the nominal response is used at the first iteration only.
-    if (control.kind == StepControl::Kind::load && i > 0)
-      solve(rhs_.rightCols(1));
-    else
+    const bool nominal_used = control.kind != StepControl::Kind::load || i == 0;
+    if (nominal_used)
       solve(rhs_);
+    else
+      solve(rhs_.rightCols(1));
     const auto pU = rhs_.col(0);
     const auto gU = rhs_.col(1);
     double dlambda = 0.0;
@@ -264,10 +264,10 @@ StepResult Equilibrium::try_step(const StepControl& control) {
         break;
       }
     }
-    if (control.kind == StepControl::Kind::load && i > 0)
-      du = gU;  // column 0 holds no solution here
-    else
+    if (nominal_used)
       du = dlambda * pU + gU;
+    else
+      du = gU;  // column 0 holds no solution here
     if (!du.allFinite()) {
       result.reason = "NaN in the iterative displacements";
       return result;

@@ -46,8 +46,7 @@ double largest(const Matrix& m, Eigen::Index column) {
 }  // namespace
 
 void SolutionRefinement::set_topology(const SolverTopology& topology) {
-  dofs_per_node_ = topology.dofs_per_node;
-  const int d = dofs_per_node_;
+  const int d = topology.dofs_per_node;
   in_system_.assign(static_cast<std::size_t>(topology.num_nodes) * static_cast<std::size_t>(d), 0);
   element_freedoms_.resize(topology.element_nodes.size());
   for (std::size_t e = 0; e < topology.element_nodes.size(); ++e) {
@@ -63,11 +62,11 @@ void SolutionRefinement::set_topology(const SolverTopology& topology) {
 
 void SolutionRefinement::residual(const LinearSolver::ElementMatrix& element_matrix,
                                   const std::vector<bool>& fixed, const Eigen::MatrixXd& b,
-                                  Eigen::Index c) {
+                                  const Eigen::Ref<Eigen::MatrixXd>& x, Eigen::Index c) {
   const Eigen::Index n = b.rows();
   double* r_hi = r_hi_.col(c).data();
   double* r_lo = r_lo_.col(c).data();
-  const double* x_hi = solution_->col(c).data();
+  const double* x_hi = x.col(c).data();
   const double* x_lo = x_lo_.col(c).data();
   for (Eigen::Index g = 0; g < n; ++g) {
     const std::size_t gs = static_cast<std::size_t>(g);
@@ -109,7 +108,6 @@ int SolutionRefinement::refine(const LinearSolver& solver,
                                Eigen::Ref<Eigen::MatrixXd> x) {
   const Eigen::Index n = b.rows(), columns = b.cols();
   if (n == 0 || columns == 0) return 0;
-  solution_ = &x;
   x_lo_.setZero(n, columns);
   r_hi_.resize(n, columns);
   r_lo_.resize(n, columns);
@@ -117,24 +115,22 @@ int SolutionRefinement::refine(const LinearSolver& solver,
   // A correction is applied only while the corrections shrink (by half or better): the first
   // is measured against the solution itself. Where they stop shrinking the residual has
   // reached double-double round-off, or the system is too ill-conditioned to refine.
-  std::vector<double>& previous = previous_;
-  std::vector<char>& active = active_;
-  previous.resize(static_cast<std::size_t>(columns));
-  active.assign(static_cast<std::size_t>(columns), 1);
-  for (Eigen::Index c = 0; c < columns; ++c) previous[static_cast<std::size_t>(c)] = largest(x, c);
+  previous_.resize(static_cast<std::size_t>(columns));
+  active_.assign(static_cast<std::size_t>(columns), 1);
+  for (Eigen::Index c = 0; c < columns; ++c) previous_[static_cast<std::size_t>(c)] = largest(x, c);
   constexpr int kMaxCorrections = 8;
   int applied = 0;
   for (int round = 0; round < kMaxCorrections; ++round) {
     bool any = false;
     for (Eigen::Index c = 0; c < columns; ++c) {
-      if (!active[static_cast<std::size_t>(c)]) {
+      if (!active_[static_cast<std::size_t>(c)]) {
         correction_.col(c).setZero();
         continue;
       }
-      residual(element_matrix, fixed, b, c);
+      residual(element_matrix, fixed, b, x, c);
       correction_.col(c) = r_hi_.col(c);
       if (largest(correction_, c) == 0.0)
-        active[static_cast<std::size_t>(c)] = 0;
+        active_[static_cast<std::size_t>(c)] = 0;
       else
         any = true;
     }
@@ -143,10 +139,10 @@ int SolutionRefinement::refine(const LinearSolver& solver,
     any = false;
     for (Eigen::Index c = 0; c < columns; ++c) {
       const std::size_t cs = static_cast<std::size_t>(c);
-      if (!active[cs]) continue;
+      if (!active_[cs]) continue;
       const double size = largest(correction_, c);
-      if (!(size < 0.5 * previous[cs])) {
-        active[cs] = 0;
+      if (!(size < 0.5 * previous_[cs])) {
+        active_[cs] = 0;
         continue;
       }
       double* x_hi = x.col(c).data();
@@ -156,10 +152,10 @@ int SolutionRefinement::refine(const LinearSolver& solver,
       // The corrections contract by about size/previous a round (cond(K)·eps): when the next
       // one is predicted below 1e-33 of the largest component, below what double-double
       // residuals resolve (~1e-32 of it), there is nothing left to gain.
-      const double predicted = size * (size / previous[cs]);
-      previous[cs] = size;
+      const double predicted = size * (size / previous_[cs]);
+      previous_[cs] = size;
       if (predicted <= 1e-33 * largest(x, c))
-        active[cs] = 0;
+        active_[cs] = 0;
       else
         any = true;
     }
@@ -171,7 +167,6 @@ int SolutionRefinement::refine(const LinearSolver& solver,
     for (Eigen::Index g = 0; g < n; ++g)
       if (std::abs(x(g, c)) <= floor) x(g, c) = 0.0;
   }
-  solution_ = nullptr;
   return applied;
 }
 

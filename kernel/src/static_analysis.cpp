@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
-#include <chord/step_record.hpp>
 #include <chord/initial_loads.hpp>
 #include <chord/static_analysis.hpp>
+#include <chord/step_record.hpp>
 #include <chord/step_reduction.hpp>
 #include <chord/subdivision.hpp>
 #include <cmath>
@@ -96,8 +96,8 @@ void ProportionalLoading::record(int phase, int level, const StepResult& step) {
   summary_.min_load_factor = std::min(summary_.min_load_factor, lambda);
   std::ostringstream line;
   line << "step " << std::setw(5) << step_ << "  phase " << phase << "  level " << level
-       << "  load factor " << std::setw(13) << log_number(lambda, 8) << "  iterations " << std::setw(2)
-       << step.iterations << "  norm " << log_number(step.norm, 3);
+       << "  load factor " << std::setw(13) << log_number(lambda, 8) << "  iterations "
+       << std::setw(2) << step.iterations << "  norm " << log_number(step.norm, 3);
   results_.log_file_only(line.str());
   HistoryRow row;
   row.step = step_;
@@ -107,7 +107,8 @@ void ProportionalLoading::record(int phase, int level, const StepResult& step) {
   row.level = level;
   row.iterations = step.iterations;
   row.norm = step.norm;
-  write_converged_step(results_, settings_.output, equilibrium_, model_, row, DrawnState{&equilibrium_.displacements()});
+  write_converged_step(results_, settings_.output, equilibrium_, model_, row,
+                       DrawnState{&equilibrium_.displacements()});
   ProgressState progress;
   progress.steps = step_;
   progress.fraction =
@@ -126,7 +127,8 @@ bool ProportionalLoading::stop_reached(const Phase& phase, std::string& which) c
                          ? equilibrium_.load_factor()
                          : equilibrium_.displacements()[c.freedom];
     if (x < c.lower || x > c.upper) {
-      which = c.label + " = " + log_number(x) + " left [" + log_number(c.lower) + ", " + log_number(c.upper) + "]";
+      which = c.label + " = " + log_number(x) + " left [" + log_number(c.lower) + ", " +
+              log_number(c.upper) + "]";
       return true;
     }
   }

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <chord/checkpoint.hpp>
 #include <chord/equilibrium.hpp>
-#include <chord/step_record.hpp>
 #include <chord/initial_loads.hpp>
+#include <chord/step_record.hpp>
 #include <chord/step_reduction.hpp>
 #include <chord/subdivision.hpp>
 #include <chord/time_history.hpp>
@@ -208,7 +208,8 @@ void TimeStepping::run() {
       in.fail("stage " + std::to_string(progress.stage + 1) + " is not in the run file");
     resumed = true;
     results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (stage " +
-                 std::to_string(progress.stage + 1) + ", t = " + log_number(progress.time, 10) + ")");
+                 std::to_string(progress.stage + 1) + ", t = " + log_number(progress.time, 10) +
+                 ")");
   } else {
     HistoryRow initial;  // step 0: the initial state at the start time
     initial.time = progress.time;
@@ -223,8 +224,8 @@ void TimeStepping::run() {
       progress.dt = (stage.end - time) / stage.steps;
       progress.levels = ReductionLevels(nR);
       progress.steps_done = 0;
-      results_.log("stage " + std::to_string(number) + ": to t = " + log_number(stage.end) + " in " +
-                   std::to_string(stage.steps) + " steps of " + log_number(progress.dt));
+      results_.log("stage " + std::to_string(number) + ": to t = " + log_number(stage.end) +
+                   " in " + std::to_string(stage.steps) + " steps of " + log_number(progress.dt));
     }
     resumed = false;
     const double dt = progress.dt;
@@ -246,8 +247,8 @@ void TimeStepping::run() {
         if (levels.reduce()) continue;
         summary_.status = "stopped";
         summary_.message = "stage " + std::to_string(number) +
-                           ": no convergence at reduction level 3 at t = " + log_number(time) + " (" +
-                           r.reason + ")" +
+                           ": no convergence at reduction level 3 at t = " + log_number(time) +
+                           " (" + r.reason + ")" +
                            (dynamic_ ? "" : "; a static time history cannot pass a limit point");
         results_.log(summary_.message);
         return;

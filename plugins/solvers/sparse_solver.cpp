@@ -293,15 +293,14 @@ void SparseSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
     b_.noalias() -= C_ * x_;
   }
   if (nf > 0) {
-#ifdef CHORD_HAVE_CHOLMOD
-    if (used_supernodal_)
-      x_ = supernodal_.solve(b_);
-    else
-#endif
-        if (used_lu_)
+    if (used_lu_)
       x_ = lu_.solve(b_);
-    else
+    else if (!used_supernodal_)
       x_ = ldlt_.solve(b_);
+#ifdef CHORD_HAVE_CHOLMOD
+    else
+      x_ = supernodal_.solve(b_);
+#endif
     for (Index i = 0; i < nf; ++i) rhs.row(freedom_of_[static_cast<std::size_t>(i)]) = x_.row(i);
   }
   // Freedoms outside the system (nodes without elements): prescribed value or zero.

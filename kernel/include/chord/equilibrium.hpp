@@ -8,9 +8,9 @@
 #include <array>
 #include <chord/assembler.hpp>
 #include <chord/linear_solver.hpp>
-#include <chord/solution_refinement.hpp>
 #include <chord/model.hpp>
 #include <chord/run_settings.hpp>
+#include <chord/solution_refinement.hpp>
 #include <chord/state_archive.hpp>
 #include <memory>
 #include <string>
@@ -127,6 +127,8 @@ class Equilibrium {
  private:
   double force_norm(const Vector& residual) const;
   double displacement_norm(const Vector& du) const;
+  /// The element tangents the solver factorizes (the assembler's, element by element).
+  LinearSolver::ElementMatrix tangents() const;
   void factorize();
   /// Solve with the factors, each column of `rhs` in place; refined (refine_solves).
   void solve(Eigen::Ref<Eigen::MatrixXd> rhs);

@@ -32,14 +32,14 @@ class SolutionRefinement {
              Eigen::Ref<Eigen::MatrixXd> x);
 
  private:
-  /// r = b − K·(x_hi + x_lo) at free freedoms, b − x at fixed ones, in double-double.
+  /// r = b − K·(x_hi + x_lo) at free freedoms, b − x at fixed ones, in double-double, for
+  /// one column (x_hi: that column of `x`, x_lo: of x_lo_).
   void residual(const LinearSolver::ElementMatrix& element_matrix, const std::vector<bool>& fixed,
-                const Eigen::MatrixXd& b, Eigen::Index column);
+                const Eigen::MatrixXd& b, const Eigen::Ref<Eigen::MatrixXd>& x,
+                Eigen::Index column);
 
-  int dofs_per_node_ = 0;
-  const Eigen::Ref<Eigen::MatrixXd>* solution_ = nullptr;  ///< x_hi during refine()
-  std::vector<std::vector<int>> element_freedoms_;         ///< global freedoms, element by element
-  std::vector<char> in_system_;                            ///< freedom belongs to an element
+  std::vector<std::vector<int>> element_freedoms_;  ///< global freedoms, element by element
+  std::vector<char> in_system_;                     ///< freedom belongs to an element
   Eigen::MatrixXd x_lo_, r_hi_, r_lo_, correction_;
   std::vector<double> previous_;  ///< per column: the last correction's largest component
   std::vector<char> active_;      ///< per column: still refined

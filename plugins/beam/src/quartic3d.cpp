@@ -115,8 +115,9 @@ Eigen::Vector2d Quartic3d::solve_t(const Vector6d& q) const {
   const QuarticShape2d* imp[2] = {&imperfection_.y, &imperfection_.z};
   double scale[2];
   for (int p = 0; p < 2; ++p)
-    scale[p] = std::abs(imp[p]->t) + L * (std::abs(q(kQuarticPlane[p][0])) + std::abs(q(kQuarticPlane[p][1])) +
-                                          std::abs(imp[p]->theta1) + std::abs(imp[p]->theta2));
+    scale[p] = std::abs(imp[p]->t) +
+               L * (std::abs(q(kQuarticPlane[p][0])) + std::abs(q(kQuarticPlane[p][1])) +
+                    std::abs(imp[p]->theta1) + std::abs(imp[p]->theta2));
   Eigen::Matrix2d jac;
   Eigen::Vector2d r = residual(q8, &jac);
   for (int it = 0; it < QuarticIteration::max_iterations; ++it) {
