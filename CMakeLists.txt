@@ -103,6 +103,13 @@ endif()
 
 include(cmake/ChordPlugin.cmake)
 
+# Before the libraries: every plugin folder registers its own unit tests (plugins/*/tests).
+if(CHORD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
 add_subdirectory(kernel)
 add_subdirectory(plugins)
 
@@ -112,6 +119,5 @@ if(CHORD_BENCHMARKS)
 endif()
 
 if(CHORD_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -7,7 +7,9 @@ function(chord_add_plugin name)
   add_library(${name} MODULE ${ARG_SOURCES})
   if(TARGET chord_kernel)
     target_link_libraries(${name} PRIVATE chord_kernel chord_warnings ${ARG_LIBRARIES})
-    set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CHORD_PLUGIN_OUTPUT_DIR}")
+    # Installed in <prefix>/lib/chord/plugins: libchord_beam.so is two folders up.
+    set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CHORD_PLUGIN_OUTPUT_DIR}"
+                                             INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION "${CHORD_PLUGIN_SUBDIR}")
   else()
     target_link_libraries(${name} PRIVATE chord::kernel ${ARG_LIBRARIES})

@@ -1,30 +1,39 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
+# GoogleTest is found by the top-level CMakeLists.txt (the plugins' tests need it first).
 
-# Unit tests: one executable of all tests/unit/*.cpp, linked to the kernel and the beam
-# helper library (plugin internals are tested directly, end-to-end runs through `chord`).
+# Test support shared by the plugins' unit tests (plugins/*/tests): a fake
+# RefinementContext for the subdividing elements (<chord_test/fake_refinement_context.hpp>).
+add_library(chord_test_support INTERFACE)
+target_include_directories(chord_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_link_libraries(chord_test_support INTERFACE chord_kernel)
+
+# Unit tests of the kernel itself: one executable of all tests/unit/*.cpp. The plugins'
+# unit tests are in each plugin's tests/ folder (plugins/CMakeLists.txt). The frontal solver
+# is checked against the sparse solver plugin: its object library is linked.
 file(GLOB CHORD_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(chord_unit_tests ${CHORD_UNIT_TESTS})
-# The sparse solver plugin's source is tested directly, against the frontal solver.
-target_sources(chord_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/plugins/solvers/sparse_solver.cpp")
-target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_beam chord_warnings GTest::gtest_main)
+target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_solvers_objects chord_warnings
+                                               GTest::gtest_main)
 target_compile_definitions(chord_unit_tests PRIVATE
   CHORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
-if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)  # found by plugins/solvers
-  target_include_directories(chord_unit_tests SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(chord_unit_tests PRIVATE ${CHOLMOD_LIBRARY})
-  target_compile_definitions(chord_unit_tests PRIVATE CHORD_HAVE_CHOLMOD)
-endif()
 gtest_discover_tests(chord_unit_tests DISCOVERY_TIMEOUT 60)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt")
   add_subdirectory(integration)
 endif()
 
-# The out-of-tree plugin proof (tests/plugin_sdk): install, build a user plugin, run it.
+# The out-of-tree plugin proof (tests/plugin_sdk): install, build the user plugins against
+# the installed package (a truss from the SDK alone, a beam element from chord::beam), run
+# them.
 add_test(NAME plugin_sdk.out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_sdk/run_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/plugin_sdk_work)
+
+# The layout rules of plugins/ and tests/ (tools/check-plugin-layout): no relative includes
+# across plugin folders or into plugins/, plugins link only the SDK, chord_beam and their
+# own libraries.
+add_test(NAME layout.plugin_includes_and_links
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/check-plugin-layout ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
 
 # Fuzz targets: replayed over a seed corpus in ctest; libFuzzer executables with CHORD_FUZZ=ON.
 add_subdirectory(fuzz)

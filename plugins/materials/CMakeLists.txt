@@ -1,2 +1,6 @@
-# Uniaxial material laws (thesis chapter 4).
-chord_add_plugin(chord_materials SOURCES materials_plugin.cpp)
+# Uniaxial material laws (thesis chapter 4): elastic, bilinear (4.2.1), multisurface (4.2.2).
+chord_plugin_objects(chord_materials
+  SOURCES src/bilinear_material.cpp src/cyclic_loop_tips.cpp src/elastic_material.cpp
+          src/multisurface_material.cpp)
+chord_add_plugin(chord_materials SOURCES src/materials_plugin.cpp LIBRARIES chord_materials_objects)
+chord_plugin_tests(chord_materials SOURCES tests/test_steel_materials.cpp)

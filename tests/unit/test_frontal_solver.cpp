@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../../plugins/solvers/sparse_solver.hpp"
+#include <chord_solvers/sparse_solver.hpp>
 #include "chord/element_ordering.hpp"
 #include "chord/frontal_solver.hpp"
 #include "chord/solution_refinement.hpp"

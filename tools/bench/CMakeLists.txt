@@ -5,5 +5,6 @@ add_executable(chord_bench_frontal bench_frontal.cpp)
 target_link_libraries(chord_bench_frontal PRIVATE chord_kernel chord_warnings benchmark::benchmark)
 
 add_executable(chord_bench_elements bench_elements.cpp)
-target_link_libraries(chord_bench_elements PRIVATE chord_kernel chord_beam chord_warnings
+target_link_libraries(chord_bench_elements PRIVATE chord_kernel chord_beam chord_cubic_objects
+                      chord_materials_objects chord_sections_objects chord_warnings
                       benchmark::benchmark)

@@ -15,9 +15,9 @@
 #include <memory>
 #include <vector>
 
-#include "../../plugins/cubic/cubic_plastic.hpp"
-#include "../../plugins/materials/bilinear_material.hpp"
-#include "../../plugins/sections/section_types.hpp"
+#include <chord_cubic/cubic_plastic.hpp>
+#include <chord_materials/bilinear_material.hpp>
+#include <chord_sections/section_types.hpp>
 
 namespace {
 

@@ -1,7 +1,7 @@
 #include <chord/errors.hpp>
 #include <chord_beam/beam_params3d.hpp>
-
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -53,27 +53,13 @@ Eigen::Vector3d orientation_3d(const ElementContext& ctx, const ParamSet& params
   const Eigen::Vector3d d = ctx.coordinates(nodes[1]) - x1;
   if (!(d.norm() > 0.0)) params.fail("", "the two nodes coincide (zero length)");
   const Eigen::Vector3d ex = d.normalized();
-  if (params.has("orientation") && params.has("orient_node"))
-    params.fail("orient_node", "give either orientation or orient_node, not both");
-  std::string key;
-  Eigen::Vector3d v;
-  if (params.has("orientation")) {
-    key = "orientation";
-    const std::vector<double> c = params.reals("orientation");
-    if (c.size() != 3)
-      params.fail(key, "needs 3 components [vx, vy, vz], found " + std::to_string(c.size()));
-    v = Eigen::Vector3d(c[0], c[1], c[2]);
-  } else if (params.has("orient_node")) {
-    key = "orient_node";
-    v = ctx.coordinates(ctx.node_parameter(params, key)) - x1;
-  } else {
-    // Default (as elastic_beam): global Z, or global X for a member parallel to Z.
-    const Eigen::Vector3d Z = Eigen::Vector3d::UnitZ();
-    return ex.cross(Z).norm() < orientation_parallel_tolerance ? Eigen::Vector3d::UnitX() : Z;
-  }
-  if (!v.allFinite() || !(v.norm() > 0.0)) params.fail(key, "the orientation vector is zero");
+  const std::optional<GivenOrientation> given = given_orientation(ctx, params, x1);
+  if (!given) return default_orientation(ex);
+  const Eigen::Vector3d& v = given->v;
+  if (!v.allFinite() || !(v.norm() > 0.0))
+    params.fail(given->key, "the orientation vector is zero");
   if (ex.cross(v / v.norm()).norm() < orientation_parallel_tolerance)
-    params.fail(key, "the orientation vector is parallel to the element axis");
+    params.fail(given->key, "the orientation vector is parallel to the element axis");
   return v;
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Re-derives the cubic mass element of thesis 6.3.2 (eq. 6.8-6.14) used by cubic_mass and
-rayleigh (plugins/dynamic_elements/mass_matrices.hpp). Run with sympy:
+rayleigh (plugins/dynamic_elements/src/mass_matrices.cpp). Run with sympy:
 
     python3 plugins/dynamic_elements/derivations/cubic_mass.py
 

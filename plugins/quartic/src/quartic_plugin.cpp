@@ -6,11 +6,11 @@
 #include <chord/plugin.hpp>
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/beam_factory.hpp>
 #include <chord_beam/beam_params.hpp>
 #include <chord_beam/beam_params3d.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic3d.hpp>
-
 #include <memory>
 
 namespace {
@@ -22,15 +22,12 @@ using chord::beam::Quartic3d;
 
 std::unique_ptr<chord::Element> make_quartic_2d(const chord::ElementContext& ctx,
                                                 const chord::ParamSet& params) {
-  chord::beam::reject_orientation_in_2d(params, "quartic");
   const chord::beam::BeamSection2d section = chord::beam::section_2d(ctx, params, "quartic");
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
-  chord::beam::QuarticShape2d imperfection;
-  if (params.has("imperfection"))
-    imperfection = chord::beam::quartic2d_imperfection(
-        chord.length(), chord::beam::imperfection_offsets_2d(params, "imperfection"));
   return std::make_unique<BeamElement2d<Quartic2d>>(
-      ctx.nodes(), chord, Quartic2d(section, chord.length(), imperfection));
+      ctx.nodes(), chord,
+      Quartic2d(section, chord.length(),
+                chord::beam::quartic_imperfection_2d(params, chord.length())));
 }
 
 // 3D (element type 33): E·Iz bends the local x–y plane (imperfection y), E·Iy the x–z
@@ -40,27 +37,12 @@ std::unique_ptr<chord::Element> make_quartic_3d(const chord::ElementContext& ctx
   const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, "quartic");
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  chord::beam::QuarticImperfection3d imperfection;
-  if (params.has("imperfection")) {
-    const chord::beam::ImperfectionOffsets3d o =
-        chord::beam::imperfection_offsets_3d(params, "imperfection");
-    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
-  }
-  return std::make_unique<BeamElement3d<Quartic3d>>(ctx.nodes(), chord,
-                                                    Quartic3d(section, L, imperfection));
-}
-
-std::unique_ptr<chord::Element> make_quartic(const chord::ElementContext& ctx,
-                                             const chord::ParamSet& params) {
-  if (ctx.dimension() == 3) return make_quartic_3d(ctx, params);
-  if (ctx.dimension() != 2) params.fail("", "the quartic element needs dimension 2 or 3");
-  return make_quartic_2d(ctx, params);
+  return std::make_unique<BeamElement3d<Quartic3d>>(
+      ctx.nodes(), chord, Quartic3d(section, L, chord::beam::quartic_imperfection_3d(params, L)));
 }
 
 chord::ParamSchema quartic_schema() {
-  chord::ParamSchema schema;
-  schema.required("section", chord::ParamType::section_ref,
-                  "cross-section (its elastic E, A and Iz are used; in 3D also Iy, J and G)");
+  chord::ParamSchema schema = chord::beam::elastic_beam_schema();
   schema.optional_no_default(
       "imperfection", chord::ParamType::any,
       "initial transverse offsets from the chord: 2D [v at 0.25L, 0.5L, 0.75L] along the local "
@@ -70,11 +52,13 @@ chord::ParamSchema quartic_schema() {
 }
 
 void register_quartic(chord::Registry& registry) {
-  registry.add_element("quartic",
-                       "elastic quartic beam-column with imperfections, one element per member "
-                       "(thesis 2.3; types 3, 33); 2D and 3D (3D default orientation as "
-                       "elastic_beam: global Z, or global X for a member parallel to Z)",
-                       chord::ElementShape{2}, quartic_schema(), make_quartic);
+  registry.add_element(
+      "quartic",
+      "elastic quartic beam-column with imperfections, one element per member "
+      "(thesis 2.3; types 3, 33); 2D and 3D (3D default orientation as "
+      "elastic_beam: global Z, or global X for a member parallel to Z)",
+      chord::ElementShape{2}, quartic_schema(),
+      chord::beam::dimension_dispatch("quartic", make_quartic_2d, make_quartic_3d));
 }
 
 }  // namespace

@@ -3,32 +3,26 @@
 /// Parameter handling shared by the 3D beam element plugins (quartic, cubic_elastic, ...):
 /// section rigidities, the element orientation (as `elastic_beam`) and 3D imperfections.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
 #include <chord/context.hpp>
 #include <chord/params.hpp>
 #include <chord_beam/chord3d.hpp>
+#include <chord_beam/orientation.hpp>
 #include <chord_beam/quartic3d.hpp>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include <array>
 #include <string>
 
 namespace chord::beam {
-
-/// |x × v|/|v| below this: an orientation vector is taken as parallel to the member (the
-/// `elastic_beam` tolerance, so both elements accept and reject the same vectors).
-inline constexpr double orientation_parallel_tolerance = 1e-6;
 
 /// E·A, E·Iy, E·Iz and G·J of the element's `section` (chord::ElasticResultants names).
 /// Fails (ParamSet::fail) naming the missing resultant: 3D elements need E, A, Iz, Iy, J, G.
 BeamSection3d section_3d(const ElementContext& ctx, const ParamSet& params,
                          const std::string& type);
 
-/// The orientation vector (in the local x–y plane) of a member from x1: `orientation`,
-/// or `orient_node` (its position relative to node 1), or by default global Z (global X
-/// for a member parallel to Z), as `elastic_beam`. Fails for a vector that is zero or
-/// parallel to the member, or when both parameters are given.
+/// The orientation vector (in the local x–y plane) of the element by the rule of
+/// orientation.hpp. Fails for a vector that is zero or parallel to the member, or when both
+/// parameters are given.
 Eigen::Vector3d orientation_3d(const ElementContext& ctx, const ParamSet& params);
 
 /// The initial 3D chord between the element's two nodes, oriented by orientation_3d().

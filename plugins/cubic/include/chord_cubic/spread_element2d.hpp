@@ -1,0 +1,163 @@
+#pragma once
+/// \file spread_element2d.hpp
+/// The 2D quartic element with distributed plasticity (thesis 3.4.2; element type 2 of
+/// Appendix B.5.2): an elastic quartic (chord_beam's Quartic2d) with a pattern of potential
+/// elasto-plastic cubic sub-elements (fig. 3.14). After equilibrium, yield is checked at the
+/// extreme fibres of the Gauss sections of each potential cubic still to be checked, with the
+/// bending moment of eq. 3.49 (the axial force acting on the deflected and imperfect shape):
+///   σ = |F|/A + |M(x)|·c/I ≥ f_y   (c the extreme fibre distance).
+/// If any section yields, the element is replaced (fig. 3.15) by `cubic` elements over the
+/// yielded potential cubics and new quartic_spread elements over the elastic stretches
+/// between, which keep checking their remaining sections; new nodes at the boundaries, all
+/// with the state of the last equilibrium (3.4.2.2, eq. 2.19 through quartic2d_subdivision).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <chord/element.hpp>
+#include <chord/material.hpp>
+#include <chord/section.hpp>
+#include <chord_beam/beam_element2d.hpp>
+#include <chord_beam/quartic2d.hpp>
+#include <chord_beam/quartic2d_subdivision.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <chord_cubic/cubic_plastic.hpp>
+#include <chord_cubic/spread_pattern.hpp>
+
+namespace chord::cubic {
+
+/// What the quartic_spread elements of one definition share: the elastic section, the
+/// extreme-fibre yield check data, and what their cubic children are made of.
+struct SpreadSection {
+  beam::BeamSection2d elastic;          ///< EA, EI of the elastic quartic
+  double area = 0.0;                    ///< A
+  double inertia = 0.0;                 ///< I (about local z)
+  double extreme_fibre = 0.0;           ///< c: largest distance of the outline from the centroid
+  double yield_stress = 0.0;            ///< f_y of the material (first yield)
+  std::vector<MonitoringPoint> points;  ///< of one Gauss section of a cubic
+  std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
+};
+
+class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
+ public:
+  using Base = beam::BeamElement2d<beam::Quartic2d>;
+  using Cubic = beam::BeamElement2d<CubicPlastic2d>;
+  static constexpr const char* type = "quartic_spread";
+
+  /// `x1` initial position of end 1; `cells` the potential cubics still to be checked, as
+  /// fractions of this element's length (ascending, not overlapping).
+  SpreadElement2d(std::vector<int> nodes, const beam::Chord2d& chord, beam::Quartic2d quartic,
+                  Eigen::Vector2d x1, std::shared_ptr<const SpreadSection> section,
+                  std::vector<PotentialCubic> cells, bool subdivide)
+      : Base(std::move(nodes), chord, std::move(quartic)),
+        x1_(x1),
+        section_(std::move(section)),
+        cells_(std::move(cells)),
+        subdivide_(subdivide) {}
+
+  const std::vector<PotentialCubic>& cells() const { return cells_; }
+
+  /// Largest extreme-fibre stress over the yield stress at the two Gauss sections
+  /// x = (L_i/2)(1 ∓ 1/√3) of potential cubic i, at the trial (eq. 3.49).
+  double utilisation(const PotentialCubic& cell) const {
+    const auto& quartic = local();
+    const double L = quartic.length();
+    const Eigen::Vector3d& f = trial_chord_force();
+    const Eigen::Vector3d& q = trial_chord_displacement();
+    const beam::QuarticShape2d v{q(0), q(1), quartic.trial_t()};
+    const SpreadSection& s = *section_;
+    double worst = 0.0;
+    for (const double g : {1.0 - 1.0 / std::sqrt(3.0), 1.0 + 1.0 / std::sqrt(3.0)}) {
+      const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
+      const double M = beam::quartic2d_moment(L, f, v, quartic.imperfection(), x);
+      const double sigma = std::abs(f(2)) / s.area + std::abs(M) * s.extreme_fibre / s.inertia;
+      worst = std::max(worst, sigma / s.yield_stress);
+    }
+    return worst;
+  }
+
+  Refinement refine(RefinementContext& ctx) override {
+    if (!subdivide_) return {};
+    return refine_where_yielded(
+        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
+        [&](const std::vector<bool>& yielded, double worst) {
+          return refine_cells(ctx, yielded, worst);
+        });
+  }
+
+  /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,
+  /// quartic_spread elements over the stretches between, from the committed state.
+  Refinement refine_cells(RefinementContext& ctx, const std::vector<bool>& yielded, double worst) {
+    const auto& quartic = local();
+    const double L = quartic.length();
+    const int n1 = nodes()[0], n2 = nodes()[1];
+    const Vector d1 = ctx.displacements(n1), d2 = ctx.displacements(n2);
+    beam::Vector6d u;
+    u << d1.head<3>(), d2.head<3>();
+    const beam::Chord2dState st = chord().state(u, committed_rotation());
+    const beam::Quartic2dSubdivision parent(x1_, chord(), quartic, st.q, quartic.committed_t(), st,
+                                            d1.head<2>());
+
+    const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);
+
+    // New nodes at the pieces' boundaries.
+    std::vector<int> at{n1};
+    const Vector v1 = ctx.velocities(n1), v2 = ctx.velocities(n2);
+    const Vector a1 = ctx.accelerations(n1), a2 = ctx.accelerations(n2);
+    for (std::size_t p = 1; p < pieces.size(); ++p) {
+      const double f = pieces[p].a, x = (f - 0.5) * L;
+      const Eigen::Vector2d p0 = parent.initial_point(x);
+      at.push_back(ctx.add_node(Eigen::Vector3d(p0.x(), p0.y(), 0.0), parent.node_displacement(x),
+                                (1 - f) * v1 + f * v2, (1 - f) * a1 + f * a2));
+    }
+    at.push_back(n2);
+
+    Refinement r;
+    std::string which;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const SpreadPiece& piece = pieces[p];
+      const beam::QuarticChild2d geometry = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
+      const Vector da = ctx.displacements(at[p]), db = ctx.displacements(at[p + 1]);
+      beam::Vector6d uc;
+      uc << da.head<3>(), db.head<3>();
+      if (piece.cubic) {
+        auto e = std::make_unique<Cubic>(
+            std::vector<int>{at[p], at[p + 1]}, geometry.chord,
+            CubicPlastic2d(section_->points, *section_->material, geometry.chord.length()));
+        e->adopt(uc, committed_rotation());
+        r.elements.push_back({"cubic", std::move(e)});
+        char span[64];
+        std::snprintf(span, sizeof span, "%s%.4g-%.4g", which.empty() ? "" : ", ", piece.a,
+                      piece.b);
+        which += span;
+      } else {
+        auto e = std::make_unique<SpreadElement2d>(
+            std::vector<int>{at[p], at[p + 1]}, geometry.chord,
+            beam::Quartic2d(quartic.section(), geometry.chord.length(), geometry.imperfection),
+            geometry.start, section_, piece.cells, true);
+        e->adopt(uc, committed_rotation());
+        r.elements.push_back({type, std::move(e)});
+      }
+    }
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49): cubic elements "
+                  "over",
+                  worst);
+    r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
+    return r;
+  }
+
+ private:
+  Eigen::Vector2d x1_;  ///< initial position of end 1
+  std::shared_ptr<const SpreadSection> section_;
+  std::vector<PotentialCubic> cells_;
+  bool subdivide_;
+};
+
+}  // namespace chord::cubic

@@ -1,0 +1,193 @@
+#pragma once
+/// \file spread_element3d.hpp
+/// The 3D quartic element with distributed plasticity (thesis 3.4.2 in space; the 3D
+/// counterpart of spread_element2d.hpp): an elastic 3D quartic (chord_beam's Quartic3d) with a
+/// pattern of potential elasto-plastic cubic sub-elements (fig. 3.14). After equilibrium,
+/// yield is checked at the extreme fibres of the Gauss sections of each potential cubic still
+/// to be checked, with the biaxial moments of eq. 3.49 (the axial force acting on the
+/// deflected and imperfect shape in both local planes) and the linear elastic stress
+///   σ(y, z) = F/A − y·Mz/Iz − z·My/Iy ≥ f_y   somewhere on the section's outline
+/// (Mz the moment of the x–y plane, conjugate to v''; My that of the x–z plane, to w''). If
+/// any section yields, the element is replaced (fig. 3.15) by 3D `cubic` elements over the
+/// yielded potential cubics and new quartic_spread elements over the elastic stretches
+/// between, which keep checking their remaining sections; new nodes at the boundaries, all
+/// with the state of the last equilibrium through quartic3d_subdivision.hpp (positions with
+/// eq. 2.19 in both planes, end triads reset onto the children's chords, twist shared
+/// linearly, imperfections from the parent's initial shape).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <chord/element.hpp>
+#include <chord/material.hpp>
+#include <chord/section.hpp>
+#include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/chord3d.hpp>
+#include <chord_beam/quartic2d_subdivision.hpp>
+#include <chord_beam/quartic3d.hpp>
+#include <chord_beam/quartic3d_subdivision.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <chord_cubic/cubic_plastic.hpp>
+#include <chord_cubic/spread_pattern.hpp>
+
+namespace chord::cubic {
+
+/// What the 3D quartic_spread elements of one definition share: the elastic section, the
+/// outline for the extreme-fibre yield check, and what their cubic children are made of.
+struct SpreadSection3d {
+  beam::BeamSection3d elastic;                       ///< EA, EIy, EIz, GJ of the elastic quartic
+  double area = 0.0;                                 ///< A
+  double inertia_y = 0.0;                            ///< Iy (bending in the local x–z plane)
+  double inertia_z = 0.0;                            ///< Iz (bending in the local x–y plane)
+  SectionOutline outline;                            ///< rectangles and rings, from the centroid
+  double yield_stress = 0.0;                         ///< f_y of the material (first yield)
+  std::vector<MonitoringPoint> points;               ///< of one Gauss section of a 3D cubic
+  std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
+
+  /// Largest |σ| on the outline for the linear stress σ(y, z) = F/A − y·Mz/Iz − z·My/Iy:
+  /// at the corners of the rectangles, and |F|/A + R·|(Mz/Iz, My/Iy)| on a ring of outer
+  /// radius R (the stress being linear, its extremes lie there).
+  double extreme_fibre_stress(double F, double Mz, double My) const {
+    const double s0 = F / area, a = Mz / inertia_z, b = My / inertia_y;
+    double worst = 0.0;
+    for (const auto& r : outline.rectangles)
+      for (const double y : {r.y0, r.y1})
+        for (const double z : {r.z0, r.z1}) worst = std::max(worst, std::abs(s0 - y * a - z * b));
+    for (const auto& ring : outline.annuli)
+      worst = std::max(worst, std::abs(s0) + ring.outer_radius * std::hypot(a, b));
+    return worst;
+  }
+};
+
+class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
+ public:
+  using Base = beam::BeamElement3d<beam::Quartic3d>;
+  using Cubic = beam::BeamElement3d<CubicPlastic3d>;
+  static constexpr const char* type = "quartic_spread";
+
+  /// `x1`, `y_initial`: end 1's initial position and the initial local y axis; `cells` the
+  /// potential cubics still to be checked, as fractions of this element's length.
+  SpreadElement3d(std::vector<int> nodes, const beam::Chord3d& chord, beam::Quartic3d quartic,
+                  Eigen::Vector3d x1, Eigen::Vector3d y_initial,
+                  std::shared_ptr<const SpreadSection3d> section, std::vector<PotentialCubic> cells,
+                  bool subdivide)
+      : Base(std::move(nodes), chord, std::move(quartic)),
+        x1_(x1),
+        y0_(y_initial),
+        section_(std::move(section)),
+        cells_(std::move(cells)),
+        subdivide_(subdivide) {}
+
+  const std::vector<PotentialCubic>& cells() const { return cells_; }
+
+  /// Largest extreme-fibre stress over the yield stress at the two Gauss sections
+  /// x = (L_i/2)(1 ∓ 1/√3) of potential cubic i, at the trial (eq. 3.49 in both planes).
+  double utilisation(const PotentialCubic& cell) const {
+    const auto& quartic = local();
+    const double L = quartic.length();
+    const beam::Vector6d& f = trial_chord_force();
+    const beam::Vector6d& q = trial_chord_displacement();
+    const Eigen::Vector2d& t = quartic.trial_t();
+    const beam::QuarticShape2d v{q(0), q(2), t(0)}, w{q(1), q(3), t(1)};
+    const auto& imp = quartic.imperfection();
+    double worst = 0.0;
+    for (const double g : {1.0 - 1.0 / std::sqrt(3.0), 1.0 + 1.0 / std::sqrt(3.0)}) {
+      const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
+      const double Mz = beam::quartic2d_moment(L, {f(0), f(2), f(4)}, v, imp.y, x);
+      const double My = beam::quartic2d_moment(L, {f(1), f(3), f(4)}, w, imp.z, x);
+      worst =
+          std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
+    }
+    return worst;
+  }
+
+  Refinement refine(RefinementContext& ctx) override {
+    if (!subdivide_) return {};
+    return refine_where_yielded(
+        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
+        [&](const std::vector<bool>& yielded, double worst) {
+          return refine_cells(ctx, yielded, worst);
+        });
+  }
+
+  /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,
+  /// quartic_spread elements over the stretches between, from the committed state.
+  Refinement refine_cells(RefinementContext& ctx, const std::vector<bool>& yielded, double worst) {
+    const auto& quartic = local();
+    const double L = quartic.length();
+    const int n1 = nodes()[0], n2 = nodes()[1];
+    const beam::Quartic3dSubdivision parent(x1_, ctx.coordinates(n2), y0_, chord(), quartic,
+                                            chord().committed_q(), quartic.committed_t(),
+                                            ctx.displacements(n1), ctx.displacements(n2));
+    const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);
+
+    // New nodes at the pieces' boundaries, with their deflected positions and triads.
+    std::vector<int> at{n1};
+    std::vector<Eigen::Vector3d> current{parent.end_position(0)};
+    std::vector<beam::Triad3d> triads{parent.end_triad(0)};
+    const Vector v1 = ctx.velocities(n1), v2 = ctx.velocities(n2);
+    const Vector a1 = ctx.accelerations(n1), a2 = ctx.accelerations(n2);
+    for (std::size_t p = 1; p < pieces.size(); ++p) {
+      const double f = pieces[p].a, x = (f - 0.5) * L;
+      at.push_back(ctx.add_node(parent.initial_point(x), parent.node_displacement(x),
+                                (1 - f) * v1 + f * v2, (1 - f) * a1 + f * a2));
+      current.push_back(parent.current_point(x));
+      triads.push_back(parent.triad_at(x));
+    }
+    at.push_back(n2);
+    current.push_back(parent.end_position(1));
+    triads.push_back(parent.end_triad(1));
+
+    Refinement r;
+    std::string which;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const SpreadPiece& piece = pieces[p];
+      const beam::QuarticChild3d g = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
+      const double lc = g.chord.initial_length();
+      const beam::ChildChordState3d st = parent.child_state(
+          triads[p], triads[p + 1], current[p], current[p + 1], (piece.a - 0.5) * L,
+          (piece.b - 0.5) * L, lc, parent.twist() * (piece.b - piece.a));
+      const std::vector<int> ends{at[p], at[p + 1]};
+      if (piece.cubic) {
+        auto e = std::make_unique<Cubic>(
+            ends, g.chord,
+            CubicPlastic3d(section_->points, *section_->material, lc, quartic.section().GJ));
+        e->adopt(st.chord, st.y, st.q);
+        r.elements.push_back({"cubic", std::move(e)});
+        char span[64];
+        std::snprintf(span, sizeof span, "%s%.4g-%.4g", which.empty() ? "" : ", ", piece.a,
+                      piece.b);
+        which += span;
+      } else {
+        auto e = std::make_unique<SpreadElement3d>(
+            ends, g.chord, beam::Quartic3d(quartic.section(), lc, g.imperfection), g.start,
+            parent.initial_y(), section_, piece.cells, true);
+        e->adopt(st.chord, st.y, st.q);
+        r.elements.push_back({type, std::move(e)});
+      }
+    }
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49 biaxial): cubic "
+                  "elements over",
+                  worst);
+    r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
+    return r;
+  }
+
+ private:
+  // Configuration (fixed at creation); the mutable state (chord, mid-sides, trial and
+  // committed forces) is the base's.
+  Eigen::Vector3d x1_;  ///< initial position of end 1
+  Eigen::Vector3d y0_;  ///< initial local y axis
+  std::shared_ptr<const SpreadSection3d> section_;
+  std::vector<PotentialCubic> cells_;
+  bool subdivide_;
+};
+
+}  // namespace chord::cubic

@@ -1,0 +1,261 @@
+/// The `cubic` element: the elasto-plastic cubic beam-column of thesis 3.3 (element types 1
+/// and 31), 2D and 3D: cubic transverse shape, constant axial strain, two Gauss sections
+/// with monitoring points (fig. 3.11) and one uniaxial material per point; elastic torsion.
+/// The `quartic_spread` element (thesis 3.4.2, element type 2): an elastic quartic that
+/// refines itself into `cubic` elements where yield appears (spread_element2d.hpp,
+/// spread_element3d.hpp), 2D and 3D.
+
+#include <algorithm>
+#include <chord/context.hpp>
+#include <chord/errors.hpp>
+#include <chord/params.hpp>
+#include <chord/plugin.hpp>
+#include <chord_beam/beam_element2d.hpp>
+#include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/beam_params.hpp>
+#include <chord_beam/beam_params3d.hpp>
+#include <chord_beam/chord3d.hpp>
+#include <chord_beam/quartic2d.hpp>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <chord_cubic/cubic_plastic.hpp>
+#include <chord_cubic/spread_element2d.hpp>
+#include <chord_cubic/spread_element3d.hpp>
+
+namespace {
+
+using chord::cubic::CubicPlastic2d;
+using chord::cubic::CubicPlastic3d;
+
+/// The section's monitoring points for `count` (fails with the section's reason).
+std::vector<chord::MonitoringPoint> points_of(const chord::Section& section,
+                                              const chord::ParamSet& params, int dim) {
+  const long count = params.integer("monitoring_points");
+  if (count < 1 || count > 100000) params.fail("monitoring_points", "must be between 1 and 100000");
+  try {
+    return section.monitoring_points(dim, static_cast<int>(count));
+  } catch (const chord::InputError& e) {  // too few points for the section's pattern
+    params.fail("monitoring_points", "section '" + params.string("section") + "': " + e.detail());
+  }
+}
+
+std::unique_ptr<chord::Element> make_cubic(const chord::ElementContext& ctx,
+                                           const chord::ParamSet& params) {
+  const int dim = ctx.dimension();
+  if (dim != 2 && dim != 3) params.fail("", "the cubic element needs dimension 2 or 3");
+  const std::vector<int>& nodes = ctx.nodes();
+  if (nodes.size() != 2) params.fail("", "a cubic element needs exactly 2 nodes");
+
+  const std::string& name = params.string("section");
+  const chord::Section& section = ctx.section(name);
+  const std::unique_ptr<chord::UniaxialMaterial> material = section.material();
+  const std::vector<chord::MonitoringPoint> points = points_of(section, params, dim);
+  if (!material || points.empty())
+    params.fail("section", "section '" + name +
+                               "' has no geometry or no material: the cubic element integrates "
+                               "a material over monitoring points, so it needs a rectangular, "
+                               "circular_hollow or i_section section (use cubic_elastic for "
+                               "sections given by resultants)");
+  if (!(material->young_modulus() > 0.0))
+    params.fail("section", "section '" + name + "' has a material with E <= 0");
+
+  if (dim == 2) {
+    chord::beam::reject_orientation_in_2d(params, "cubic");
+    const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
+    return std::make_unique<chord::beam::BeamElement2d<CubicPlastic2d>>(
+        nodes, chord, CubicPlastic2d(points, *material, chord.length()));
+  }
+
+  const chord::ElasticResultants r = section.elastic();
+  const double GJ = r.G * r.J;
+  if (!(GJ > 0.0) || !std::isfinite(GJ)) {
+    std::ostringstream os;
+    os << "section '" << name << "' gives G*J = " << GJ
+       << "; a 3D cubic element needs it > 0 (elastic torsion, thesis eq. 3.43)";
+    params.fail("section", os.str());
+  }
+  const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
+  return std::make_unique<chord::beam::BeamElement3d<CubicPlastic3d>>(
+      nodes, chord, CubicPlastic3d(points, *material, chord.initial_length(), GJ));
+}
+
+/// Largest distance of the section's outline from the centroid along local y (2D).
+double extreme_fibre(const chord::SectionOutline& outline) {
+  double c = 0.0;
+  for (const auto& r : outline.rectangles) c = std::max({c, std::abs(r.y0), std::abs(r.y1)});
+  for (const auto& a : outline.annuli) c = std::max(c, a.outer_radius);
+  return c;
+}
+
+/// The section's material and its first-yield stress for a spread section (2D or 3D);
+/// `has_geometry`: the section has monitoring points and an outline to check yield on.
+template <class SpreadSectionData>
+void set_spread_material(SpreadSectionData& s, const chord::Section& section,
+                         const chord::ParamSet& params, bool has_geometry) {
+  const std::string& name = params.string("section");
+  std::unique_ptr<chord::UniaxialMaterial> material = section.material();
+  if (!material || !has_geometry)
+    params.fail("section", "section '" + name +
+                               "' has no geometry or no material: quartic_spread checks yield at "
+                               "the extreme fibres and inserts cubic elements, so it needs a "
+                               "rectangular, circular_hollow or i_section section");
+  s.yield_stress = material->yield_stress();
+  if (!(s.yield_stress > 0.0))
+    params.fail("section", "the material of section '" + name +
+                               "' has no yield stress (elastic?): quartic_spread would never "
+                               "refine; use quartic");
+  s.material = std::move(material);
+}
+
+/// The spread elements of one definition share their section data (ctx.shared).
+std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::ElementContext& ctx,
+                                                                  const chord::ParamSet& params) {
+  const std::string& name = params.string("section");
+  const chord::Section& section = ctx.section(name);
+  auto s = std::make_shared<chord::cubic::SpreadSection>();
+  s->elastic = chord::beam::section_2d(ctx, params, "quartic_spread");
+  const chord::ElasticResultants r = section.elastic();
+  s->area = r.A;
+  s->inertia = r.Iz;
+  s->extreme_fibre = extreme_fibre(section.outline());
+  s->points = points_of(section, params, 2);
+  set_spread_material(*s, section, params, !s->points.empty() && s->extreme_fibre > 0.0);
+  return s;
+}
+
+/// The 3D counterpart: the section's outline, Iy, Iz and the 3D monitoring points.
+std::shared_ptr<const chord::cubic::SpreadSection3d> spread_section_3d(
+    const chord::ElementContext& ctx, const chord::ParamSet& params) {
+  const std::string& name = params.string("section");
+  const chord::Section& section = ctx.section(name);
+  auto s = std::make_shared<chord::cubic::SpreadSection3d>();
+  s->elastic = chord::beam::section_3d(ctx, params, "quartic_spread");
+  const chord::ElasticResultants r = section.elastic();
+  s->area = r.A;
+  s->inertia_y = r.Iy;
+  s->inertia_z = r.Iz;
+  s->outline = section.outline();
+  s->points = points_of(section, params, 3);
+  set_spread_material(*s, section, params, !s->points.empty() && !s->outline.empty());
+  return s;
+}
+
+std::vector<chord::cubic::PotentialCubic> spread_pattern(const chord::ParamSet& params) {
+  const std::vector<double> ratios = params.reals("subdivision_pattern");
+  if (ratios.empty() || ratios.size() > 1000)
+    params.fail("subdivision_pattern", "give between 1 and 1000 length ratios");
+  for (double v : ratios)
+    if (!(v > 0.0) || !std::isfinite(v))
+      params.fail("subdivision_pattern", "the length ratios must be > 0");
+  return chord::cubic::potential_cubics(ratios);
+}
+
+std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
+                                               const chord::ParamSet& params) {
+  const auto cells = spread_pattern(params);
+  const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
+  const double L = chord.initial_length();
+  chord::beam::QuarticImperfection3d imperfection;
+  if (params.has("imperfection")) {
+    const auto o = chord::beam::imperfection_offsets_3d(params, "imperfection");
+    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
+  }
+  const auto section = spread_section_3d(ctx, params);
+  return std::make_unique<chord::cubic::SpreadElement3d>(
+      ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
+      ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section, cells,
+      params.boolean("subdivide"));
+}
+
+std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
+                                            const chord::ParamSet& params) {
+  if (ctx.dimension() != 2 && ctx.dimension() != 3)
+    params.fail("", "the quartic_spread element needs dimension 2 or 3");
+  if (ctx.nodes().size() != 2) params.fail("", "a quartic_spread element needs exactly 2 nodes");
+  if (ctx.dimension() == 3) return make_spread_3d(ctx, params);
+  chord::beam::reject_orientation_in_2d(params, "quartic_spread");
+  const auto cells = spread_pattern(params);
+  const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
+  chord::beam::QuarticShape2d imperfection;
+  if (params.has("imperfection"))
+    imperfection = chord::beam::quartic2d_imperfection(
+        chord.length(), chord::beam::imperfection_offsets_2d(params, "imperfection"));
+  const auto section = spread_section(ctx, params);
+  const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
+  return std::make_unique<chord::cubic::SpreadElement2d>(
+      ctx.nodes(), chord, chord::beam::Quartic2d(section->elastic, chord.length(), imperfection),
+      Eigen::Vector2d(x1.x(), x1.y()), section, cells, params.boolean("subdivide"));
+}
+
+chord::ParamSchema spread_schema() {
+  chord::ParamSchema schema;
+  schema.required("section", chord::ParamType::section_ref,
+                  "cross-section with geometry (rectangular, circular_hollow or i_section): "
+                  "elastic E, A, I for the quartic; extreme fibre and the material's yield "
+                  "stress for the yield check; monitoring points and material for the cubic "
+                  "elements inserted");
+  schema
+      .optional("monitoring_points", chord::ParamType::integer, "20",
+                "monitoring-point density per Gauss section of the cubic elements inserted, as "
+                "for `cubic` (2D and 3D patterns)")
+      .positive();
+  schema.optional("subdivision_pattern", chord::ParamType::reals, "[1, 2, 3, 2, 1, 1, 2, 3, 2, 1]",
+                  "length ratios of the potential cubic elements along the member, from end 1 "
+                  "(thesis fig. 3.14); yield is checked at their Gauss sections. The default (the "
+                  "diagonals' pattern of Appendix B.5.2.1) is fine at both ends and at "
+                  "mid-length, where frame members yield first (end moments, buckling, mid-span "
+                  "loads)");
+  schema.optional("subdivide", chord::ParamType::boolean, "true",
+                  "automatic mesh refinement (thesis 3.4.2); false: an elastic quartic throughout");
+  schema.optional_no_default("imperfection", chord::ParamType::any,
+                             "initial transverse offsets from the chord, as for `quartic`: 2D "
+                             "[v at 0.25L, 0.5L, 0.75L]; 3D {y: [..3..], z: [..3..]}");
+  chord::beam::add_orientation_params(schema);
+  return schema;
+}
+
+chord::ParamSchema cubic_schema() {
+  chord::ParamSchema schema;
+  schema.required("section", chord::ParamType::section_ref,
+                  "cross-section with geometry (rectangular, circular_hollow or i_section): its "
+                  "monitoring points and material (one material copy per point and Gauss "
+                  "section); in 3D its elastic G*J gives the (elastic) torsion");
+  schema
+      .optional("monitoring_points", chord::ParamType::integer, "20",
+                "monitoring-point density per Gauss section (thesis fig. 3.11), as the section "
+                "interprets it: rectangular 2D = layers across the depth (>= 2; sum a*y^2 = "
+                "I(1 - 1/n^2), even n integrates the plastic moment exactly), 3D = an ny x nz "
+                "grid of about that many points (>= 4); circular_hollow = points on the ring "
+                "(>= 4; I exact), merged into layers in 2D; i_section 2D = layers of about equal "
+                "thickness over the depth, flanges and web (>= 3), 3D = points on the flange "
+                "and web mid-lines (>= 5)")
+      .range(1, 10000);
+  chord::beam::add_orientation_params(schema);
+  return schema;
+}
+
+void register_cubic(chord::Registry& registry) {
+  registry.add_element("cubic",
+                       "elasto-plastic cubic beam-column (thesis 3.3; types 1, 31): cubic "
+                       "transverse shape, constant axial strain, two Gauss sections with "
+                       "monitoring points and a uniaxial material per point, elastic torsion; "
+                       "2D and 3D (3D default orientation as elastic_beam)",
+                       chord::ElementShape{2}, cubic_schema(), make_cubic);
+  registry.add_element(
+      "quartic_spread",
+      "elastic quartic with distributed plasticity (thesis 3.4.2; type 2): one "
+      "per member; where yield appears at the extreme fibres (eq. 3.49) it is "
+      "replaced by cubic elements over the yielded zones of its subdivision "
+      "pattern and quartic_spread elements between; 2D and 3D (3D: biaxial bending on "
+      "the section's outline; default orientation as elastic_beam)",
+      chord::ElementShape{2}, spread_schema(), make_spread);
+}
+
+}  // namespace
+
+CHORD_PLUGIN(register_cubic)

@@ -1,0 +1,222 @@
+// The quartic element with distributed plasticity (thesis 3.4.2; plugins/cubic/
+// spread_element2d.hpp): the potential cubics of a pattern, the extreme-fibre yield check
+// against a closed form, and the mesh refinement's state transfer: the refined element set
+// must be in equilibrium at the last converged state before the step is re-applied.
+
+#include <gtest/gtest.h>
+
+#include <chord_test/fake_refinement_context.hpp>
+
+#include <Eigen/Dense>
+#include <chord_beam/beam_element2d.hpp>
+#include <chord_beam/quartic2d_subdivision.hpp>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <chord_cubic/spread_element2d.hpp>
+#include <chord_materials/bilinear_material.hpp>
+#include <chord_sections/section_types.hpp>
+
+namespace {
+
+using chord::Vector;
+using chord::cubic::SpreadElement2d;
+using chord::cubic::SpreadSection;
+
+
+// A 100 x 200 mm rectangle, E = 210000, fy = 300 N/mm², 0.1 % hardening; L = 4000 mm.
+constexpr double kE = 210000.0, kFy = 300.0, kB = 100.0, kD = 200.0, kL = 4000.0;
+
+std::shared_ptr<const SpreadSection> rectangle_section(int layers = 20) {
+  const chord::sections::GeometricSection section(
+      chord::sections::Shape::rectangular, {kB, kD},
+      std::make_unique<chord::materials::BilinearMaterial>(kE, kFy, 0.001, 80000.0));
+  auto s = std::make_shared<SpreadSection>();
+  const chord::ElasticResultants r = section.elastic();
+  s->elastic = {r.E * r.A, r.E * r.Iz};
+  s->area = r.A;
+  s->inertia = r.Iz;
+  s->extreme_fibre = 0.5 * kD;
+  s->yield_stress = kFy;
+  s->points = section.monitoring_points(2, layers);
+  s->material = section.material();
+  return s;
+}
+
+std::unique_ptr<SpreadElement2d> member(const std::vector<double>& ratios,
+                                        std::array<double, 3> imperfection = {0, 0, 0}) {
+  const chord::beam::Chord2d chord({0.0, 0.0}, {kL, 0.0});
+  const auto section = rectangle_section();
+  return std::make_unique<SpreadElement2d>(
+      std::vector<int>{0, 1}, chord,
+      chord::beam::Quartic2d(section->elastic, kL,
+                             chord::beam::quartic2d_imperfection(kL, imperfection)),
+      Eigen::Vector2d(0.0, 0.0), section, chord::cubic::potential_cubics(ratios), true);
+}
+
+Vector total(const chord::beam::Vector6d& u) { return u; }
+
+void trial(SpreadElement2d& e, const chord::beam::Vector6d& u) {
+  const Vector t = total(u), zero = Vector::Zero(6);
+  chord::ElementResponse r;
+  e.compute({t, zero, nullptr, true}, r);
+}
+
+TEST(SpreadElement, PotentialCubicsFollowTheLengthRatios) {
+  const auto cells = chord::cubic::potential_cubics({1, 2, 3, 2, 1, 1, 2, 3, 2, 1});
+  ASSERT_EQ(cells.size(), 10u);
+  EXPECT_DOUBLE_EQ(cells[0].a, 0.0);
+  EXPECT_NEAR(cells[0].b, 1.0 / 18.0, 1e-15);
+  EXPECT_NEAR(cells[4].b, 0.5, 1e-15);
+  EXPECT_DOUBLE_EQ(cells[9].b, 1.0);
+  for (std::size_t k = 1; k < cells.size(); ++k) EXPECT_DOUBLE_EQ(cells[k].a, cells[k - 1].b);
+}
+
+// Pure uniform bending of a straight member, end rotations ∓θ: M = (EI/L)·2θ exactly (the
+// quartic reproduces constant curvature), so the extreme-fibre stress is M·c/I = E·c·2θ/L
+// at every section: yield exactly when θ reaches fy·L/(2·E·c).
+TEST(SpreadElement, YieldCheckAtTheExtremeFibreMatchesUniformBending) {
+  auto e = member({1, 1, 1, 1});
+  const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
+  chord::beam::Vector6d u;
+  // End 2 moved axially to cancel the bowing's tension (F = 0, so M is the only stress).
+  auto bend = [&](double theta) {
+    u << 0, 0, -theta, 0, 0, theta;
+    for (int it = 0; it < 20; ++it) {
+      trial(*e, u);
+      u(3) -= e->trial_chord_force()(2) * kL / e->local().section().EA;
+    }
+    trial(*e, u);
+    ASSERT_LT(std::abs(e->trial_chord_force()(2)), 1e-6 * kFy * kB * kD);
+  };
+  bend(0.98 * theta_y);
+  for (const auto& c : e->cells()) EXPECT_NEAR(e->utilisation(c), 0.98, 1e-6);
+  chord_test::FakeRefinementContext ctx;
+  ctx.position = {{0, 0, 0}, {kL, 0, 0}};
+  ctx.displacement = {Vector::Zero(3), Vector::Zero(3)};
+  EXPECT_TRUE(e->refine(ctx).elements.empty()) << "elastic: no refinement";
+  bend(1.02 * theta_y);
+  EXPECT_EQ(e->refine(ctx).elements.size(), 4u) << "every potential cubic yields";
+}
+
+// Global forces of each node summed over a set of elements (committed state).
+std::map<int, Eigen::Vector3d> nodal_sums(const chord::Refinement& r) {
+  std::map<int, Eigen::Vector3d> sum;
+  for (const auto& child : r.elements)
+    for (int n : child.element->nodes()) sum[n] = Eigen::Vector3d::Zero();
+  for (const auto& child : r.elements) {
+    chord::beam::Vector6d f;
+    if (auto* q = dynamic_cast<SpreadElement2d*>(child.element.get()))
+      f = q->committed_global_force();
+    else if (auto* c = dynamic_cast<SpreadElement2d::Cubic*>(child.element.get()))
+      f = c->committed_global_force();
+    else
+      ADD_FAILURE() << "unexpected child " << child.type;
+    const auto& n = child.element->nodes();
+    sum[n[0]] += f.head<3>();
+    sum[n[1]] += f.tail<3>();
+  }
+  return sum;
+}
+
+// State transfer (3.4.2.2): an imperfect beam-column bent in double curvature under axial
+// compression, with the yielded zones at its ends. The children (cubic at the ends, quartic
+// between) adopt the last equilibrium from the nodes the parent's deflected shape gives
+// (eq. 2.19). Out of balance at the new nodes must be small against the member's forces, and
+// the end forces must be the parent's. Tolerance: the children read the curvature of the
+// parent's displacement field, EI·v''(x), which for the single displacement-based quartic
+// differs from its equilibrium moment (eq. 3.49) by a few per cent under this axial force;
+// the moment out of balance is asked to stay within 1.5 times the parent's largest such
+// difference (the children's own shapes add a little), and the forces within 1 % of F. The
+// re-application of the step removes it (3.4.2.2).
+TEST(SpreadElement, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
+  auto e = member({1, 2, 3, 2, 1, 1, 2, 3, 2, 1}, {3.0, 4.0, 3.0});
+  const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
+  chord::beam::Vector6d committed, now;
+  // Sway-like double curvature with shortening: end 2 moved down, both ends fixed in rotation.
+  // End moments 6EIδ/L² give a bending utilisation 3δ/(Lθy) = 0.6 and the axial stress 0.25fy:
+  // elastic at the last equilibrium; the trial (1.3 times) yields near the ends only.
+  const double sway = -0.6 * theta_y * kL / 3.0, shorten = -0.25 * kFy / kE * kL;
+  committed << 0, 0, 0, shorten, sway, 0;
+  now = 1.3 * committed;
+  trial(*e, committed);
+  e->commit();
+  const chord::beam::Vector6d parent = e->committed_global_force();
+  trial(*e, now);
+  chord_test::FakeRefinementContext ctx;
+  ctx.position = {{0, 0, 0}, {kL, 0, 0}};
+  ctx.displacement = {committed.head<3>(), committed.tail<3>()};
+  const chord::Refinement r = e->refine(ctx);
+  ASSERT_GE(r.elements.size(), 3u);
+  EXPECT_EQ(r.elements.front().type, "cubic");
+  EXPECT_EQ(r.elements.back().type, "cubic");
+  int cubic = 0;
+  for (const auto& c : r.elements) cubic += c.type == "cubic";
+  EXPECT_LT(cubic, 10) << "only the yielded zones become cubic";
+
+  const double M = std::max(std::abs(parent(2)), std::abs(parent(5)));
+  const double F = std::abs(parent(3));
+  ASSERT_GT(M, 0.0);
+  ASSERT_GT(F, 0.0);
+  // The parent's own discretisation error in the moment: its curvature moment EI·v''(x)
+  // against the equilibrium moment of eq. 3.49 (the quartic is displacement-based).
+  double error = 0.0;
+  {
+    const auto& q = e->local();
+    const Eigen::Vector3d qc = e->committed_chord_displacement();
+    const double t = q.committed_t(), s1 = qc(0) + qc(1), d1 = qc(0) - qc(1);
+    for (int k = 0; k <= 40; ++k) {
+      const double xi = -0.5 + k / 40.0;
+      const double curvature = (2.0 * (0.5 * d1 - 8.0 * t / kL) + 6.0 * s1 * xi +
+                                12.0 * (-2.0 * d1 + 16.0 * t / kL) * xi * xi) /
+                               kL;
+      const double M349 = chord::beam::quartic2d_moment(
+          kL, e->committed_chord_force(), {qc(0), qc(1), t}, q.imperfection(), xi * kL);
+      error = std::max(error, std::abs(q.section().EI * curvature - M349));
+    }
+  }
+  ASSERT_GT(error, 0.0);
+  EXPECT_LT(error, 0.05 * M) << "a parent shape the quartic represents well";
+  const auto sums = nodal_sums(r);
+  for (const auto& [node, f] : sums) {
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    if (node == 0) expected = parent.head<3>();
+    if (node == 1) expected = parent.tail<3>();
+    EXPECT_NEAR(f(0), expected(0), 0.01 * F) << "node " << node;
+    EXPECT_NEAR(f(1), expected(1), 0.01 * F) << "node " << node;
+    EXPECT_NEAR(f(2), expected(2), 1.5 * error) << "node " << node;
+  }
+  // The new nodes lie on the deflected shape and carry its rotation.
+  for (std::size_t n = 2; n < ctx.position.size(); ++n)
+    EXPECT_LT(std::abs(ctx.position[n].y()), 5.0) << "on the imperfect initial shape";
+}
+
+// The quartic children check only the potential cubics left to them, in their own length.
+TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
+  auto e = member({1, 1, 1, 1, 1, 1, 1, 1});
+  const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
+  chord::beam::Vector6d u;
+  // Antisymmetric bending (θ1 = θ2 = θ): M = 6EIθ/L at the ends, linear, zero at mid-length;
+  // the extreme-fibre utilisation is 3(θ/θy)|1 − 2x/L|. Committed θ = 0.3θy (elastic), trial
+  // 0.4θy: only the end potential cubics' outer Gauss sections (x = 0.026L) reach 1.
+  u << 0, 0, 0.4 * theta_y, 0, 0, 0.4 * theta_y;
+  const chord::beam::Vector6d c = u * (0.3 / 0.4);
+  trial(*e, c);
+  e->commit();
+  trial(*e, u);
+  chord_test::FakeRefinementContext ctx;
+  ctx.position = {{0, 0, 0}, {kL, 0, 0}};
+  ctx.displacement = {c.head<3>(), c.tail<3>()};
+  const chord::Refinement r = e->refine(ctx);
+  ASSERT_EQ(r.elements.size(), 3u) << "cubic, quartic between, cubic";
+  auto* middle = dynamic_cast<SpreadElement2d*>(r.elements[1].element.get());
+  ASSERT_NE(middle, nullptr);
+  ASSERT_EQ(middle->cells().size(), 6u);
+  EXPECT_NEAR(middle->cells().front().a, 0.0, 1e-12);
+  EXPECT_NEAR(middle->cells().front().b, 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(middle->cells().back().b, 1.0, 1e-12);
+}
+
+}  // namespace

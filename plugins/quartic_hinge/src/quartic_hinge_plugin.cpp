@@ -1,0 +1,157 @@
+/// The `quartic_hinge` element: the elastic quartic beam-column with rigid–perfectly plastic
+/// hinges at its ends under an axial–biaxial interaction surface (thesis 3.2; hinge_law.hpp),
+/// 2D and 3D, with the alternating suppression of adjacent hinges (3.2.4.3).
+
+#include <chord/errors.hpp>
+#include <chord/plugin.hpp>
+#include <chord_beam/beam_element2d.hpp>
+#include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/beam_params.hpp>
+#include <chord_beam/beam_params3d.hpp>
+#include <chord_beam/interaction_surface.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <chord_quartic_hinge/hinge_element2d.hpp>
+#include <chord_quartic_hinge/hinge_element3d.hpp>
+#include <chord_quartic_hinge/hinge_law.hpp>
+#include <chord_quartic_hinge/hinge_suppression.hpp>
+
+namespace {
+
+using chord::quartic_hinge::HingeLaw;
+using chord::quartic_hinge::HingeOptions;
+using chord::quartic_hinge::Plane;
+using chord::quartic_hinge::Space;
+
+constexpr const char* kType = "quartic_hinge";
+
+/// The interaction surface of the element's section (3.2.1.1): its outline and yield stress.
+std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::ElementContext& ctx,
+                                                                  const chord::ParamSet& params) {
+  const chord::Section& section = ctx.section(params.string("section"));
+  const chord::SectionOutline outline = section.outline();
+  if (outline.empty())
+    params.fail("section", "the plastic-hinge element needs a section with a shape "
+                           "(rectangular, circular_hollow, i_section, ...) for its interaction "
+                           "surface; section '" + params.string("section") + "' has none");
+  double fy = 0.0;
+  if (params.has("yield_stress")) {
+    fy = params.real("yield_stress");
+  } else {
+    const auto material = section.material();
+    fy = material ? material->yield_stress() : 0.0;
+    if (!(fy > 0.0))
+      params.fail("section", "the material of section '" + params.string("section") +
+                                 "' has no yield stress (elastic?): give `yield_stress`");
+  }
+  const std::string form = params.string("interaction");
+  const auto options = form == "thesis" ? chord::beam::InteractionSurfaceOptions::thesis()
+                                        : chord::beam::InteractionSurfaceOptions{};
+  // Fitted once per section, yield stress and form, shared by the elements (3.2.1.1).
+  char key[96];
+  std::snprintf(key, sizeof key, "/%.17g/", fy);
+  try {
+    return std::static_pointer_cast<const chord::beam::InteractionSurface>(ctx.shared(
+        std::string(kType) + "/surface/" + params.string("section") + key + form, [&] {
+          return std::make_shared<const chord::beam::InteractionSurface>(
+              chord::beam::InteractionSurface::fit({outline}, fy, options));
+        }));
+  } catch (const std::exception& e) {
+    params.fail("section", std::string("no interaction surface: ") + e.what());
+  }
+}
+
+HingeOptions hinge_options(const chord::ElementContext& ctx, const chord::ParamSet& params) {
+  HingeOptions o;
+  if (params.string("hinge_suppression") == "auto")
+    o.suppression = chord::quartic_hinge::suppression_pattern(ctx, kType);
+  return o;
+}
+
+std::unique_ptr<chord::Element> make_2d(const chord::ElementContext& ctx,
+                                        const chord::ParamSet& params) {
+  chord::beam::reject_orientation_in_2d(params, kType);
+  const chord::beam::BeamSection2d section = chord::beam::section_2d(ctx, params, kType);
+  const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
+  chord::beam::QuarticShape2d imperfection;
+  if (params.has("imperfection"))
+    imperfection = chord::beam::quartic2d_imperfection(
+        chord.length(), chord::beam::imperfection_offsets_2d(params, "imperfection"));
+  const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
+  return std::make_unique<chord::quartic_hinge::HingeElement2d>(
+      ctx.nodes(), chord,
+      HingeLaw<Plane>(chord::beam::Quartic2d(section, chord.length(), imperfection),
+                      surface_of(ctx, params), hinge_options(ctx, params)),
+      Eigen::Vector2d(x1.x(), x1.y()), params.boolean("subdivide"));
+}
+
+std::unique_ptr<chord::Element> make_3d(const chord::ElementContext& ctx,
+                                        const chord::ParamSet& params) {
+  const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, kType);
+  const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
+  const double L = chord.initial_length();
+  chord::beam::QuarticImperfection3d imperfection;
+  if (params.has("imperfection")) {
+    const auto o = chord::beam::imperfection_offsets_3d(params, "imperfection");
+    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
+  }
+  const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
+  return std::make_unique<chord::quartic_hinge::HingeElement3d>(
+      ctx.nodes(), chord,
+      HingeLaw<Space>(chord::beam::Quartic3d(section, L, imperfection), surface_of(ctx, params),
+                      hinge_options(ctx, params)),
+      x1, chord::beam::orientation_3d(ctx, params), params.boolean("subdivide"));
+}
+
+std::unique_ptr<chord::Element> make(const chord::ElementContext& ctx,
+                                     const chord::ParamSet& params) {
+  if (ctx.dimension() == 3) return make_3d(ctx, params);
+  if (ctx.dimension() != 2) params.fail("", "the quartic_hinge element needs dimension 2 or 3");
+  return make_2d(ctx, params);
+}
+
+chord::ParamSchema schema() {
+  chord::ParamSchema s;
+  s.required("section", chord::ParamType::section_ref,
+             "cross-section with a shape (rectangular, circular_hollow, i_section): elastic "
+             "E, A, Iz (3D also Iy, J, G) and the fully plastic interaction surface")
+      .optional_no_default("yield_stress", chord::ParamType::real,
+                           "yield stress for the interaction surface (default: the initial "
+                           "yield stress of the section's material)")
+      .positive()
+      .optional("interaction", chord::ParamType::string, "fitted",
+                "biaxial function psi(cb) of eq. 3.6: `fitted` at nine axial levels (within "
+                "1 % of the exact surface) or `thesis` (fitted at F = 0 only, as in the thesis)")
+      .allowed({"fitted", "thesis"})
+      .optional("hinge_suppression", chord::ParamType::string, "auto",
+                "`auto`: at a node where only this element and one other quartic_hinge meet, "
+                "one of the two adjacent hinges is held rigid each step, alternating (thesis "
+                "3.2.4.3); `off`: never")
+      .allowed({"auto", "off"})
+      .optional("subdivide", chord::ParamType::boolean, "false",
+                "automatic subdivision (thesis 3.4.1): when a section inside the span turns "
+                "plastic, split the element there into two quartic_hinge elements (2D: the worst "
+                "section; 3D: the worst of 9 abscissas)")
+      .optional_no_default(
+          "imperfection", chord::ParamType::any,
+          "initial transverse offsets from the chord, as for `quartic`: 2D [v at 0.25L, 0.5L, "
+          "0.75L]; 3D {y: [..3..], z: [..3..]}");
+  chord::beam::add_orientation_params(s);
+  return s;
+}
+
+void register_quartic_hinge(chord::Registry& registry) {
+  registry.add_element(kType,
+                       "plastic-hinge quartic beam-column: the elastic quartic with rigid-plastic "
+                       "hinges at its ends under the section's axial-biaxial interaction surface "
+                       "(thesis 3.2; P.H.F./P.H.C. events in progress.log); 2D and 3D",
+                       chord::ElementShape{2}, schema(), make);
+}
+
+}  // namespace
+
+CHORD_PLUGIN(register_quartic_hinge)
