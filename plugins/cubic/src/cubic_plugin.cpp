@@ -12,6 +12,7 @@
 #include <chord/plugin.hpp>
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/beam_factory.hpp>
 #include <chord_beam/beam_params.hpp>
 #include <chord_beam/beam_params3d.hpp>
 #include <chord_beam/chord3d.hpp>
@@ -160,11 +161,7 @@ std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
   const auto cells = spread_pattern(params);
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  chord::beam::QuarticImperfection3d imperfection;
-  if (params.has("imperfection")) {
-    const auto o = chord::beam::imperfection_offsets_3d(params, "imperfection");
-    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
-  }
+  const auto imperfection = chord::beam::quartic_imperfection_3d(params, L);
   const auto section = spread_section_3d(ctx, params);
   return std::make_unique<chord::cubic::SpreadElement3d>(
       ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
@@ -181,10 +178,7 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
   chord::beam::reject_orientation_in_2d(params, "quartic_spread");
   const auto cells = spread_pattern(params);
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
-  chord::beam::QuarticShape2d imperfection;
-  if (params.has("imperfection"))
-    imperfection = chord::beam::quartic2d_imperfection(
-        chord.length(), chord::beam::imperfection_offsets_2d(params, "imperfection"));
+  const auto imperfection = chord::beam::quartic_imperfection_2d(params, chord.length());
   const auto section = spread_section(ctx, params);
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::cubic::SpreadElement2d>(

@@ -6,19 +6,18 @@
 #include <chord/plugin.hpp>
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/beam_element3d.hpp>
+#include <chord_beam/beam_factory.hpp>
 #include <chord_beam/beam_params.hpp>
 #include <chord_beam/beam_params3d.hpp>
 #include <chord_beam/interaction_surface.hpp>
-
-#include <cstdio>
-#include <memory>
-#include <stdexcept>
-#include <string>
-
 #include <chord_quartic_hinge/hinge_element2d.hpp>
 #include <chord_quartic_hinge/hinge_element3d.hpp>
 #include <chord_quartic_hinge/hinge_law.hpp>
 #include <chord_quartic_hinge/hinge_suppression.hpp>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -35,9 +34,11 @@ std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::E
   const chord::Section& section = ctx.section(params.string("section"));
   const chord::SectionOutline outline = section.outline();
   if (outline.empty())
-    params.fail("section", "the plastic-hinge element needs a section with a shape "
-                           "(rectangular, circular_hollow, i_section, ...) for its interaction "
-                           "surface; section '" + params.string("section") + "' has none");
+    params.fail("section",
+                "the plastic-hinge element needs a section with a shape "
+                "(rectangular, circular_hollow, i_section, ...) for its interaction "
+                "surface; section '" +
+                    params.string("section") + "' has none");
   double fy = 0.0;
   if (params.has("yield_stress")) {
     fy = params.real("yield_stress");
@@ -55,8 +56,8 @@ std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::E
   char key[96];
   std::snprintf(key, sizeof key, "/%.17g/", fy);
   try {
-    return std::static_pointer_cast<const chord::beam::InteractionSurface>(ctx.shared(
-        std::string(kType) + "/surface/" + params.string("section") + key + form, [&] {
+    return std::static_pointer_cast<const chord::beam::InteractionSurface>(
+        ctx.shared(std::string(kType) + "/surface/" + params.string("section") + key + form, [&] {
           return std::make_shared<const chord::beam::InteractionSurface>(
               chord::beam::InteractionSurface::fit({outline}, fy, options));
         }));
@@ -74,13 +75,10 @@ HingeOptions hinge_options(const chord::ElementContext& ctx, const chord::ParamS
 
 std::unique_ptr<chord::Element> make_2d(const chord::ElementContext& ctx,
                                         const chord::ParamSet& params) {
-  chord::beam::reject_orientation_in_2d(params, kType);
   const chord::beam::BeamSection2d section = chord::beam::section_2d(ctx, params, kType);
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
-  chord::beam::QuarticShape2d imperfection;
-  if (params.has("imperfection"))
-    imperfection = chord::beam::quartic2d_imperfection(
-        chord.length(), chord::beam::imperfection_offsets_2d(params, "imperfection"));
+  const chord::beam::QuarticShape2d imperfection =
+      chord::beam::quartic_imperfection_2d(params, chord.length());
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::quartic_hinge::HingeElement2d>(
       ctx.nodes(), chord,
@@ -94,24 +92,14 @@ std::unique_ptr<chord::Element> make_3d(const chord::ElementContext& ctx,
   const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, kType);
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  chord::beam::QuarticImperfection3d imperfection;
-  if (params.has("imperfection")) {
-    const auto o = chord::beam::imperfection_offsets_3d(params, "imperfection");
-    imperfection = chord::beam::quartic3d_imperfection(L, o.y, o.z);
-  }
+  const chord::beam::QuarticImperfection3d imperfection =
+      chord::beam::quartic_imperfection_3d(params, L);
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::quartic_hinge::HingeElement3d>(
       ctx.nodes(), chord,
       HingeLaw<Space>(chord::beam::Quartic3d(section, L, imperfection), surface_of(ctx, params),
                       hinge_options(ctx, params)),
       x1, chord::beam::orientation_3d(ctx, params), params.boolean("subdivide"));
-}
-
-std::unique_ptr<chord::Element> make(const chord::ElementContext& ctx,
-                                     const chord::ParamSet& params) {
-  if (ctx.dimension() == 3) return make_3d(ctx, params);
-  if (ctx.dimension() != 2) params.fail("", "the quartic_hinge element needs dimension 2 or 3");
-  return make_2d(ctx, params);
 }
 
 chord::ParamSchema schema() {
@@ -149,7 +137,8 @@ void register_quartic_hinge(chord::Registry& registry) {
                        "plastic-hinge quartic beam-column: the elastic quartic with rigid-plastic "
                        "hinges at its ends under the section's axial-biaxial interaction surface "
                        "(thesis 3.2; P.H.F./P.H.C. events in progress.log); 2D and 3D",
-                       chord::ElementShape{2}, schema(), make);
+                       chord::ElementShape{2}, schema(),
+                       chord::beam::dimension_dispatch(kType, make_2d, make_3d));
 }
 
 }  // namespace
