@@ -12,7 +12,7 @@ cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 cp "$src/CMakeLists.txt" "$src/user_truss.cpp" "$src/two_bar_truss.yaml" "$src/user_beam.cpp" \
    "$src/cantilever.yaml" "$work/"
 cmake -S "$work" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
-cmake --build "$work/build" > "$work/build.log"
+cmake --build "$work/build" -j2 > "$work/build.log"
 cd "$work"
 "$work/prefix/bin/chord" run two_bar_truss.yaml --out "$work/results" --quiet
 # Expected apex deflection −0.0390625 and support reaction 5 (hand results in the run file).
