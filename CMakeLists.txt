@@ -62,7 +62,7 @@ else()
   message(STATUS "chord batch: no MPI, local worker processes only")
 endif()
 
-# Build-tree layout mirrors the install layout: bin/chord, lib/libchord_kernel.so,
+# Build-tree layout mirrors the install layout: bin/chord, lib/libchord_sdk.so, libchord_core.so, libchord_app.so,
 # lib/chord/plugins/*.so (the built-in plugin folder, found relative to the executable).
 include(GNUInstallDirs)
 set(CHORD_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/chord/plugins")

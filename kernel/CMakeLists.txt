@@ -1,41 +1,91 @@
-# The kernel: a shared library the plugins link against, and the `chord` executable.
-file(GLOB CHORD_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# The kernel, as three libraries with one dependency direction (docs/architecture.md):
+#   sdk/   chord_sdk   what a plugin compiles against and links (elements, materials,
+#                      sections, integrators, solvers, the registry, parameters, values,
+#                      state archives, the plugin macro); the only kernel library a plugin sees
+#   core/  chord_core  the numerics: model, assembly, frontal reduction and element ordering,
+#                      the Newton iteration, the increment loop and its strategies,
+#                      subdivision, eigenvalues; depends on the SDK and Eigen only
+#   app/   chord_app   run files, results, VTK, plots, report, progress, checkpoint files,
+#                      batch/IDA/MPI, plugin loading, the `chord` executable
+# tools/check-layering (run by ctest) checks that nothing crosses the other way.
 
-add_library(chord_kernel SHARED ${CHORD_KERNEL_SOURCES})
-add_library(chord::kernel ALIAS chord_kernel)
-target_include_directories(chord_kernel PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+# --- plugin SDK ----------------------------------------------------------------------------
+file(GLOB CHORD_SDK_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/chord/*.hpp")
+file(GLOB CHORD_SDK_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/src/*.cpp")
+# The ABI tag a plugin must match (chord/version.hpp): a hash of the SDK headers, taken here
+# at configure time (a header change re-runs it), joined at compile time by the compiler's
+# version, Eigen's alignment and the sanitizer build.
+list(SORT CHORD_SDK_HEADERS)
+set(_chord_sdk_text "")
+foreach(header IN LISTS CHORD_SDK_HEADERS)
+  file(SHA256 "${header}" _chord_header_hash)
+  get_filename_component(_chord_header_name "${header}" NAME)
+  string(APPEND _chord_sdk_text "${_chord_header_name}:${_chord_header_hash}\n")
+endforeach()
+string(SHA256 _chord_sdk_hash "${_chord_sdk_text}")
+string(SUBSTRING "${_chord_sdk_hash}" 0 16 CHORD_SDK_HASH)
+set(CHORD_SDK_GENERATED "${CMAKE_CURRENT_BINARY_DIR}/sdk/include")
+configure_file(sdk/abi_tag.hpp.in "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp" @ONLY)
+
+add_library(chord_sdk SHARED ${CHORD_SDK_SOURCES})
+add_library(chord::sdk ALIAS chord_sdk)
+target_include_directories(chord_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
+  $<BUILD_INTERFACE:${CHORD_SDK_GENERATED}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(chord_kernel PUBLIC Eigen3::Eigen PRIVATE chord_warnings Boost::headers yaml-cpp ${CMAKE_DL_LIBS})
-target_link_libraries(chord_kernel PRIVATE Threads::Threads)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(chord_kernel PRIVATE OpenMP::OpenMP_CXX)
-endif()
-if(MPI_CXX_FOUND)
-  target_link_libraries(chord_kernel PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(chord_kernel PRIVATE CHORD_HAVE_MPI)
-endif()
-target_compile_definitions(chord_kernel PRIVATE BOOST_DLL_USE_STD_FS
-  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
+target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings)
 if(CHORD_SANITIZE)
-  # Plugins built against an installed sanitizer kernel get the same flags (same ABI).
-  target_compile_options(chord_kernel INTERFACE $<INSTALL_INTERFACE:${CHORD_SANITIZE_FLAGS}>)
-  target_link_options(chord_kernel INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  # Plugins built against an installed sanitizer SDK get the same flags (same ABI).
+  target_compile_options(chord_sdk INTERFACE $<INSTALL_INTERFACE:${CHORD_SANITIZE_FLAGS}>)
+  target_link_options(chord_sdk INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
 endif()
-set_target_properties(chord_kernel PROPERTIES OUTPUT_NAME chord_kernel EXPORT_NAME kernel
+set_target_properties(chord_sdk PROPERTIES OUTPUT_NAME chord_sdk EXPORT_NAME sdk
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-add_executable(chord app/main.cpp)
-target_link_libraries(chord PRIVATE chord_kernel chord_warnings)
-set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# --- numerical core ------------------------------------------------------------------------
+file(GLOB CHORD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp")
+add_library(chord_core SHARED ${CHORD_CORE_SOURCES})
+target_include_directories(chord_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
+target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_warnings Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(chord_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
+set_target_properties(chord_core PROPERTIES OUTPUT_NAME chord_core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-# Installed CMake package: find_package(chord) gives chord::kernel and chord_add_plugin().
+# --- application ---------------------------------------------------------------------------
+file(GLOB CHORD_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/src/*.cpp")
+list(REMOVE_ITEM CHORD_APP_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/app/src/main.cpp")
+add_library(chord_app SHARED ${CHORD_APP_SOURCES})
+target_include_directories(chord_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
+target_link_libraries(chord_app PUBLIC chord_core
+  PRIVATE chord_warnings Boost::headers yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+if(MPI_CXX_FOUND)
+  target_link_libraries(chord_app PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(chord_app PRIVATE CHORD_HAVE_MPI)
+endif()
+target_compile_definitions(chord_app PRIVATE BOOST_DLL_USE_STD_FS
+  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
+set_target_properties(chord_app PROPERTIES OUTPUT_NAME chord_app
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_executable(chord app/src/main.cpp)
+target_link_libraries(chord PRIVATE chord_app chord_warnings)
+set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+foreach(lib chord_core chord_app)
+  set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
+endforeach()
+
+# Installed CMake package: find_package(chord) gives chord::sdk (chord::kernel, its old
+# name, still works) and chord_add_plugin().
 include(CMakePackageConfigHelpers)
-install(TARGETS chord_kernel EXPORT chordTargets
+install(TARGETS chord_sdk EXPORT chordTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS chord_core chord_app LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS chord RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/chord DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY sdk/include/chord DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chord)
 install(EXPORT chordTargets NAMESPACE chord:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chord)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/chordConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/chordConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chord)

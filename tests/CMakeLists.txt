@@ -7,7 +7,7 @@ file(GLOB CHORD_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*
 add_executable(chord_unit_tests ${CHORD_UNIT_TESTS})
 # The sparse solver plugin's source is tested directly, against the frontal solver.
 target_sources(chord_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/plugins/solvers/sparse_solver.cpp")
-target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_beam chord_warnings GTest::gtest_main)
+target_link_libraries(chord_unit_tests PRIVATE chord_app chord_beam chord_joint_curve chord_warnings GTest::gtest_main)
 target_compile_definitions(chord_unit_tests PRIVATE
   CHORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHORD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)  # found by plugins/solvers

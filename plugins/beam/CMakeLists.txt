@@ -8,6 +8,6 @@ add_library(chord_beam STATIC
   src/quartic2d.cpp)
 target_sources(chord_beam PRIVATE src/chord3d.cpp src/quartic3d.cpp)  # 3D chord + quartic (issue 4)
 target_include_directories(chord_beam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(chord_beam PUBLIC chord_kernel PRIVATE chord_warnings)
+target_link_libraries(chord_beam PUBLIC chord_sdk PRIVATE chord_warnings)
 set_target_properties(chord_beam PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_sources(chord_beam PRIVATE src/beam_params3d.cpp src/cubic3d.cpp)  # 3D element parameters, 3D cubic (issue 4)

@@ -15,7 +15,7 @@ void register_dynamic_elements(Registry& registry) {
                        "inertia forces M a on the translations, optional rotary inertia; "
                        "non-structural, dynamic runs only; reports committed inertia forces "
                        "fi_<dof>",
-                       ElementShape{1, false}, lumped_mass_schema(), make_lumped_mass);
+                       ElementShape{1, false, true}, lumped_mass_schema(), make_lumped_mass);
   registry.add_element("dashpot",
                        "viscous dashpot at a node (thesis 6.3.3, eq. 6.15; element type 9/39): "
                        "damping forces c v on each global freedom; non-structural, dynamic "
@@ -27,7 +27,7 @@ void register_dynamic_elements(Registry& registry) {
                        "transverse interpolation, no torsional inertia, in the chord "
                        "orientation of the last equilibrium (Updated Lagrangian); "
                        "non-structural; reports committed inertia forces fi1_<dof>, fi2_<dof>",
-                       ElementShape{2, false}, cubic_mass_schema(), make_cubic_mass);
+                       ElementShape{2, false, true}, cubic_mass_schema(), make_cubic_mass);
   registry.add_element("rayleigh",
                        "Rayleigh damping of a member (thesis 6.3.4, eq. 6.16-6.17; element type "
                        "12/42): C = a1 M + a2 K with M the cubic mass and K the elastic cubic "

@@ -17,7 +17,7 @@
 #include <array>
 #include <chord/element.hpp>
 #include <chord/errors.hpp>
-#include <chord/joint_curve.hpp>
+#include <chord_joint/joint_curve.hpp>
 #include <chord_beam/chord3d.hpp>
 #include <cmath>
 #include <memory>

@@ -20,10 +20,11 @@ namespace chord::joint {
 
 inline ParamSchema joint_schema() {
   ParamSchema s;
-  s.required("curves", ParamType::joint_curves,
+  s.required("curves", ParamType::object_map,
              "a curve for each local freedom, e.g. {ux: {type: linear, stiffness: 1e12}, uy: "
              "{...}, rz: {type: asymmetric_cyclic, ...}}; 2D: ux (axial), uy (shear), rz "
-             "(rotation), all three required; 3D: ux uy uz rx ry rz, all six required");
+             "(rotation), all three required; 3D: ux uy uz rx ry rz, all six required")
+      .of_kind("joint_curve");
   s.optional_no_default("orient_node", ParamType::node_ref,
                         "the initial local x axis points from node 1 towards this node");
   s.optional_no_default("angle", ParamType::real,
@@ -71,7 +72,10 @@ inline std::vector<std::unique_ptr<JointCurve>> joint_curves(const ElementContex
     if (!spec)
       p.fail("curves", "no curve for local freedom '" + n + "' (give one for each of the " +
                            std::to_string(names.size()) + " local freedoms)");
-    curves.push_back(ctx.joint_curve(*spec, p.entity() + " 'curves." + n + "'"));
+    // The built curve is a prototype: each joint freedom takes a virgin copy of it.
+    curves.push_back(
+        ctx.build<JointCurve>("joint_curve", *spec, p.entity() + " 'curves." + n + "'")
+            ->fresh_copy());
   }
   return curves;
 }

@@ -7,7 +7,7 @@
 /// the curves directly; joint_curves_plugin.cpp only registers them.
 
 #include <algorithm>
-#include <chord/joint_curve.hpp>
+#include <chord_joint/joint_curve.hpp>
 #include <chord/params.hpp>
 #include <limits>
 #include <memory>

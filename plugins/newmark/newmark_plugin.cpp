@@ -10,6 +10,8 @@ namespace {
 
 void register_newmark(Registry& registry) {
   registry.add_integrator("newmark", newmark_description(), newmark_schema(), make_newmark);
+  // A dynamic analysis without `integrator:` uses Newmark (thesis 6.2).
+  registry.declare_default(PluginKind::integrator, "newmark");
 }
 
 }  // namespace

@@ -1,16 +1,14 @@
 /// \file solvers_plugin.cpp
-/// Registers the linear solvers (`solver: {type: ...}` in a run file's analysis): the
-/// kernel's frontal solver (thesis 7.3.2, the default) and the sparse direct solver.
+/// Registers the sparse linear solvers (`solver: {type: ...}` in a run file's analysis):
+/// Eigen's sparse direct solvers and CHOLMOD. The default, `frontal`, is the core's own
+/// (kernel/core/src/core_solvers.cpp).
 
-#include <chord/frontal_solver.hpp>
 #include <chord/plugin.hpp>
 
 #include "sparse_solver.hpp"
 
 namespace chord::solvers {
 namespace {
-
-ParamSchema frontal_schema() { return ParamSchema{}; }
 
 ParamSchema sparse_schema() {
   ParamSchema s;
@@ -22,15 +20,6 @@ ParamSchema sparse_schema() {
 }
 
 void register_solvers(Registry& registry) {
-  registry.add_solver(
-      "frontal",
-      "frontal solver (Irons; thesis 7.3.2), the default: elements assembled in the order "
-      "chosen at the start (front minimisation), each node eliminated after its last element, "
-      "blocked in panels; memory grows with elements x front. Best for frames, whose fronts "
-      "stay narrow",
-      frontal_schema(), [](const ParamSet&) -> std::unique_ptr<LinearSolver> {
-        return std::make_unique<FrontalSolver>();
-      });
   if (SparseSolver::has_supernodal())
     registry.add_solver(
         "cholmod",

@@ -16,13 +16,13 @@ file(MAKE_DIRECTORY "${CHORD_FUZZ_SAVE}")
 foreach(target run_file ground_motion)
   set(source "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${target}.cpp")
   add_executable(chord_fuzz_replay_${target} ${source} replay_main.cpp)
-  target_link_libraries(chord_fuzz_replay_${target} PRIVATE chord_kernel chord_warnings)
+  target_link_libraries(chord_fuzz_replay_${target} PRIVATE chord_app chord_warnings)
   target_compile_definitions(chord_fuzz_replay_${target} PRIVATE
     CHORD_FUZZ_RUN_FILE_NAME="${PROJECT_SOURCE_DIR}/configs/dynamic/fuzz-input.yaml")
   add_dependencies(chord_fuzz_replay_${target} chord)  # the built-in plugins
   if(CHORD_FUZZ)
     add_executable(chord_fuzz_${target} ${source})
-    target_link_libraries(chord_fuzz_${target} PRIVATE chord_kernel chord_warnings)
+    target_link_libraries(chord_fuzz_${target} PRIVATE chord_app chord_warnings)
     target_compile_definitions(chord_fuzz_${target} PRIVATE
       CHORD_FUZZ_RUN_FILE_NAME="${PROJECT_SOURCE_DIR}/configs/dynamic/fuzz-input.yaml")
     target_compile_options(chord_fuzz_${target} PRIVATE -fsanitize=fuzzer)

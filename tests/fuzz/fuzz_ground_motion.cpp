@@ -1,7 +1,7 @@
 // Fuzz target: the ground-motion readers (PEER AT2 and two-column records, kernel/src/curve.cpp).
 // Bad input must end in an InputError (exit 2); anything else is a finding.
 
-#include <chord/curve.hpp>
+#include <chord/app/record_files.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <sstream>

@@ -2,10 +2,10 @@
 // read_run_settings) with the built-in plugins loaded. Bad input must end in an InputError
 // (exit 2); any other exception escapes and is a finding (docs/robustness.md, "Fuzzing").
 
-#include <chord/model_builder.hpp>
-#include <chord/plugin_loader.hpp>
-#include <chord/run_settings.hpp>
-#include <chord/yaml_reader.hpp>
+#include <chord/app/model_builder.hpp>
+#include <chord/app/plugin_loader.hpp>
+#include <chord/app/run_settings.hpp>
+#include <chord/app/yaml_reader.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <string>

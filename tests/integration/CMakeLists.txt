@@ -19,7 +19,7 @@ gtest_discover_tests(chord_integration_tests DISCOVERY_TIMEOUT 60)
 # Faulty plugins for the loader's error paths (not installed, not in the built-in folder).
 foreach(kind 1 2 3)
   add_library(chord_bad_plugin_${kind} MODULE bad_plugins.cpp)
-  target_link_libraries(chord_bad_plugin_${kind} PRIVATE chord_kernel)
+  target_link_libraries(chord_bad_plugin_${kind} PRIVATE chord_sdk)
   target_compile_definitions(chord_bad_plugin_${kind} PRIVATE BAD_PLUGIN_KIND=${kind})
   set_target_properties(chord_bad_plugin_${kind} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
                         "${CMAKE_CURRENT_BINARY_DIR}/bad_plugins" CXX_VISIBILITY_PRESET hidden)

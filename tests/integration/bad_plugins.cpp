@@ -5,7 +5,7 @@
 #include <chord/plugin.hpp>
 
 #if BAD_PLUGIN_KIND == 1
-CHORD_PLUGIN_EXPORT int chord_plugin_abi_version() { return (CHORD_ABI_VERSION + 7) * 2; }
+CHORD_PLUGIN_EXPORT const char* chord_plugin_abi_tag() { return "sdk 0000000000000000; cxx 0; eigen align 0/0; asan 0"; }
 CHORD_PLUGIN_EXPORT void chord_plugin_register(chord::Registry&) {}
 #elif BAD_PLUGIN_KIND == 2
 static void register_duplicate(chord::Registry& registry) {

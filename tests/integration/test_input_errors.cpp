@@ -134,7 +134,7 @@ TEST(InputErrors, PluginForAnotherAbiIsRefused) {
   const std::string lib = std::string(CHORD_BAD_PLUGIN_DIR) + "/libchord_bad_plugin_1.so";
   const RunResult r = check("abi.yaml", std::string(good) + "plugins: ['" + lib + "']\n");
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("built for chord ABI version"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("built for another chord ABI"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rebuild the plugin"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("abi.yaml:"), std::string::npos) << r.output;
 }

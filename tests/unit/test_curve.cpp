@@ -1,6 +1,6 @@
 // Load curves and ground-motion records (thesis 7.2; PEER AT2 in both header styles).
 
-#include <chord/curve.hpp>
+#include <chord/app/record_files.hpp>
 
 #include <gtest/gtest.h>
 

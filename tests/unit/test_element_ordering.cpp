@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "chord/element_ordering.hpp"
+#include <chord/core/element_ordering.hpp>
 
 namespace {
 

@@ -1,7 +1,7 @@
 // The lognormal collapse fragility of an IDA (kernel/src/fragility.cpp).
 #include <gtest/gtest.h>
 
-#include <chord/fragility.hpp>
+#include <chord/app/fragility.hpp>
 #include <cmath>
 #include <numbers>
 

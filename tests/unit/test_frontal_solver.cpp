@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "../../plugins/solvers/sparse_solver.hpp"
-#include "chord/element_ordering.hpp"
-#include "chord/frontal_solver.hpp"
-#include "chord/solution_refinement.hpp"
+#include <chord/core/element_ordering.hpp>
+#include <chord/core/frontal_solver.hpp>
+#include <chord/core/solution_refinement.hpp>
 
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chord/progress.hpp>
+#include <chord/app/progress.hpp>
 #include <sstream>
 
 using chord::ProgressDisplay;

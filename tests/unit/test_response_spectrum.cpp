@@ -1,7 +1,8 @@
 // Intensity measures of batch plans: Sa of a linear oscillator against closed forms.
 #include <gtest/gtest.h>
 
-#include <chord/response_spectrum.hpp>
+#include <chord/app/plugin_loader.hpp>
+#include <chord/app/response_spectrum.hpp>
 #include <cmath>
 #include <numbers>
 
@@ -16,6 +17,17 @@ Curve harmonic_record(double amplitude, double omega, double duration, double dt
     a.push_back(amplitude * std::sin(omega * x));
   }
   return Curve(t, a);
+}
+
+/// Sa with the registered default integrator (Newmark's average acceleration), as batch
+/// plans compute it: the built-in plugins loaded for each call.
+double spectral_acceleration(const Curve& ground, double period, double damping,
+                             double until = 0.0) {
+  PluginLibraries libraries;
+  Registry registry;
+  libraries.load_standard(registry);
+  const auto integrator = default_integrator(registry, SourceMark{}, "test");
+  return chord::spectral_acceleration(ground, period, damping, *integrator, until);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ t2=$(run "local --jobs 2" "$work/j2" "$chord" batch "$plan" --jobs 2)
 cmp -s "$work/j1/results.csv" "$work/j2/results.csv" || { echo "tables differ (jobs)" >&2; exit 1; }
 printf 'speed-up local 1 -> 2 workers: %.2f\n' "$(echo "$t1 / $t2" | bc -l)"
 
-kernel_lib=$(dirname "$chord")/../lib/libchord_kernel.so
+kernel_lib=$(dirname "$chord")/../lib/libchord_app.so
 if command -v mpirun > /dev/null && [[ $(ldd "$kernel_lib" 2>/dev/null) == *libmpi* ]]; then
   m1=$(run "mpirun -np 1" "$work/m1" mpirun -np 1 "$chord" batch "$plan")
   m2=$(run "mpirun -np 2" "$work/m2" mpirun -np 2 "$chord" batch "$plan")

@@ -12,7 +12,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <algorithm>
-#include <chord/frontal_solver.hpp>
+#include <chord/core/frontal_solver.hpp>
 #include <cstddef>
 #include <random>
 #include <vector>

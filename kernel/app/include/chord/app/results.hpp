@@ -1,0 +1,86 @@
+#pragma once
+/// \file results.hpp
+/// Result files (config-format.md): history.csv, summary.json and progress.log, written
+/// as the run goes and flushed after every converged step, so a crash loses nothing that
+/// was already computed. Only committed (equilibrium) states are written. ParaView files
+/// (vtk_output.hpp) follow the same rule.
+
+#include <chord/app/progress.hpp>
+#include <chord/core/run_record.hpp>
+#include <chord/app/vtk_output.hpp>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chord {
+
+/// Where the result files stood at a checkpoint: a resumed run cuts them back to it.
+struct ResultsCheckpoint {
+  std::uint64_t history_bytes = 0;
+  std::uint64_t progress_bytes = 0;
+  std::string vtk_collection;  ///< steps.pvd's text (empty: no ParaView file yet)
+  int vtk_files = 0;
+
+  template <class Archive, class Self>
+  static void io(Archive& ar, Self& self) {
+    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files);
+  }
+};
+
+class ResultsWriter {
+ public:
+  /// Creates the folder and opens the files; throws std::runtime_error when it cannot.
+  ResultsWriter(std::filesystem::path directory, const std::vector<std::string>& track_names,
+                bool quiet);
+  /// Reopen the folder of a run resumed from a checkpoint: history.csv and progress.log are
+  /// cut back to where they stood and appended from there; enable_vtk() continues steps.pvd.
+  ResultsWriter(std::filesystem::path directory, bool quiet, const ResultsCheckpoint& at);
+  const std::filesystem::path& directory() const { return directory_; }
+  /// Where the files stand now (all flushed).
+  ResultsCheckpoint checkpoint();
+
+  void write_step(const HistoryRow& row);
+
+  /// ParaView output (steps.pvd and vtk/step_NNNNNN.vtu in the results folder) of the
+  /// initial state (step 0) and every `every`-th step; `segments` per deflected element.
+  void enable_vtk(int every, int segments);
+  bool vtk_enabled() const { return vtk_ != nullptr; }
+  int vtk_segments() const { return vtk_segments_; }
+  /// The committed state of `row`'s step to the ParaView files, when due. The .pvd time
+  /// value is the time (static analysis: the pseudo-time, which grows monotonically where
+  /// the load factor turns back at limit points); the load factor, time and step are
+  /// each file's field data.
+  void write_state(const HistoryRow& row, const Model& model, const DrawnState& state);
+  /// The progress display on the terminal (progress.hpp): a bar when stdout is a terminal,
+  /// plain lines otherwise, nothing when quiet.
+  void show_progress(const ProgressState& state) { display_.update(state); }
+  void finish_progress(bool completed) { display_.finish(completed); }
+
+  /// One line in progress.log (and on the terminal unless quiet).
+  void log(const std::string& line);
+  /// A line for progress.log only.
+  void log_file_only(const std::string& line);
+  /// (Re)write summary.json atomically.
+  void write_summary(const RunSummary& summary);
+
+ private:
+  std::filesystem::path directory_;
+  std::ofstream history_;
+  std::ofstream progress_;
+  bool quiet_;
+  ProgressDisplay display_;
+  std::unique_ptr<VtkSeries> vtk_;
+  int vtk_every_ = 1;
+  int vtk_segments_ = 8;
+  std::optional<ResultsCheckpoint> resumed_;
+};
+
+/// JSON string escaping.
+std::string json_escape(const std::string& s);
+
+}  // namespace chord

@@ -1,0 +1,62 @@
+#pragma once
+/// \file vtk_output.hpp
+/// ParaView output in the VTK XML formats, written directly: one UnstructuredGrid file
+/// (.vtu) per written state and a collection file (.pvd) listing them with their time
+/// values. The .pvd is complete (closing tags written and flushed) after every state, so a
+/// crashed run leaves a readable series of what was computed.
+///
+/// Each .vtu holds the model's nodes first (point i = model node i, array node_id), then
+/// the interior points of elements drawn along their deflected shape
+/// (Element::deflected_shape). Points are the initial coordinates and `displacement` moves
+/// them to the committed state (ParaView: Warp By Vector, scale 1 = true shape).
+
+#include <chord/core/run_record.hpp>
+#include <chord/element.hpp>
+#include <chord/core/model.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace chord {
+
+class VtkSeries {
+ public:
+  /// Files `folder`/<name>_NNNNNN.vtu and `collection` (.pvd, referring to them by relative
+  /// path), made by the first write(). Old <name>_*.vtu files in `folder` and an old
+  /// `collection` are removed. `segments`: polyline segments
+  /// per element drawn along its deflected shape. Throws std::runtime_error when the
+  /// folder cannot be made.
+  VtkSeries(std::filesystem::path folder, std::string name, std::filesystem::path collection,
+            int segments, bool remove_old = true);
+
+  /// Resume a series (checkpoints): the collection as it was (`text`, closing tags
+  /// included) after `files` writes; later writes continue it.
+  void restore(const std::string& text, int files);
+  /// The collection file's text now (for a checkpoint); empty before the first write.
+  std::string collection_text() const;
+
+  /// Write one state: `time_value` orders the .pvd, `globals` go to the file's field data
+  /// (step, load factor, time, ...). Returns the .vtu path.
+  std::filesystem::path write(const Model& model, long index, double time_value,
+                              const std::vector<std::pair<std::string, double>>& globals,
+                              const DrawnState& state);
+
+  int files() const { return files_; }
+
+ private:
+  void open_collection();
+  void write_closing();
+
+  std::filesystem::path folder_;
+  std::string name_;
+  std::filesystem::path collection_;
+  int segments_;
+  std::string relative_folder_;    ///< folder_ relative to the collection's folder
+  std::ofstream collection_file_;  ///< kept open; entries overwrite the closing tags
+  std::streampos closing_at_ = 0;
+  int files_ = 0;
+};
+
+}  // namespace chord

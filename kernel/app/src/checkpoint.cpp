@@ -1,0 +1,129 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chord/app/checkpoint.hpp>
+#include <chord/version.hpp>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace chord {
+namespace {
+
+constexpr char kMagic[8] = {'C', 'H', 'O', 'R', 'D', 'C', 'K', 'P'};
+constexpr std::uint32_t kFormat = 2;  // 2: the increment loop's layout, the ABI tag as text
+
+/// FNV-1a, 64 bits: catches a truncated or damaged file.
+std::uint64_t checksum(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+void write_all(int fd, const std::string& bytes, const std::filesystem::path& path) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& directory) {
+  return directory / "checkpoint.bin";
+}
+
+void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint) {
+  StateWriter content;
+  content(kFormat, std::string(CHORD_ABI_TAG), checkpoint.header, checkpoint.results,
+          checkpoint.body);
+  std::string bytes(kMagic, sizeof kMagic);
+  bytes += content.data();
+  StateWriter tail;
+  tail(checksum(bytes));
+  bytes += tail.data();
+
+  const std::filesystem::path path = checkpoint_path(directory);
+  const std::filesystem::path tmp = directory / "checkpoint.bin.tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write '" + tmp.string() + "': " + std::strerror(errno));
+  try {
+    write_all(fd, bytes, tmp);
+    if (::fsync(fd) != 0) throw std::runtime_error("cannot flush '" + tmp.string() + "' to disk");
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);  // atomic on POSIX file systems
+  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "': " + ec.message());
+  const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {  // the rename itself to disk
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& directory) {
+  const std::filesystem::path path = checkpoint_path(directory);
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw CheckpointError("no checkpoint in '" + directory.string() +
+                          "' (the run was started without --checkpoint-every, or it finished)");
+  std::ostringstream os;
+  os << in.rdbuf();
+  const std::string bytes = os.str();
+  const std::string what = "checkpoint '" + path.string() + "'";
+  if (bytes.size() < sizeof kMagic + 8 ||
+      bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(what + ": not a chord checkpoint");
+  const std::string signed_part = bytes.substr(0, bytes.size() - 8);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  if (stored != checksum(signed_part)) throw CheckpointError(what + ": damaged (checksum)");
+  const std::string content = signed_part.substr(sizeof kMagic);
+  StateReader reader(content, what);
+  std::uint32_t format = 0;
+  std::string abi;
+  reader(format);
+  if (format != kFormat)
+    reader.fail("format " + std::to_string(format) + ", this chord reads " +
+                std::to_string(kFormat));
+  reader(abi);
+  if (abi != CHORD_ABI_TAG)
+    reader.fail("written by a chord build of another ABI (" + abi + "; this one: " +
+                CHORD_ABI_TAG + ")");
+  Checkpoint checkpoint;
+  reader(checkpoint.header, checkpoint.results, checkpoint.body);
+  reader.expect_end();
+  return checkpoint;
+}
+
+void Checkpoints::write(long step, ResultsCheckpoint results, std::string body) {
+  Checkpoint checkpoint;
+  checkpoint.results = std::move(results);
+  checkpoint.header = header_;
+  checkpoint.header.step = step;
+  checkpoint.body = std::move(body);
+  write_checkpoint(directory_, checkpoint);
+}
+
+void Checkpoints::remove() const {
+  if (!enabled() && !resume_) return;
+  std::error_code ec;
+  std::filesystem::remove(checkpoint_path(directory_), ec);
+}
+
+}  // namespace chord

@@ -1,0 +1,239 @@
+// chord — nonlinear static and dynamic analysis of framed structures.
+// Command line (config-format.md): run | check | plot | batch | plugins | describe |
+// reference, with documented exit codes.
+
+#include <chord/app/batch.hpp>
+#include <chord/app/checkpoint.hpp>
+#include <chord/app/describe.hpp>
+#include <chord/app/model_builder.hpp>
+#include <chord/app/plots.hpp>
+#include <chord/app/plugin_loader.hpp>
+#include <chord/app/run_analysis.hpp>
+#include <chord/app/run_settings.hpp>
+#include <chord/version.hpp>
+#include <chord/app/yaml_reader.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace chord;
+
+void usage(std::ostream& out) {
+  out << "chord " CHORD_VERSION_STRING
+         " — nonlinear analysis of framed structures\n\n"
+         "usage:\n"
+         "  chord run FILE.yaml [--out DIR] [--quiet] [--checkpoint-every N]\n"
+         "      [--threads N] [--solver NAME]           run an analysis (a checkpoint every N "
+         "steps;\n"
+         "                                              override solution.threads, solver)\n"
+         "  chord resume RESULTS_DIR [--quiet]          continue a killed run from its last "
+         "checkpoint\n"
+         "  chord check FILE.yaml                       read and validate only\n"
+         "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
+         "RESULTS_DIR/plots\n"
+         "  chord batch PLAN.yaml [--out DIR] [--jobs N] run a batch plan (docs/batch.md;\n"
+         "                                              mpirun: runs spread over the ranks)\n"
+         "  chord plugins                               list registered names\n"
+         "  chord describe NAME                         parameters of NAME (also: phase, "
+         "stage, curve, solution, output)\n"
+         "  chord reference                             every name's parameters as Markdown\n\n"
+         "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
+         "4 internal error\n";
+}
+
+struct Options {
+  std::string command;
+  std::string file;
+  std::string out;
+  bool quiet = false;
+  int jobs = 1;
+  RunOptions run;  ///< --checkpoint-every, --threads, --solver
+};
+
+/// `chord resume DIR`: the run file of DIR's checkpoint, unchanged, continued from it.
+int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
+           Registry& registry) {
+  const Checkpoint checkpoint = read_checkpoint(directory);
+  const std::string& file = checkpoint.header.run_file;
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(SourceMark{file, 0, 0}, "run file",
+                     "the checkpoint's run file cannot be read (moved or deleted?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str() != checkpoint.header.run_file_text)
+    throw InputError(SourceMark{file, 0, 0}, "run file",
+                     "changed since the run started: a checkpoint continues the same run only");
+  const Value root = read_yaml_file(file);
+  load_run_file_plugins(root, file, libraries, registry);
+  return run_analysis(root, file, directory, quiet, registry, nullptr, true,
+                      RunOptions{checkpoint.header.every, &checkpoint, checkpoint.header.threads,
+                                 checkpoint.header.solver});
+}
+
+/// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
+/// failed, nothing to plot), 2 when DIR is not a folder.
+int plot(const std::string& directory) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec)) {
+    std::cerr << "chord plot: '" << directory << "' is not a results folder\n";
+    return exit_bad_input;
+  }
+  const std::filesystem::path gnuplot = find_gnuplot();
+  if (gnuplot.empty()) {
+    std::cerr << "chord plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox)\n";
+    return exit_stopped;
+  }
+  const PlotOutcome outcome = write_plots(directory, gnuplot);
+  if (!outcome.drawn) {
+    std::cerr << "chord plot: " << outcome.message << "\n";
+    return exit_stopped;
+  }
+  for (const auto& f : outcome.files) std::cout << f.string() << "\n";
+  return exit_success;
+}
+
+int run_or_check(const Options& options, PluginLibraries& libraries, Registry& registry) {
+  const Value root = read_yaml_file(options.file);
+  load_run_file_plugins(root, options.file, libraries, registry);
+  if (options.command != "check")
+    return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
+                        options.run);
+  const Model model = build_model(root, registry);
+  const RunSettings settings = read_run_settings(root, model, registry);
+  std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
+            << model.elements().size() << " elements, " << settings.type << " analysis";
+  if (settings.type == "static") std::cout << ", " << settings.phases.size() << " phase(s)";
+  if (!settings.stages.empty()) std::cout << ", " << settings.stages.size() << " stage(s)";
+  std::cout << "\n";
+  return exit_success;
+}
+
+int list_plugins(const Registry& registry) {
+  for (const RegistryEntry* e : registry.entries())
+    std::cout << e->name << "\t" << e->kind_name() << "\t" << e->library << "\n";
+  return exit_success;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  Options options;
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size()) {
+      options.out = args[++i];
+    } else if (args[i] == "--jobs" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1) {
+        std::cerr << "chord: --jobs expects a positive integer, not '" << n << "'\n";
+        return exit_bad_input;
+      }
+      options.jobs = std::stoi(n);
+    } else if (args[i] == "--checkpoint-every" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 8 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1) {
+        std::cerr << "chord: --checkpoint-every expects a positive number of steps, not '" << n
+                  << "'\n";
+        return exit_bad_input;
+      }
+      options.run.checkpoint_every = std::stoi(n);
+    } else if (args[i] == "--threads" && i + 1 < args.size()) {
+      const std::string n = args[++i];
+      if (n.empty() || n.size() > 3 || n.find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(n) < 1 || std::stoi(n) > 256) {
+        std::cerr << "chord: --threads expects an integer from 1 to 256, not '" << n << "'\n";
+        return exit_bad_input;
+      }
+      options.run.threads = std::stoi(n);
+    } else if (args[i] == "--solver" && i + 1 < args.size()) {
+      options.run.solver = args[++i];
+    } else if (args[i] == "--quiet" || args[i] == "-q") {
+      options.quiet = true;
+    } else if (args[i] == "--help" || args[i] == "-h") {
+      usage(std::cout);
+      return exit_success;
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      std::cerr << "chord: unknown option '" << args[i] << "'\n";
+      usage(std::cerr);
+      return exit_bad_input;
+    } else {
+      positional.push_back(args[i]);
+    }
+  }
+  if (positional.empty()) {
+    usage(std::cerr);
+    return exit_bad_input;
+  }
+  options.command = positional[0];
+  const bool needs_file =
+      options.command == "run" || options.command == "check" || options.command == "batch";
+  const bool needs_name = options.command == "describe" || options.command == "resume";
+  if (options.command == "plot") {
+    if (positional.size() != 2) {
+      std::cerr << "chord plot: expected one RESULTS_DIR\n";
+      return exit_bad_input;
+    }
+    return plot(positional[1]);
+  }
+  if (!needs_file && !needs_name && options.command != "plugins" &&
+      options.command != "reference") {
+    std::cerr << "chord: unknown command '" << options.command << "'\n";
+    usage(std::cerr);
+    return exit_bad_input;
+  }
+  if ((needs_file || needs_name) && positional.size() != 2) {
+    std::cerr << "chord " << options.command << ": expected one "
+              << (needs_file                    ? "FILE"
+                  : options.command == "resume" ? "RESULTS_DIR"
+                                                : "NAME")
+              << "\n";
+    return exit_bad_input;
+  }
+  if (needs_file) options.file = positional[1];
+
+  // Libraries outlive the registry and every object made through it (their code lives there).
+  PluginLibraries libraries;
+  Registry registry;
+  try {
+    libraries.load_standard(registry);
+    if (options.command == "plugins") return list_plugins(registry);
+    if (options.command == "reference") {
+      reference_markdown(std::cout, registry);
+      return exit_success;
+    }
+    if (options.command == "describe") {
+      if (!describe(std::cout, registry, positional[1])) {
+        std::cerr << "chord describe: nothing is registered as '" << positional[1] << "'\n";
+        return exit_bad_input;
+      }
+      return exit_success;
+    }
+    if (options.command == "resume")
+      return resume(positional[1], options.quiet, libraries, registry);
+    if (options.command == "batch")
+      return run_batch(BatchOptions{options.file, options.out, options.jobs, options.quiet},
+                       libraries, registry);
+    return run_or_check(options, libraries, registry);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const CheckpointError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const PluginError& e) {
+    std::cerr << "plugin error: " << e.what() << "\n";
+    return exit_plugin;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_internal;
+  }
+}

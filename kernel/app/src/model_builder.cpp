@@ -1,0 +1,576 @@
+#include <chord/app/model_builder.hpp>
+#include <chord/params.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <typeinfo>
+#include <unordered_map>
+
+namespace chord {
+namespace {
+
+std::string id_text(long id) { return std::to_string(id); }
+
+[[noreturn]] void unknown_type(const Value& type_value, const std::string& entity,
+                               PluginKind kind, const Registry& registry) {
+  const std::string& type = type_value.as_string(entity);
+  const auto names = registry.names(kind);
+  const std::string hint = nearest_name(type, names);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError(type_value.mark(), entity,
+                   "unknown " + to_string(kind) + " type '" + type + "'" +
+                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                       "; registered: " + (list.empty() ? "none" : list));
+}
+
+const Value& require(const Value& map, const std::string& key, const std::string& entity) {
+  const Value* v = map.find(key);
+  if (!v || v->is_null()) throw InputError(map.mark(), entity, "'" + key + "' is required");
+  return *v;
+}
+
+const RegistryEntry& entry_for(const Value& map, PluginKind kind, const std::string& entity,
+                               const Registry& registry) {
+  if (!map.is_map())
+    throw InputError(map.mark(), entity, "expected a map with a 'type', found " + map.render());
+  const Value& type = require(map, "type", entity);
+  const RegistryEntry* e = registry.find(kind, type.as_string(entity));
+  if (!e) unknown_type(type, entity, kind, registry);
+  return *e;
+}
+
+class BuilderSectionContext final : public SectionContext {
+ public:
+  explicit BuilderSectionContext(const Model& model) : model_(model) {}
+  std::unique_ptr<UniaxialMaterial> material(const std::string& name) const override {
+    return model_.materials().at(name)->fresh_copy();
+  }
+
+ private:
+  const Model& model_;
+};
+
+/// An object of a registered kind from a nested spec {type: NAME, ...}, validated against
+/// NAME's schema (ElementContext::build). `interface`: the class the caller builds it as
+/// (nullptr: only validate).
+std::shared_ptr<void> build_nested(const std::string& kind, const Value& spec,
+                                   const std::string& entity, const char* interface,
+                                   const Registry& registry, const Model& model) {
+  const std::string what = display_kind(kind);
+  if (!spec.is_map())
+    throw InputError(spec.mark(), entity,
+                     "expected a " + what + " {type: ..., parameters}, found " + spec.render());
+  const Value& type_value = require(spec, "type", entity);
+  const std::string& type = type_value.as_string(entity);
+  const RegistryEntry* e = registry.find_kind(kind, type);
+  if (!e) {
+    const auto names = registry.names(kind);
+    const std::string hint = nearest_name(type, names);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(type_value.mark(), entity,
+                     "unknown " + what + " type '" + type + "'" +
+                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                         "; registered: " + (list.empty() ? "none" : list));
+  }
+  const ParamSet params = validate(e->schema, entity + " " + what + " '" + e->name + "'", spec,
+                                   {"type"});
+  std::shared_ptr<void> made;
+  std::string made_as;  // typeid name of the class the factory made
+  try {
+    switch (e->kind) {
+      case PluginKind::material:
+        made = std::shared_ptr<UniaxialMaterial>(std::get<MaterialFactory>(e->factory)(params));
+        made_as = typeid(UniaxialMaterial).name();
+        break;
+      case PluginKind::section: {
+        const BuilderSectionContext context(model);
+        made = std::shared_ptr<Section>(std::get<SectionFactory>(e->factory)(context, params));
+        made_as = typeid(Section).name();
+        break;
+      }
+      case PluginKind::object:
+        made = std::get<ObjectFactory>(e->factory)(params);
+        made_as = e->interface;
+        break;
+      default:
+        throw InputError(spec.mark(), entity, "a " + e->kind_name() + " cannot be a nested object");
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& ex) {
+    throw InputError(spec.mark(), entity, ex.what());
+  }
+  if (!made) throw InputError(spec.mark(), entity, "the plugin created no " + what);
+  if (interface && made_as != interface)
+    throw PluginError(entity + ": the " + what + " '" + e->name + "' (" + e->library +
+                      ") is not built as the class its user asks for (" + interface +
+                      "): the two plugins were built against different interfaces");
+  return made;
+}
+
+/// Check every *_ref parameter names something that exists, and every nested object spec.
+void check_references(const ParamSchema& schema, const ParamSet& params, const Model& model,
+                      const Registry& registry) {
+  for (const ParamSpec& spec : schema.specs()) {
+    if (!params.has(spec.name)) continue;
+    const Value& v = params.value(spec.name);
+    switch (spec.type) {
+      case ParamType::material_ref:
+        if (!model.materials().count(v.as_string(params.entity())))
+          params.fail(spec.name, "material '" + v.text() + "' is not defined in 'materials'");
+        break;
+      case ParamType::section_ref:
+        if (!model.sections().count(v.as_string(params.entity())))
+          params.fail(spec.name, "section '" + v.text() + "' is not defined in 'sections'");
+        break;
+      case ParamType::node_ref:
+        if (model.node_index(v.as_integer(params.entity())) < 0)
+          params.fail(spec.name, "node " + v.text() + " does not exist");
+        break;
+      case ParamType::object:
+        build_nested(spec.kind, v, params.entity() + " '" + spec.name + "'", nullptr, registry,
+                     model);
+        break;
+      case ParamType::objects:
+        for (std::size_t i = 0; i < v.items().size(); ++i)
+          build_nested(spec.kind, v.items()[i],
+                       params.entity() + " '" + spec.name + "[" + std::to_string(i) + "]'",
+                       nullptr, registry, model);
+        break;
+      case ParamType::object_map:
+        for (const auto& [key, item] : v.entries())
+          build_nested(spec.kind, item, params.entity() + " '" + spec.name + "." + key + "'",
+                       nullptr, registry, model);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+/// Elements connected to each node (filled before any element is built).
+using ConnectionMap = std::unordered_map<int, std::vector<NodeConnection>>;
+/// Objects shared by the elements of one model (ElementContext::shared).
+using SharedObjects = std::map<std::string, std::shared_ptr<const void>>;
+
+class BuilderElementContext final : public ElementContext {
+ public:
+  BuilderElementContext(const Model& model, const Registry& registry, std::vector<int> nodes,
+                        long id, const ConnectionMap& connections, SharedObjects& shared)
+      : model_(model),
+        registry_(registry),
+        nodes_(std::move(nodes)),
+        id_(id),
+        connections_(connections),
+        shared_(shared) {}
+  std::shared_ptr<const void> shared(
+      const std::string& key,
+      const std::function<std::shared_ptr<const void>()>& make) const override {
+    auto it = shared_.find(key);
+    if (it == shared_.end()) it = shared_.emplace(key, make()).first;
+    return it->second;
+  }
+  long element_id() const override { return id_; }
+  std::vector<NodeConnection> connections(int node) const override {
+    auto it = connections_.find(node);
+    return it == connections_.end() ? std::vector<NodeConnection>{} : it->second;
+  }
+  int dimension() const override { return model_.dimension(); }
+  const std::vector<int>& nodes() const override { return nodes_; }
+  Eigen::Vector3d coordinates(int node) const override { return model_.node(node).position; }
+  int node_parameter(const ParamSet& params, const std::string& name) const override {
+    return model_.node_index(params.integer(name));
+  }
+  const Section& section(const std::string& name) const override {
+    return *model_.sections().at(name);
+  }
+  std::unique_ptr<UniaxialMaterial> material(const std::string& name) const override {
+    return model_.materials().at(name)->fresh_copy();
+  }
+  std::shared_ptr<void> build_object(const std::string& kind, const Value& spec,
+                                     const std::string& entity,
+                                     const char* interface) const override {
+    return build_nested(kind, spec, entity, interface, registry_, model_);
+  }
+
+ private:
+  const Model& model_;
+  const Registry& registry_;
+  std::vector<int> nodes_;
+  long id_;
+  const ConnectionMap& connections_;
+  SharedObjects& shared_;
+};
+
+void read_materials(const Value& root, const Registry& registry, Model& model) {
+  const Value* materials = root.find("materials");
+  if (!materials || materials->is_null()) return;
+  if (!materials->is_map())
+    throw InputError(materials->mark(), "materials", "expected a map name -> {type: ...}");
+  for (const auto& [name, spec] : materials->entries()) {
+    const std::string entity = "material '" + name + "'";
+    const RegistryEntry& e = entry_for(spec, PluginKind::material, entity, registry);
+    const ParamSet params = validate(e.schema, entity, spec, {"type"});
+    model.materials()[name] = std::get<MaterialFactory>(e.factory)(params);
+  }
+}
+
+void read_sections(const Value& root, const Registry& registry, Model& model) {
+  const Value* sections = root.find("sections");
+  if (!sections || sections->is_null()) return;
+  if (!sections->is_map())
+    throw InputError(sections->mark(), "sections", "expected a map name -> {type: ...}");
+  BuilderSectionContext context(model);
+  for (const auto& [name, spec] : sections->entries()) {
+    const std::string entity = "section '" + name + "'";
+    const RegistryEntry& e = entry_for(spec, PluginKind::section, entity, registry);
+    const ParamSet params = validate(e.schema, entity, spec, {"type"});
+    check_references(e.schema, params, model, registry);
+    model.sections()[name] = std::get<SectionFactory>(e.factory)(context, params);
+  }
+}
+
+void read_nodes(const Value& root, Model& model) {
+  const Value& nodes = require(root, "nodes", "run file");
+  if (!nodes.is_map()) throw InputError(nodes.mark(), "nodes", "expected a map id -> coordinates");
+  const int dim = model.dimension();
+  for (const auto& [key, coords] : nodes.entries()) {
+    const long id = Value::scalar(key, coords.mark()).as_integer("node '" + key + "'");
+    const std::string entity = "node " + id_text(id);
+    const std::vector<double> x = coords.as_reals(entity);
+    if (static_cast<int>(x.size()) != dim)
+      throw InputError(coords.mark(), entity,
+                       "expected " + std::to_string(dim) + " coordinates (dimension " +
+                           std::to_string(dim) + "), found " + std::to_string(x.size()));
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int i = 0; i < dim; ++i) p[i] = x[static_cast<std::size_t>(i)];
+    model.add_node(id, p, coords.mark());
+  }
+}
+
+int node_of(const Value& v, const Model& model, const std::string& entity) {
+  const long id = v.as_integer(entity);
+  const int index = model.node_index(id);
+  if (index < 0) throw InputError(v.mark(), entity, "node " + id_text(id) + " does not exist");
+  return index;
+}
+
+void read_elements(const Value& root, const Registry& registry, Model& model) {
+  const Value& elements = require(root, "elements", "run file");
+  if (!elements.is_sequence())
+    throw InputError(elements.mark(), "elements", "expected a list of elements");
+  // Ids: given ones first; `connect` groups and entries without id take ids after the
+  // largest given, in file order.
+  long next_id = 0;
+  std::set<long> given;
+  for (const Value& item : elements.items()) {
+    if (!item.is_map()) throw InputError(item.mark(), "elements", "expected a map per element");
+    if (const Value* id = item.find("id")) {
+      const long value = id->as_integer("element");
+      if (item.find("connect"))
+        throw InputError(id->mark(), "element " + id_text(value),
+                         "'id' and 'connect' cannot be combined (a group numbers itself)");
+      if (!given.insert(value).second)
+        throw InputError(id->mark(), "element " + id_text(value), "element id given twice");
+      next_id = std::max(next_id, value);
+    }
+  }
+  ++next_id;
+
+  // Pass 1: every element's type, parameters and connectivity (ids assigned in order), so
+  // that factories can see what else meets at their nodes.
+  struct Planned {
+    const RegistryEntry* entry;
+    const Value* item;
+    ParamSet params;
+    const Value* where;
+    std::vector<int> nodes;
+    long id;
+  };
+  std::vector<Planned> planned;
+  ConnectionMap connections;
+  for (const Value& item : elements.items()) {
+    const Value* id_value = item.find("id");
+    std::string entity = id_value ? "element " + id_value->text() : "element";
+    const RegistryEntry& e = entry_for(item, PluginKind::element, entity, registry);
+    entity += " (" + e.name + ")";
+    const ParamSet params =
+        validate(e.schema, entity, item, {"id", "type", "nodes", "node", "connect"});
+    check_references(e.schema, params, model, registry);
+
+    auto read_list = [&](const Value& list, const std::string& what) {
+      std::vector<int> nodes;
+      if (e.shape.nodes == 1 && list.is_scalar()) {
+        nodes.push_back(node_of(list, model, what));
+      } else {
+        if (!list.is_sequence())
+          throw InputError(list.mark(), what, "expected a list of node ids, found " + list.render());
+        for (const Value& n : list.items()) nodes.push_back(node_of(n, model, what));
+      }
+      if (static_cast<int>(nodes.size()) != e.shape.nodes)
+        throw InputError(list.mark(), what,
+                         "'" + e.name + "' takes " + std::to_string(e.shape.nodes) +
+                             " node(s), found " + std::to_string(nodes.size()));
+      return nodes;
+    };
+    std::vector<std::pair<const Value*, std::vector<int>>> connectivity;
+    if (const Value* c = item.find("connect")) {
+      if (!c->is_sequence()) throw InputError(c->mark(), entity, "'connect' takes a list of node lists");
+      for (const Value& list : c->items()) connectivity.emplace_back(&list, read_list(list, entity));
+    } else if (const Value* n = item.find("nodes")) {
+      connectivity.emplace_back(n, read_list(*n, entity));
+    } else if (const Value* n1 = item.find("node")) {
+      connectivity.emplace_back(n1, read_list(*n1, entity));
+    } else {
+      throw InputError(item.mark(), entity, "'nodes' is required (the element's connectivity)");
+    }
+    for (auto& [where, nodes] : connectivity) {
+      const long id = id_value ? id_value->as_integer(entity) : next_id++;
+      const std::string this_entity = "element " + id_text(id) + " (" + e.name + ")";
+      if (!e.shape.coincident_ok && nodes.size() >= 2) {
+        for (std::size_t a = 0; a < nodes.size(); ++a)
+          for (std::size_t b = a + 1; b < nodes.size(); ++b) {
+            if (nodes[a] == nodes[b])
+              throw InputError(where->mark(), this_entity, "the same node is given twice");
+            const double length =
+                (model.node(nodes[a]).position - model.node(nodes[b]).position).norm();
+            if (!(length > 0.0))
+              throw InputError(where->mark(), this_entity,
+                               "zero length: nodes " + id_text(model.node(nodes[a]).id) +
+                                   " and " + id_text(model.node(nodes[b]).id) +
+                                   " coincide (only joint elements may connect coincident nodes)");
+          }
+      }
+      // Re-stamp the entity so plugin messages name this element.
+      std::vector<std::pair<std::string, Value>> values;
+      for (const ParamSpec& spec : e.schema.specs())
+        if (params.has(spec.name)) values.emplace_back(spec.name, params.value(spec.name));
+      for (int n : nodes) connections[n].push_back(NodeConnection{id, e.name});
+      planned.push_back(Planned{&e, &item, ParamSet(this_entity, item.mark(), std::move(values)),
+                                where, nodes, id});
+    }
+  }
+  // Pass 2: build.
+  SharedObjects shared;
+  for (Planned& p : planned) {
+    BuilderElementContext context(model, registry, p.nodes, p.id, connections, shared);
+    std::unique_ptr<Element> element;
+    try {
+      element = std::get<ElementFactory>(p.entry->factory)(context, p.params);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& ex) {
+      throw InputError(p.item->mark(), p.params.entity(), ex.what());
+    }
+    if (!element) throw InputError(p.item->mark(), p.params.entity(), "the plugin created no element");
+    model.add_element(ModelElement{p.id, p.entry->name, p.item->mark(), std::move(element)});
+  }
+}
+
+std::vector<int> nodes_of(const Value& map, const Model& model, const std::string& entity) {
+  std::vector<int> nodes;
+  const Value* one = map.find("node");
+  const Value* many = map.find("nodes");
+  if (one && many) throw InputError(map.mark(), entity, "give either 'node' or 'nodes', not both");
+  if (one) nodes.push_back(node_of(*one, model, entity));
+  if (many) {
+    if (!many->is_sequence())
+      throw InputError(many->mark(), entity, "'nodes' takes a list of node ids");
+    for (const Value& n : many->items()) nodes.push_back(node_of(n, model, entity));
+  }
+  if (nodes.empty()) throw InputError(map.mark(), entity, "'node' or 'nodes' is required");
+  for (int n : nodes)
+    if (!model.node(n).has_freedoms)
+      throw InputError(map.mark(), entity,
+                       "node " + id_text(model.node(n).id) +
+                           " is not connected to any element (an orientation-only node has no "
+                           "freedoms)");
+  return nodes;
+}
+
+void check_keys(const Value& map, const std::vector<std::string>& keys, const std::string& entity) {
+  if (!map.is_map()) throw InputError(map.mark(), entity, "expected a map, found " + map.render());
+  for (const auto& [k, v] : map.entries())
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      const std::string hint = nearest_name(k, keys);
+      throw InputError(map.key_mark(k), entity,
+                       "unknown key '" + k + "'" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+}
+
+int local_of(const Value& v, const Model& model, const std::string& entity) {
+  const std::string& name = v.as_string(entity);
+  const int local = model.local_freedom(name);
+  if (local < 0) {
+    std::string list;
+    for (const auto& n : model.freedom_names()) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(v.mark(), entity,
+                     "unknown freedom '" + name + "' in " + std::to_string(model.dimension()) +
+                         "D (use " + list + " or 1.." +
+                         std::to_string(model.freedoms_per_node()) + ")");
+  }
+  return local;
+}
+
+void read_restraints(const Value& root, Model& model) {
+  const Value* restraints = root.find("restraints");
+  if (!restraints || restraints->is_null()) return;
+  if (!restraints->is_sequence())
+    throw InputError(restraints->mark(), "restraints", "expected a list of {node, dofs}");
+  for (const Value& r : restraints->items()) {
+    const std::string entity = "restraint";
+    check_keys(r, {"node", "nodes", "dofs"}, entity);
+    const std::vector<int> nodes = nodes_of(r, model, entity);
+    const Value& dofs = require(r, "dofs", entity);
+    std::vector<int> locals;
+    if (dofs.is_scalar() && dofs.text() == "all") {
+      for (int k = 0; k < model.freedoms_per_node(); ++k) locals.push_back(k);
+    } else if (dofs.is_sequence()) {
+      for (const Value& d : dofs.items()) locals.push_back(local_of(d, model, entity));
+    } else {
+      locals.push_back(local_of(dofs, model, entity));
+    }
+    for (int n : nodes)
+      for (int k : locals) model.restrained()[static_cast<std::size_t>(model.freedom(n, k))] = true;
+  }
+}
+
+void read_load_list(const Value* list, const std::string& group, Model& model, NodalLoads& loads) {
+  if (!list || list->is_null()) return;
+  if (!list->is_sequence())
+    throw InputError(list->mark(), "loads." + group, "expected a list of nodal loads");
+  for (const Value& item : list->items()) {
+    const std::string entity = group + " load";
+    check_keys(item, {"node", "nodes", "dof", "force", "displacement"}, entity);
+    const std::vector<int> nodes = nodes_of(item, model, entity);
+    const int local = local_of(require(item, "dof", entity), model, entity);
+    const Value* force = item.find("force");
+    const Value* displacement = item.find("displacement");
+    if (!!force == !!displacement)
+      throw InputError(item.mark(), entity, "give exactly one of 'force' or 'displacement'");
+    for (int n : nodes) {
+      const int g = model.freedom(n, local);
+      const std::string where = "node " + id_text(model.node(n).id) + " " +
+                                model.freedom_names()[static_cast<std::size_t>(local)];
+      const bool fixed = model.restrained()[static_cast<std::size_t>(g)];
+      if (force) {
+        if (fixed)
+          throw InputError(force->mark(), entity + " on " + where,
+                           "a force on a restrained freedom (remove the restraint, or give "
+                           "'displacement' to prescribe a support movement)");
+        loads.force[g] += force->as_real(entity);
+      } else {
+        if (!fixed)
+          throw InputError(displacement->mark(), entity + " on " + where,
+                           "a prescribed displacement needs a restrained freedom (add it to "
+                           "'restraints')");
+        loads.displacement[g] += displacement->as_real(entity);
+      }
+    }
+  }
+}
+
+void read_varying_loads(const Value* list, Model& model) {
+  if (!list || list->is_null()) return;
+  if (!list->is_sequence())
+    throw InputError(list->mark(), "loads.varying", "expected a list of varying loads");
+  for (const Value& item : list->items()) {
+    const std::string entity = "varying load";
+    check_keys(item, {"node", "nodes", "dof", "force", "displacement", "acceleration", "curve"},
+               entity);
+    const std::vector<int> nodes = nodes_of(item, model, entity);
+    const int local = local_of(require(item, "dof", entity), model, entity);
+    const Value& curve = require(item, "curve", entity);
+    int given = 0;
+    VaryingLoad load;
+    const Value* amount = nullptr;
+    for (const auto& [key, kind] : {std::pair{"force", VaryingLoad::Kind::force},
+                                    std::pair{"displacement", VaryingLoad::Kind::displacement},
+                                    std::pair{"acceleration", VaryingLoad::Kind::acceleration}})
+      if (const Value* v = item.find(key)) {
+        ++given;
+        load.kind = kind;
+        amount = v;
+      }
+    if (given != 1)
+      throw InputError(item.mark(), entity,
+                       "give exactly one of 'force', 'displacement' or 'acceleration'");
+    load.value = amount->as_real(entity);
+    load.curve = curve.as_string(entity);
+    load.mark = item.mark();
+    for (int n : nodes) {
+      load.freedom = model.freedom(n, local);
+      const bool fixed = model.restrained()[static_cast<std::size_t>(load.freedom)];
+      const std::string where = "node " + id_text(model.node(n).id) + " " +
+                                model.freedom_names()[static_cast<std::size_t>(local)];
+      if (load.kind == VaryingLoad::Kind::force && fixed)
+        throw InputError(amount->mark(), entity + " on " + where,
+                         "a force on a restrained freedom (remove the restraint)");
+      if (load.kind != VaryingLoad::Kind::force && !fixed)
+        throw InputError(amount->mark(), entity + " on " + where,
+                         "a support displacement or acceleration needs a restrained freedom "
+                         "(add it to 'restraints')");
+      model.varying_loads().push_back(load);
+    }
+  }
+}
+
+void read_loads(const Value& root, Model& model) {
+  const Value* loads = root.find("loads");
+  if (!loads || loads->is_null()) return;
+  check_keys(*loads, {"initial", "reference", "varying"}, "loads");
+  read_load_list(loads->find("initial"), "initial", model, model.initial_loads());
+  read_load_list(loads->find("reference"), "reference", model, model.nominal_loads());
+  read_varying_loads(loads->find("varying"), model);
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_file_keys() {
+  static const std::vector<std::string> keys{"title",    "dimension", "plugins",  "materials",
+                                             "sections", "nodes",     "elements", "restraints",
+                                             "loads",    "analysis",  "output"};
+  return keys;
+}
+
+int read_dimension(const Value& root) {
+  const Value* d = root.find("dimension");
+  if (!d) return 2;
+  const long dim = d->as_integer("dimension");
+  if (dim != 2 && dim != 3)
+    throw InputError(d->mark(), "dimension", "must be 2 (plane) or 3 (space), found " + d->text());
+  return static_cast<int>(dim);
+}
+
+Model build_model(const Value& root, const Registry& registry) {
+  check_keys(root, run_file_keys(), "run file");
+  Model model(read_dimension(root));
+  read_materials(root, registry, model);
+  read_sections(root, registry, model);
+  read_nodes(root, model);
+  read_elements(root, registry, model);
+  model.finalize_freedoms();
+  read_restraints(root, model);
+  read_loads(root, model);
+  return model;
+}
+
+int read_freedom(const Value& map, const Model& model, const std::string& entity,
+                 const char* node_key, const char* dof_key) {
+  const Value& node = require(map, node_key, entity);
+  const int n = node_of(node, model, entity);
+  if (!model.node(n).has_freedoms)
+    throw InputError(node.mark(), entity,
+                     "node " + node.text() + " is not connected to any element");
+  const int local = local_of(require(map, dof_key, entity), model, entity);
+  return model.freedom(n, local);
+}
+
+}  // namespace chord

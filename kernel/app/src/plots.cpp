@@ -1,0 +1,357 @@
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <chord/app/plots.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+extern char** environ;
+
+namespace chord {
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream is(line);
+  while (std::getline(is, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+/// A gnuplot single-quoted string (a quote is doubled).
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+/// A gnuplot double-quoted label (no escapes needed but quotes and backslashes).
+std::string label(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// Safe file name part of a column name.
+std::string file_part(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  return out;
+}
+
+/// Emit the commands that write `body` (set labels, plot) as PNG and SVG.
+void both_formats(std::ostream& gp, const std::filesystem::path& stem, const std::string& body,
+                  std::vector<std::filesystem::path>& files) {
+  const std::filesystem::path png = stem.string() + ".png", svg = stem.string() + ".svg";
+  gp << "set terminal @PNG size " << kPlotWidth << "," << kPlotHeight << " noenhanced\n"
+     << "set output " << quoted(png.string()) << "\n"
+     << body << "set terminal svg size " << kPlotWidth << "," << kPlotHeight
+     << " noenhanced background rgb 'white'\n"
+     << "set output " << quoted(svg.string()) << "\n"
+     << body << "unset output\n\n";
+  files.push_back(png);
+  files.push_back(svg);
+}
+
+/// Run gnuplot on `script`, its output to `log`; true on exit status 0.
+bool run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& script,
+                 const std::filesystem::path& log, std::string& message) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  const std::string program = gnuplot.string(), file = script.string();
+  std::vector<char*> argv{const_cast<char*>(program.c_str()), const_cast<char*>(file.c_str()),
+                          nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    message = "cannot start " + program;
+    return false;
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    message = "gnuplot failed (see " + log.string() + ")";
+    return false;
+  }
+  return true;
+}
+
+/// Numbers between the '>' after `at` and the next "</DataArray>".
+std::vector<double> array_numbers(const std::string& xml, std::size_t at) {
+  std::vector<double> out;
+  if (at == std::string::npos) return out;
+  const auto begin = xml.find('>', at), end = xml.find("</DataArray>", at);
+  if (begin == std::string::npos || end == std::string::npos || end < begin) return out;
+  std::istringstream is(xml.substr(begin + 1, end - begin - 1));
+  std::string token;
+  while (is >> token) {
+    try {
+      out.push_back(std::stod(token));
+    } catch (const std::exception&) {
+      out.push_back(0.0);  // nan/inf: drawn at the initial position
+    }
+  }
+  return out;
+}
+
+/// The lines of a .vtu file written by vtk_output.cpp: each cell's points at the initial
+/// position and moved by `scale`·displacement; its field data; whether it lies in z = 0.
+struct DrawnLines {
+  std::vector<std::vector<std::array<double, 3>>> initial, moved;
+  std::map<std::string, double> globals;
+  bool planar = true;
+  double extent = 0.0;  ///< largest coordinate range
+};
+
+DrawnLines read_drawn_lines(const std::filesystem::path& vtu, double scale_of_extent) {
+  DrawnLines lines;
+  std::ifstream in(vtu);
+  if (!in) return lines;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  const auto field_end = xml.find("</FieldData>");
+  for (auto at = xml.find("<DataArray"); at != std::string::npos && at < field_end;
+       at = xml.find("<DataArray", at + 1)) {
+    const auto name = xml.find("Name=\"", at) + 6;
+    const std::vector<double> v = array_numbers(xml, at);
+    if (!v.empty()) lines.globals[xml.substr(name, xml.find('"', name) - name)] = v[0];
+  }
+  const std::vector<double> points =
+      array_numbers(xml, xml.find("<DataArray", xml.find("<Points>")));
+  const std::vector<double> moves = array_numbers(xml, xml.find("Name=\"displacement\""));
+  const std::vector<double> connectivity = array_numbers(xml, xml.find("Name=\"connectivity\""));
+  const std::vector<double> offsets = array_numbers(xml, xml.find("Name=\"offsets\""));
+  if (points.empty() || moves.size() != points.size()) return lines;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], points[i]);
+    hi[i % 3] = std::max(hi[i % 3], points[i]);
+  }
+  for (int k = 0; k < 3; ++k) lines.extent = std::max(lines.extent, hi[k] - lo[k]);
+  double largest = 0.0;
+  for (double m : moves) largest = std::max(largest, std::abs(m));
+  // Mode shapes (normalised to 1) are drawn at a tenth of the structure's size.
+  const double scale =
+      scale_of_extent > 0.0 && largest > 0.0 ? scale_of_extent * lines.extent / largest : 1.0;
+  std::size_t begin = 0;
+  for (double o : offsets) {
+    const auto end = static_cast<std::size_t>(o);
+    if (end <= begin + 1 || end > connectivity.size()) {
+      begin = end;
+      continue;  // vertices (masses) are not drawn
+    }
+    std::vector<std::array<double, 3>> a, b;
+    for (std::size_t c = begin; c < end; ++c) {
+      const auto p = static_cast<std::size_t>(connectivity[c]);
+      if (3 * p + 2 >= points.size()) break;
+      std::array<double, 3> x{points[3 * p], points[3 * p + 1], points[3 * p + 2]}, y = x;
+      for (int k = 0; k < 3; ++k)
+        y[static_cast<std::size_t>(k)] += scale * moves[3 * p + static_cast<std::size_t>(k)];
+      if (x[2] != 0.0 || y[2] != 0.0) lines.planar = false;
+      a.push_back(x);
+      b.push_back(y);
+    }
+    lines.initial.push_back(a);
+    lines.moved.push_back(b);
+    begin = end;
+  }
+  return lines;
+}
+
+/// `file` entries of a .pvd collection, in order.
+std::vector<std::string> collection_files(const std::filesystem::path& pvd) {
+  std::ifstream in(pvd);
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto at = line.find("file=\"");
+    if (at == std::string::npos) continue;
+    const auto end = line.find('"', at + 6);
+    out.push_back(line.substr(at + 6, end - at - 6));
+  }
+  return out;
+}
+
+std::string blocks(const std::vector<std::vector<std::array<double, 3>>>& lines) {
+  std::ostringstream os;
+  os << std::setprecision(10);
+  for (const auto& line : lines) {
+    for (const auto& p : line) os << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+    os << "\n\n";  // two blank lines: separate data sets (one blank would join them in splot)
+  }
+  return os.str();
+}
+
+/// The initial (grey, dashed) and the moved shape of a .vtu, as PNG and SVG.
+void shape_plot(std::ostream& gp, const std::filesystem::path& folder, const std::string& stem,
+                const DrawnLines& lines, const std::string& title,
+                std::map<std::filesystem::path, std::string>& data,
+                std::vector<std::filesystem::path>& files) {
+  if (lines.moved.empty()) return;
+  const std::filesystem::path before = folder / (stem + "_initial.csv"),
+                              after = folder / (stem + ".csv");
+  data[before] = blocks(lines.initial);
+  data[after] = blocks(lines.moved);
+  std::ostringstream body;
+  body << "set title " << label(title) << "\n";
+  if (lines.planar)
+    body << "set size ratio -1\nset xlabel 'x'\nset ylabel 'y'\nplot " << quoted(before.string())
+         << " using 1:2 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after.string())
+         << " using 1:2 with lines linestyle 1\nset size noratio\n";
+  else
+    body << "set view equal xyz\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nsplot "
+         << quoted(before.string())
+         << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after.string())
+         << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
+  both_formats(gp, folder / stem, body.str(), files);
+}
+
+}  // namespace
+
+std::filesystem::path find_gnuplot() {
+  const char* path = std::getenv("PATH");
+  if (!path) return {};
+  std::istringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const std::filesystem::path candidate = std::filesystem::path(dir) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
+}
+
+PlotOutcome write_plots(const std::filesystem::path& results_in,
+                        const std::filesystem::path& gnuplot) {
+  PlotOutcome outcome;
+  const std::filesystem::path results = std::filesystem::absolute(results_in);
+  const std::filesystem::path folder = results / "plots";
+  const std::filesystem::path history = results / "history.csv", modes = results / "modes.csv";
+  std::ostringstream gp;
+  gp << "# gnuplot script written by chord; run it again with: gnuplot " << quoted("plots.gp")
+     << " (paths are absolute)\n"
+     << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { PNG = 'pngcairo' } else { PNG = 'png' }\n"
+     << "set datafile separator ','\nset grid\nset key off\n"
+     << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
+
+  if (std::ifstream in(history); in) {
+    std::string header_line, line;
+    std::getline(in, header_line);
+    const std::vector<std::string> header = split_csv(header_line);
+    std::vector<std::string> first;
+    long rows = 0;
+    while (std::getline(in, line))
+      if (!line.empty() && rows++ == 0) first = split_csv(line);
+    if (rows > 0 && header.size() >= 7) {
+      const bool static_run = first.size() > 3 && !first[3].empty();
+      const std::string data = quoted(history.string());
+      if (static_run && header.size() == 7) {
+        std::ostringstream body;
+        body << "set title 'load factor against step'\nset xlabel 'step'\nset ylabel 'load "
+                "factor'\nplot "
+             << data << " skip 1 using 1:4 with linespoints linestyle 1\n";
+        both_formats(gp, folder / "load_factor", body.str(), outcome.files);
+      }
+      for (std::size_t c = 7; c < header.size(); ++c) {
+        std::ostringstream body;
+        if (static_run)
+          body << "set title " << label("load factor against " + header[c]) << "\nset xlabel "
+               << label(header[c]) << "\nset ylabel 'load factor'\nplot " << data
+               << " skip 1 using " << c + 1 << ":4 with linespoints linestyle 1\n";
+        else
+          body << "set title " << label(header[c] + " against time") << "\nset xlabel 'time'\n"
+               << "set ylabel " << label(header[c]) << "\nplot " << data
+               << " skip 1 using 3:" << c + 1 << " with lines linestyle 1\n";
+        both_formats(gp, folder / file_part(header[c]), body.str(), outcome.files);
+      }
+    }
+  }
+  if (std::ifstream in(modes); in) {
+    std::string line;
+    long rows = -1;
+    while (std::getline(in, line))
+      if (!line.empty()) ++rows;
+    if (rows > 0) {
+      const std::string data = quoted(modes.string());
+      std::ostringstream body;
+      body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
+              "set xtics 1\nset xrange [0.4:"
+           << rows + 0.6
+           << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
+              "set title 'periods'\nset ylabel 'period'\nplot "
+           << data << " skip 1 using 1:4 with boxes linestyle 1\n"
+           << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << data
+           << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
+              "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
+      both_formats(gp, folder / "modes", body.str(), outcome.files);
+    }
+  }
+  // Shapes: the last written state of steps.pvd over the initial one; the first mode.
+  std::map<std::filesystem::path, std::string> data;
+  if (const auto files = collection_files(results / "steps.pvd"); !files.empty()) {
+    const DrawnLines lines = read_drawn_lines(results / files.back(), 0.0);
+    std::ostringstream title;
+    title << std::setprecision(6) << "deformed shape (true scale), step "
+          << (lines.globals.count("step") ? lines.globals.at("step") : 0.0);
+    if (lines.globals.count("load_factor"))
+      title << ", load factor " << lines.globals.at("load_factor");
+    else if (lines.globals.count("time"))
+      title << ", time " << lines.globals.at("time");
+    shape_plot(gp, folder, "deformed", lines, title.str(), data, outcome.files);
+  }
+  if (const auto files = collection_files(results / "modes.pvd"); !files.empty()) {
+    const DrawnLines lines = read_drawn_lines(results / files.front(), 0.1);
+    std::ostringstream title;
+    title << std::setprecision(6) << "mode 1";
+    if (lines.globals.count("period")) title << ", period " << lines.globals.at("period");
+    shape_plot(gp, folder, "mode1", lines, title.str(), data, outcome.files);
+  }
+  if (outcome.files.empty()) {
+    outcome.message =
+        "nothing to plot in " + results.string() + " (no history.csv rows or modes.csv)";
+    return outcome;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) {
+    outcome.message = "cannot create " + folder.string() + ": " + ec.message();
+    return outcome;
+  }
+  for (const auto& [path, text] : data) std::ofstream(path) << text;
+  const std::filesystem::path script = folder / "plots.gp";
+  {
+    std::ofstream out(script);
+    out << gp.str();
+  }
+  for (const auto& f : outcome.files) std::filesystem::remove(f, ec);
+  if (!run_gnuplot(gnuplot, script, folder / "gnuplot.log", outcome.message)) return outcome;
+  for (const auto& f : outcome.files)
+    if (!std::filesystem::is_regular_file(f, ec) || std::filesystem::file_size(f, ec) == 0) {
+      outcome.message = "gnuplot did not write " + f.string() + " (see plots/gnuplot.log)";
+      return outcome;
+    }
+  outcome.drawn = true;
+  return outcome;
+}
+
+}  // namespace chord

@@ -1,0 +1,179 @@
+#include <algorithm>
+#include <chord/app/results.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace chord {
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+          out += buffer;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string number(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(12) << x;
+  return os.str();
+}
+}  // namespace
+
+ResultsWriter::ResultsWriter(std::filesystem::path directory,
+                             const std::vector<std::string>& track_names, bool quiet)
+    : directory_(std::move(directory)),
+      quiet_(quiet),
+      display_(std::cout, ProgressDisplay::mode_for_stdout(quiet)) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec)
+    throw std::runtime_error("cannot create results folder '" + directory_.string() +
+                             "': " + ec.message());
+  history_.open(directory_ / "history.csv");
+  progress_.open(directory_ / "progress.log");
+  if (!history_ || !progress_)
+    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
+  history_ << "step,phase,time,load_factor,level,iterations,norm";
+  for (const auto& n : track_names) history_ << ',' << n;
+  history_ << '\n';
+  history_.flush();
+}
+
+ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
+                             const ResultsCheckpoint& at)
+    : directory_(std::move(directory)),
+      quiet_(quiet),
+      display_(std::cout, ProgressDisplay::mode_for_stdout(quiet)),
+      resumed_(at) {
+  auto cut = [&](const char* name, std::uint64_t bytes, std::ofstream& stream) {
+    const std::filesystem::path path = directory_ / name;
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size < bytes)
+      throw std::runtime_error("cannot resume: '" + path.string() +
+                               "' is shorter than at the checkpoint (" + std::to_string(bytes) +
+                               " bytes)");
+    std::filesystem::resize_file(path, bytes, ec);
+    if (ec) throw std::runtime_error("cannot resume: cannot cut back '" + path.string() + "'");
+    stream.open(path, std::ios::app);
+    if (!stream) throw std::runtime_error("cannot write '" + path.string() + "'");
+  };
+  cut("history.csv", at.history_bytes, history_);
+  cut("progress.log", at.progress_bytes, progress_);
+}
+
+ResultsCheckpoint ResultsWriter::checkpoint() {
+  history_.flush();
+  progress_.flush();
+  ResultsCheckpoint at;
+  if (!history_ || !progress_)
+    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
+  at.history_bytes = std::filesystem::file_size(directory_ / "history.csv");
+  at.progress_bytes = std::filesystem::file_size(directory_ / "progress.log");
+  if (vtk_) {
+    at.vtk_collection = vtk_->collection_text();
+    at.vtk_files = vtk_->files();
+  }
+  return at;
+}
+
+void ResultsWriter::write_step(const HistoryRow& row) {
+  history_ << row.step << ',' << row.phase << ',' << number(row.time) << ','
+           << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level
+           << ',' << row.iterations << ',' << number(row.norm);
+  for (double x : row.tracked) history_ << ',' << number(x);
+  history_ << '\n';
+  history_.flush();
+}
+
+void ResultsWriter::enable_vtk(int every, int segments) {
+  vtk_every_ = std::max(1, every);
+  vtk_segments_ = segments;
+  vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd", segments,
+                                     !resumed_.has_value());
+  if (resumed_) vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
+}
+
+void ResultsWriter::write_state(const HistoryRow& row, const Model& model,
+                                const DrawnState& state) {
+  if (!vtk_ || row.step % vtk_every_ != 0) return;
+  std::vector<std::pair<std::string, double>> globals{{"step", static_cast<double>(row.step)},
+                                                      {"phase", static_cast<double>(row.phase)},
+                                                      {"time", row.time}};
+  if (row.has_load_factor) globals.emplace_back("load_factor", row.load_factor);
+  vtk_->write(model, row.step, row.time, globals, state);
+}
+
+void ResultsWriter::log(const std::string& line) {
+  log_file_only(line);
+  if (quiet_) return;
+  display_.interrupt();
+  std::cout << line << '\n' << std::flush;
+  display_.resume();
+}
+
+void ResultsWriter::log_file_only(const std::string& line) {
+  progress_ << line << '\n';
+  progress_.flush();
+}
+
+void ResultsWriter::write_summary(const RunSummary& s) {
+  std::ostringstream os;
+  os << "{\n"
+     << "  \"status\": \"" << s.status << "\",\n"
+     << "  \"message\": \"" << json_escape(s.message) << "\",\n"
+     << "  \"title\": \"" << json_escape(s.title) << "\",\n"
+     << "  \"steps\": " << s.steps << ",\n"
+     << "  \"max_load_factor\": " << number(s.max_load_factor) << ",\n"
+     << "  \"min_load_factor\": " << number(s.min_load_factor) << ",\n"
+     << "  \"elements\": {";
+  bool first = true;
+  for (const auto& [type, count] : s.elements) {
+    os << (first ? "" : ", ") << '"' << json_escape(type) << "\": " << count;
+    first = false;
+  }
+  os << "},\n"
+     << "  \"max_front\": " << s.max_front << ",\n"
+     << "  \"iterations\": " << s.iterations << ",\n"
+     << "  \"step_reductions\": " << s.step_reductions << ",\n"
+     << "  \"subdivisions\": " << s.subdivisions << ",\n"
+     << "  \"nodes\": " << s.nodes << ",\n"
+     << "  \"wall_seconds\": " << number(s.wall_seconds) << "\n}\n";
+  const auto tmp = directory_ / "summary.json.tmp";
+  {
+    std::ofstream out(tmp);
+    out << os.str();
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, directory_ / "summary.json", ec);
+}
+
+}  // namespace chord

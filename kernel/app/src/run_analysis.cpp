@@ -1,0 +1,213 @@
+#include <algorithm>
+#include <chord/app/eigen_output.hpp>
+#include <chord/app/model_builder.hpp>
+#include <chord/app/plots.hpp>
+#include <chord/app/results_observer.hpp>
+#include <chord/app/run_analysis.hpp>
+#include <chord/app/run_report.hpp>
+#include <chord/app/run_settings.hpp>
+#include <chord/core/static_analysis.hpp>
+#include <chord/core/time_history.hpp>
+#include <chord/version.hpp>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace chord {
+namespace {
+
+/// Without `vtk_every`: every `every`-th step, thinned (by a multiple of `every`) so that a
+/// run of known length writes at most about kMaxVtkStates ParaView files.
+constexpr long kMaxVtkStates = 500;
+int default_vtk_every(const RunSettings& settings) {
+  long planned = 0;
+  for (const Phase& phase : settings.phases) {
+    if (!phase.steps_given) return settings.output.every;  // length unknown
+    planned += phase.steps;
+  }
+  for (const Stage& stage : settings.stages) planned += stage.steps;
+  const long every = settings.output.every;
+  const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
+  return static_cast<int>(std::max(1L, (steps_per_state + every - 1) / every) * every);
+}
+
+void write_plots_and_report(const std::string& file, const RunSettings& settings,
+                            ResultsWriter& results, const RunSummary& summary,
+                            const std::map<std::string, int>& at_start);
+
+/// After a run: plots (when gnuplot is installed), the run report, and where to look.
+void look_at_results(const std::string& file, const RunSettings& settings, ResultsWriter& results,
+                     const RunSummary& summary, const std::map<std::string, int>& at_start) {
+  try {
+    write_plots_and_report(file, settings, results, summary, at_start);
+  } catch (const std::exception& e) {  // the analysis results are written: keep its exit code
+    results.log("plots/report failed: " + std::string(e.what()));
+  }
+}
+
+void write_plots_and_report(const std::string& file, const RunSettings& settings,
+                            ResultsWriter& results, const RunSummary& summary,
+                            const std::map<std::string, int>& at_start) {
+  ReportInputs report{file, settings.type, at_start, ""};
+  const std::filesystem::path& directory = results.directory();
+  if (settings.output.plots) {
+    const std::filesystem::path gnuplot = find_gnuplot();
+    if (gnuplot.empty()) {
+      report.plots_note = "Plots skipped: gnuplot is not installed.";
+      results.log_file_only("plots skipped: gnuplot is not installed (Debian: gnuplot-nox)");
+    } else {
+      const PlotOutcome outcome = write_plots(directory, gnuplot);
+      if (outcome.drawn) {
+        results.log("plots: " + std::to_string(outcome.files.size() / 2) +
+                    " PNG and SVG pairs in " + (directory / "plots").string() + ", e.g. " +
+                    (directory / "plots" / outcome.files.front().filename()).string());
+      } else {
+        report.plots_note = "No plots: " + outcome.message + ".";
+        results.log_file_only("plots: " + outcome.message);
+      }
+    }
+  }
+  std::error_code ec;
+  for (const char* f : {"steps.pvd", "modes.pvd"})
+    if (settings.output.vtk && std::filesystem::exists(directory / f, ec))
+      results.log("ParaView: open " + (directory / f).string());
+  if (settings.output.report)
+    results.log("report: " + write_run_report(directory, summary, report).string());
+}
+
+}  // namespace
+
+void load_run_file_plugins(const Value& root, const std::string& file, PluginLibraries& libraries,
+                           Registry& registry) {
+  const Value* plugins = root.find("plugins");
+  if (!plugins || plugins->is_null()) return;
+  if (!plugins->is_sequence())
+    throw InputError(plugins->mark(), "plugins", "expected a list of library files or folders");
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  for (const Value& p : plugins->items()) {
+    std::filesystem::path path = p.as_string("plugins");
+    if (path.is_relative()) path = base / path;
+    try {
+      libraries.load(path, registry);
+    } catch (const PluginError& e) {
+      throw PluginError(p.mark().str() + ": " + e.what());
+    }
+  }
+}
+
+int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
+                 bool quiet, const Registry& registry, RunSummary* summary_out, bool look,
+                 const RunOptions& options) {
+  Model model = build_model(root, registry);
+  RunSettings settings = read_run_settings(root, model, registry);
+  if (options.threads > 0) settings.solution.threads = options.threads;
+  if (!options.solver.empty()) {
+    settings.solution.solver.entry = registry.find(PluginKind::solver, options.solver);
+    if (!settings.solution.solver.entry) {
+      const std::string hint = nearest_name(options.solver, registry.names(PluginKind::solver));
+      throw InputError(root.mark(), "--solver",
+                       "unknown solver '" + options.solver + "'" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+    }
+    settings.solution.solver.params =
+        validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
+                 Value::map({}, root.mark()));
+  }
+  if (directory.empty()) directory = settings.output.directory;
+  if (directory.empty())
+    directory = std::filesystem::path("results") / std::filesystem::path(file).stem();
+  std::vector<std::string> tracks;
+  for (const Track& t : settings.output.track) tracks.push_back(t.name);
+
+  const auto start = std::chrono::steady_clock::now();
+  const Checkpoint* resume = options.resume;
+  CheckpointHeader header;
+  if (resume) {
+    header = resume->header;
+  } else if (options.checkpoint_every > 0) {
+    header.run_file = std::filesystem::absolute(file).lexically_normal().string();
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    header.run_file_text = text.str();
+    header.analysis = settings.type;
+    header.every = options.checkpoint_every;
+    header.threads = options.threads;
+    header.solver = options.solver;
+  }
+  if (header.every > 0)  // refuse now, not at the first checkpoint
+    for (const ModelElement& e : model.elements()) {
+      StateWriter probe;
+      if (!e.element->save_state(probe))
+        throw InputError(e.mark, "element " + std::to_string(e.id),
+                         "type '" + e.type +
+                             "' cannot be checkpointed (its plugin does not save "
+                             "its state): run without --checkpoint-every");
+    }
+  if (resume && header.analysis != settings.type)
+    throw InputError(SourceMark{file, 0, 0}, "checkpoint",
+                     "the checkpoint is of a " + header.analysis +
+                         " analysis, the run file asks for " + settings.type);
+  std::unique_ptr<ResultsWriter> writer =
+      resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
+             : std::make_unique<ResultsWriter>(directory, tracks, quiet);
+  ResultsWriter& results = *writer;
+  Checkpoints checkpoints(directory, header);
+  if (resume) checkpoints.set_resume(*resume);
+  if (settings.output.vtk && look)
+    results.enable_vtk(
+        settings.output.vtk_every > 0 ? settings.output.vtk_every : default_vtk_every(settings),
+        settings.output.vtk_segments);
+  RunSummary summary;
+  summary.title = settings.title;
+  for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
+  const std::map<std::string, int> elements_at_start = summary.elements;
+  if (!resume) {
+    results.log("chord " CHORD_VERSION_STRING ": " + file +
+                (settings.title.empty() ? "" : " — " + settings.title));
+    results.log(
+        std::to_string(model.num_nodes()) + " nodes, " + std::to_string(model.elements().size()) +
+        " elements; results in " + directory.string() +
+        (header.every > 0 ? "; a checkpoint every " + std::to_string(header.every) + " steps"
+                          : ""));
+  }
+  auto finish = [&] {
+    summary.elements.clear();
+    for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
+    summary.nodes = model.num_nodes();
+    summary.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    results.write_summary(summary);
+    if (summary_out) *summary_out = summary;
+  };
+  try {
+    ResultsObserver observer(results, settings.output, checkpoints);
+    if (settings.type == "static")
+      run_static_analysis(model, settings, observer, summary);
+    else if (settings.type == "eigen")
+      run_eigen_analysis(model, settings, registry, results, observer, summary);
+    else
+      run_time_history(model, settings, observer, summary);
+  } catch (const std::exception& e) {
+    summary.status = "failed";
+    summary.message = e.what();
+    results.finish_progress(false);
+    results.log("analysis failed: " + summary.message);
+    finish();
+    if (look) look_at_results(file, settings, results, summary, elements_at_start);
+    return exit_internal;
+  }
+  finish();
+  checkpoints.remove();  // the run ended: nothing to resume
+  results.finish_progress(summary.status == "completed");
+  results.log("status: " + summary.status + " — " + summary.message + " (" +
+              std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
+              " iterations, " + std::to_string(summary.wall_seconds) + " s)");
+  if (look) look_at_results(file, settings, results, summary, elements_at_start);
+  return summary.status == "completed" ? exit_success : exit_stopped;
+}
+
+}  // namespace chord

@@ -1,0 +1,303 @@
+#include <chord/app/vtk_output.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace chord {
+namespace {
+
+constexpr int kVertex = 1;    // VTK_VERTEX
+constexpr int kPolyLine = 4;  // VTK_POLY_LINE
+
+/// Numbers as history.csv writes them (12 significant digits), so arrays read back compare
+/// equal to its columns.
+std::string number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (!std::isfinite(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", x);  // = ostream setprecision(12)
+  return buffer;
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+/// One drawn point: initial position and the committed values of its fields.
+struct DrawnPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  long node_id = -1;
+};
+
+/// Translations (or rotations, `rotations` = true) of node n in a freedom vector, as
+/// 3 components (2D: ux uy 0, rotation 0 0 rz).
+Eigen::Vector3d node_vector(const Model& model, const Vector& v, int n, bool rotations) {
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  const int base = model.freedom(n, 0);
+  if (base + model.freedoms_per_node() > v.size()) return out;
+  if (model.dimension() == 2) {
+    if (rotations)
+      out.z() = v[base + 2];
+    else
+      out << v[base], v[base + 1], 0.0;
+  } else {
+    const int o = rotations ? 3 : 0;
+    out << v[base + o], v[base + o + 1], v[base + o + 2];
+  }
+  return out;
+}
+
+void write_vectors(std::ostream& os, const char* name, const std::vector<DrawnPoint>& points,
+                   Eigen::Vector3d DrawnPoint::*field) {
+  os << "        <DataArray type=\"Float64\" Name=\"" << name
+     << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const DrawnPoint& p : points) {
+    const Eigen::Vector3d& x = p.*field;
+    os << "          " << number(x.x()) << ' ' << number(x.y()) << ' ' << number(x.z()) << '\n';
+  }
+  os << "        </DataArray>\n";
+}
+
+/// A VTK XML String array: each string as its character codes followed by 0.
+void write_strings(std::ostream& os, const std::string& indent, const char* name,
+                   const std::vector<std::string>& values) {
+  os << indent << "<DataArray type=\"String\" Name=\"" << name << "\" NumberOfTuples=\""
+     << values.size() << "\" format=\"ascii\">\n"
+     << indent << "  ";
+  for (const std::string& s : values) {
+    for (unsigned char c : s) os << static_cast<int>(c) << ' ';
+    os << "0 ";
+  }
+  os << '\n' << indent << "</DataArray>\n";
+}
+
+}  // namespace
+
+VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
+                     std::filesystem::path collection, int segments, bool remove_old)
+    : folder_(std::move(folder)),
+      name_(std::move(name)),
+      collection_(std::move(collection)),
+      segments_(std::max(1, segments)) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder_, ec);
+  if (ec)
+    throw std::runtime_error("cannot create VTK folder '" + folder_.string() +
+                             "': " + ec.message());
+  // Files of an earlier run with the same name would look like part of this series.
+  if (remove_old)
+    for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
+      const std::string file = entry.path().filename().string();
+      if (file.rfind(name_ + "_", 0) == 0 && entry.path().extension() == ".vtu")
+        std::filesystem::remove(entry.path(), ec);
+    }
+  const std::filesystem::path base = collection_.parent_path();
+  relative_folder_ =
+      std::filesystem::relative(folder_, base.empty() ? std::filesystem::current_path() : base, ec)
+          .generic_string();
+  if (ec || relative_folder_.empty()) relative_folder_ = folder_.generic_string();
+  if (remove_old) std::filesystem::remove(collection_, ec);  // made by the first write()
+}
+
+void VtkSeries::restore(const std::string& text, int files) {
+  files_ = files;
+  if (text.empty()) return;
+  const std::string closing = "  </Collection>\n</VTKFile>\n";
+  if (text.size() < closing.size() ||
+      text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
+    throw std::runtime_error("checkpoint: the saved ParaView collection is not complete");
+  collection_file_.open(collection_, std::ios::out | std::ios::trunc);
+  if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");
+  collection_file_ << text;
+  collection_file_.flush();
+  closing_at_ = static_cast<std::streamoff>(text.size() - closing.size());
+}
+
+std::string VtkSeries::collection_text() const {
+  if (!collection_file_.is_open()) return {};
+  std::ifstream in(collection_, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void VtkSeries::open_collection() {
+  collection_file_.open(collection_, std::ios::out | std::ios::trunc);
+  if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");
+  collection_file_ << "<?xml version=\"1.0\"?>\n"
+                   << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+                   << "  <Collection>\n";
+  closing_at_ = collection_file_.tellp();
+}
+
+void VtkSeries::write_closing() {
+  collection_file_ << "  </Collection>\n</VTKFile>\n";
+  collection_file_.flush();
+}
+
+std::filesystem::path VtkSeries::write(const Model& model, long index, double time_value,
+                                       const std::vector<std::pair<std::string, double>>& globals,
+                                       const DrawnState& state) {
+  static const Vector empty;
+  const Vector& U = state.displacements ? *state.displacements : empty;
+  std::vector<DrawnPoint> points(static_cast<std::size_t>(model.num_nodes()));
+  for (int n = 0; n < model.num_nodes(); ++n) {
+    DrawnPoint& p = points[static_cast<std::size_t>(n)];
+    p.position = model.node(n).position;
+    p.node_id = model.node(n).id;
+    p.displacement = node_vector(model, U, n, false);
+    p.rotation = node_vector(model, U, n, true);
+    if (state.velocities) p.velocity = node_vector(model, *state.velocities, n, false);
+    if (state.accelerations) p.acceleration = node_vector(model, *state.accelerations, n, false);
+  }
+
+  // Cells: the deflected shape's interior points between the end nodes, or the nodes.
+  std::vector<std::vector<long>> cells;
+  std::vector<int> cell_types;
+  for (const ModelElement& e : model.elements()) {
+    const std::vector<int>& nodes = e.element->nodes();
+    std::vector<long> cell(nodes.begin(), nodes.end());
+    if (nodes.size() == 2 && state.deflected_shapes) {
+      const DrawnPoint a = points[static_cast<std::size_t>(nodes[0])];
+      const DrawnPoint b = points[static_cast<std::size_t>(nodes[1])];
+      const std::vector<Eigen::Vector3d> shape =
+          e.element->deflected_shape(a.position + a.displacement, segments_);
+      if (shape.size() > 2) {
+        cell.assign(1, nodes[0]);
+        const double last = static_cast<double>(shape.size() - 1);
+        for (std::size_t i = 1; i + 1 < shape.size(); ++i) {
+          const double xi = static_cast<double>(i) / last;
+          DrawnPoint p;
+          p.position = (1.0 - xi) * a.position + xi * b.position;
+          p.displacement = shape[i] - p.position;
+          p.rotation = (1.0 - xi) * a.rotation + xi * b.rotation;
+          p.velocity = (1.0 - xi) * a.velocity + xi * b.velocity;
+          p.acceleration = (1.0 - xi) * a.acceleration + xi * b.acceleration;
+          cell.push_back(static_cast<long>(points.size()));
+          points.push_back(p);
+        }
+        cell.push_back(nodes[1]);
+      }
+    }
+    cell_types.push_back(cell.size() == 1 ? kVertex : kPolyLine);
+    cells.push_back(std::move(cell));
+  }
+
+  // Cell data: element id and type, and every quantity any element reports (NaN where an
+  // element does not report it).
+  std::vector<std::string> report_names;
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<double>> table;  // table[c][e]: quantity c of element e
+  const std::size_t n_elements = model.elements().size();
+  for (std::size_t e = 0; e < n_elements; ++e)
+    for (const auto& [name, value] : model.elements()[e].element->report()) {
+      const auto [it, added] = column.emplace(name, report_names.size());
+      if (added) {
+        report_names.push_back(name);
+        table.emplace_back(n_elements, std::nan(""));
+      }
+      table[it->second][e] = value;
+    }
+
+  const std::string file = name_ + "_" + [&] {
+    std::ostringstream os;
+    os << std::setw(6) << std::setfill('0') << index;
+    return os.str();
+  }() + ".vtu";
+  const std::filesystem::path path = folder_ / file;
+  {
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\"?>\n"
+       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n"
+       << "  <UnstructuredGrid>\n    <FieldData>\n";
+    for (const auto& [name, value] : globals)
+      os << "      <DataArray type=\"Float64\" Name=\"" << xml_escape(name)
+         << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(value) << "</DataArray>\n";
+    os << "    </FieldData>\n"
+       << "    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size()
+       << "\">\n"
+       << "      <PointData Vectors=\"displacement\">\n";
+    write_vectors(os, "displacement", points, &DrawnPoint::displacement);
+    write_vectors(os, "rotation", points, &DrawnPoint::rotation);
+    if (state.velocities) write_vectors(os, "velocity", points, &DrawnPoint::velocity);
+    if (state.accelerations) write_vectors(os, "acceleration", points, &DrawnPoint::acceleration);
+    os << "        <DataArray type=\"Int64\" Name=\"node_id\" format=\"ascii\">\n          ";
+    for (const DrawnPoint& p : points) os << p.node_id << ' ';
+    os << "\n        </DataArray>\n      </PointData>\n      <CellData>\n";
+    os << "        <DataArray type=\"Int64\" Name=\"element_id\" format=\"ascii\">\n          ";
+    for (const ModelElement& e : model.elements()) os << e.id << ' ';
+    os << "\n        </DataArray>\n";
+    std::vector<std::string> types;
+    for (const ModelElement& e : model.elements()) types.push_back(e.type);
+    write_strings(os, "        ", "element_type", types);
+    for (std::size_t c = 0; c < report_names.size(); ++c) {
+      os << "        <DataArray type=\"Float64\" Name=\"" << xml_escape(report_names[c])
+         << "\" format=\"ascii\">\n          ";
+      for (double value : table[c]) os << number(value) << ' ';
+      os << "\n        </DataArray>\n";
+    }
+    os << "      </CellData>\n      <Points>\n"
+       << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (const DrawnPoint& p : points)
+      os << "          " << number(p.position.x()) << ' ' << number(p.position.y()) << ' '
+         << number(p.position.z()) << '\n';
+    os << "        </DataArray>\n      </Points>\n      <Cells>\n"
+       << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n          ";
+    for (const auto& cell : cells)
+      for (long p : cell) os << p << ' ';
+    os << "\n        </DataArray>\n"
+       << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n          ";
+    long offset = 0;
+    for (const auto& cell : cells) os << (offset += static_cast<long>(cell.size())) << ' ';
+    os << "\n        </DataArray>\n"
+       << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n          ";
+    for (int t : cell_types) os << t << ' ';
+    os << "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
+       << "</VTKFile>\n";
+    std::ofstream out(path, std::ios::binary);
+    const std::string text = os.str();
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  }
+  // The new entry goes over the closing tags, which follow it again: the collection is a
+  // complete file after every state.
+  if (!collection_file_.is_open()) open_collection();
+  collection_file_.seekp(closing_at_);
+  collection_file_ << "    <DataSet timestep=\"" << number(time_value) << "\" part=\"0\" file=\""
+                   << xml_escape(relative_folder_ + "/" + file) << "\"/>\n";
+  closing_at_ = collection_file_.tellp();
+  write_closing();
+  ++files_;
+  return path;
+}
+
+}  // namespace chord

@@ -1,0 +1,125 @@
+#pragma once
+/// \file registry.hpp
+/// Names → factories, each with its parameter schema. Plugins register into a Registry
+/// given to them at load time; the kernel never names an element, material, section,
+/// integrator or linear solver itself.
+
+#include <chord/context.hpp>
+#include <chord/element.hpp>
+#include <chord/integrator.hpp>
+#include <chord/linear_solver.hpp>
+#include <chord/material.hpp>
+#include <chord/params.hpp>
+#include <chord/section.hpp>
+#include <functional>
+#include <map>
+#include <tuple>
+#include <typeinfo>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace chord {
+
+/// The kinds the kernel itself asks for, and `object`: a kind a plugin defines for other
+/// plugins (RegistryEntry::object_kind names it, e.g. the joint element's "joint_curve"),
+/// built from a nested run-file spec through ElementContext::build.
+enum class PluginKind { element, material, section, integrator, solver, object };
+std::string to_string(PluginKind kind);
+
+using ElementFactory =
+    std::function<std::unique_ptr<Element>(const ElementContext&, const ParamSet&)>;
+using MaterialFactory = std::function<std::unique_ptr<UniaxialMaterial>(const ParamSet&)>;
+using SectionFactory =
+    std::function<std::unique_ptr<Section>(const SectionContext&, const ParamSet&)>;
+using IntegratorFactory = std::function<std::unique_ptr<TimeIntegrator>(const ParamSet&)>;
+/// Objects of a plugin-defined kind; the pointer is to the kind's interface class.
+using ObjectFactory = std::function<std::shared_ptr<void>(const ParamSet&)>;
+/// Linear solvers of the equilibrium iterations (`solver: {type: ...}`, thesis 7.3.2).
+using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const ParamSet&)>;
+
+/// Element connectivity the kernel checks before calling the factory.
+struct ElementShape {
+  int nodes = 2;               ///< number of nodes in `nodes:` (1 for `node:`)
+  bool coincident_ok = false;  ///< joints: the nodes may coincide
+  bool carries_mass = false;   ///< gives mass (eigen and dynamic analyses need one such)
+};
+
+struct RegistryEntry {
+  std::string name;
+  PluginKind kind = PluginKind::element;
+  std::string description;
+  ParamSchema schema;
+  std::string library;  ///< path of the library that registered it
+  ElementShape shape;   ///< elements only
+  std::string object_kind;  ///< objects only: the plugin-defined kind ("joint_curve")
+  std::string interface;    ///< objects only: typeid name of the kind's interface class
+  bool is_default = false;  ///< the kind's default (integrator, solver), declared by its plugin
+  std::variant<ElementFactory, MaterialFactory, SectionFactory, IntegratorFactory,
+               ObjectFactory, SolverFactory>
+      factory;
+  /// "element", ..., or the object kind as the engineer reads it ("joint curve").
+  std::string kind_name() const;
+};
+
+class Registry {
+ public:
+  void add_element(std::string name, std::string description, ElementShape shape,
+                   ParamSchema schema, ElementFactory factory);
+  void add_material(std::string name, std::string description, ParamSchema schema,
+                    MaterialFactory factory);
+  void add_section(std::string name, std::string description, ParamSchema schema,
+                   SectionFactory factory);
+  void add_integrator(std::string name, std::string description, ParamSchema schema,
+                      IntegratorFactory factory);
+  /// An object of a plugin-defined kind, made by `factory` as a std::unique_ptr or
+  /// std::shared_ptr to `Interface` (the class the kind's users build it as, with
+  /// ElementContext::build<Interface>).
+  template <class Interface, class Factory>
+  void add_object(std::string kind, std::string name, std::string description,
+                  ParamSchema schema, Factory factory) {
+    add_object(std::move(kind), typeid(Interface).name(), std::move(name),
+               std::move(description), std::move(schema),
+               [factory](const ParamSet& params) -> std::shared_ptr<void> {
+                 std::shared_ptr<Interface> made = factory(params);
+                 return made;
+               });
+  }
+  void add_object(std::string kind, std::string interface, std::string name,
+                  std::string description, ParamSchema schema, ObjectFactory factory);
+  /// Declare `name` (already registered by the caller) the default of its kind: the
+  /// integrator of a dynamic analysis without one, the solver without `solver:`. Two
+  /// defaults of one kind are refused (PluginError).
+  void declare_default(PluginKind kind, const std::string& name);
+  void add_solver(std::string name, std::string description, ParamSchema schema,
+                  SolverFactory factory);
+
+  /// nullptr when absent.
+  const RegistryEntry* find(PluginKind kind, const std::string& name) const;
+  /// An object of a plugin-defined kind; nullptr when absent.
+  const RegistryEntry* find_object(const std::string& kind, const std::string& name) const;
+  /// An entry of a kind named as in a nested-object parameter: "material", "section",
+  /// "element", "integrator", "solver" or an object kind.
+  const RegistryEntry* find_kind(const std::string& kind, const std::string& name) const;
+  /// The names of a kind named so; and the object kinds registered.
+  std::vector<std::string> names(const std::string& kind) const;
+  std::vector<std::string> object_kinds() const;
+  /// The declared default of a kind; nullptr when none.
+  const RegistryEntry* default_of(PluginKind kind) const;
+  /// All entries with this name, any kind.
+  std::vector<const RegistryEntry*> find_all(const std::string& name) const;
+  std::vector<const RegistryEntry*> entries() const;
+  std::vector<std::string> names(PluginKind kind) const;
+
+  /// Set by the loader while a library registers; stamped on the entries it adds.
+  void set_current_library(std::string path) { current_library_ = std::move(path); }
+
+ private:
+  void add(RegistryEntry entry);
+  /// (kind, object kind, name)
+  std::map<std::tuple<int, std::string, std::string>, RegistryEntry> entries_;
+  std::string current_library_;
+};
+
+}  // namespace chord

@@ -1,0 +1,192 @@
+#include <chord/errors.hpp>
+#include <chord/registry.hpp>
+
+#include <algorithm>
+
+namespace chord {
+
+std::string to_string(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::element:
+      return "element";
+    case PluginKind::material:
+      return "material";
+    case PluginKind::section:
+      return "section";
+    case PluginKind::integrator:
+      return "integrator";
+    case PluginKind::solver:
+      return "solver";
+    case PluginKind::object:
+      return "object";
+  }
+  return "?";
+}
+
+std::string RegistryEntry::kind_name() const {
+  return kind == PluginKind::object ? display_kind(object_kind) : to_string(kind);
+}
+
+void ElementResponse::clear() {
+  force.resize(0);
+  stiffness.resize(0, 0);
+  damping_force.resize(0);
+  damping.resize(0, 0);
+  inertia_force.resize(0);
+  mass.resize(0, 0);
+}
+
+void Registry::add(RegistryEntry entry) {
+  entry.library = current_library_;
+  const auto key = std::make_tuple(static_cast<int>(entry.kind), entry.object_kind, entry.name);
+  if (auto it = entries_.find(key); it != entries_.end())
+    throw PluginError("the " + entry.kind_name() + " name '" + entry.name +
+                      "' is registered twice: by " + it->second.library + " and by " +
+                      (entry.library.empty() ? "<built in>" : entry.library));
+  entries_.emplace(key, std::move(entry));
+}
+
+namespace {
+RegistryEntry make_entry(PluginKind kind, std::string name, std::string description,
+                         ParamSchema schema, decltype(RegistryEntry::factory) factory) {
+  RegistryEntry e;
+  e.name = std::move(name);
+  e.kind = kind;
+  e.description = std::move(description);
+  e.schema = std::move(schema);
+  e.factory = std::move(factory);
+  return e;
+}
+}  // namespace
+
+void Registry::add_element(std::string name, std::string description, ElementShape shape,
+                           ParamSchema schema, ElementFactory factory) {
+  RegistryEntry e = make_entry(PluginKind::element, std::move(name), std::move(description),
+                               std::move(schema), std::move(factory));
+  e.shape = shape;
+  add(std::move(e));
+}
+
+void Registry::add_material(std::string name, std::string description, ParamSchema schema,
+                            MaterialFactory factory) {
+  add(make_entry(PluginKind::material, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
+}
+
+void Registry::add_section(std::string name, std::string description, ParamSchema schema,
+                           SectionFactory factory) {
+  add(make_entry(PluginKind::section, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
+}
+
+void Registry::add_integrator(std::string name, std::string description, ParamSchema schema,
+                              IntegratorFactory factory) {
+  add(make_entry(PluginKind::integrator, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
+}
+
+void Registry::add_object(std::string kind, std::string interface, std::string name,
+                          std::string description, ParamSchema schema, ObjectFactory factory) {
+  RegistryEntry e = make_entry(PluginKind::object, std::move(name), std::move(description),
+                               std::move(schema), std::move(factory));
+  e.object_kind = std::move(kind);
+  e.interface = std::move(interface);
+  for (const auto& [key, other] : entries_)
+    if (other.kind == PluginKind::object && other.object_kind == e.object_kind &&
+        other.interface != e.interface)
+      throw PluginError("the " + e.kind_name() + " '" + e.name + "' of " + current_library_ +
+                        " implements another interface than the " + e.kind_name() + " '" +
+                        other.name + "' of " + other.library);
+  add(std::move(e));
+}
+
+void Registry::declare_default(PluginKind kind, const std::string& name) {
+  if (const RegistryEntry* current = default_of(kind))
+    throw PluginError("two default " + to_string(kind) + "s: '" + current->name + "' (" +
+                      current->library + ") and '" + name + "' (" + current_library_ + ")");
+  auto it = entries_.find(std::make_tuple(static_cast<int>(kind), std::string(), name));
+  if (it == entries_.end())
+    throw PluginError("the default " + to_string(kind) + " '" + name + "' is not registered");
+  it->second.is_default = true;
+}
+
+const RegistryEntry* Registry::default_of(PluginKind kind) const {
+  for (const auto& [key, e] : entries_)
+    if (e.kind == kind && e.is_default) return &e;
+  return nullptr;
+}
+
+void Registry::add_solver(std::string name, std::string description, ParamSchema schema,
+                          SolverFactory factory) {
+  add(make_entry(PluginKind::solver, std::move(name), std::move(description), std::move(schema),
+                 std::move(factory)));
+}
+
+const RegistryEntry* Registry::find(PluginKind kind, const std::string& name) const {
+  auto it = entries_.find(std::make_tuple(static_cast<int>(kind), std::string(), name));
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+const RegistryEntry* Registry::find_object(const std::string& kind,
+                                           const std::string& name) const {
+  auto it = entries_.find(std::make_tuple(static_cast<int>(PluginKind::object), kind, name));
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+namespace {
+/// The kernel's kinds by their names in nested-object parameters.
+bool kernel_kind(const std::string& kind, PluginKind& out) {
+  for (PluginKind k : {PluginKind::element, PluginKind::material, PluginKind::section,
+                       PluginKind::integrator, PluginKind::solver})
+    if (to_string(k) == kind) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+}  // namespace
+
+const RegistryEntry* Registry::find_kind(const std::string& kind, const std::string& name) const {
+  PluginKind k{};
+  return kernel_kind(kind, k) ? find(k, name) : find_object(kind, name);
+}
+
+std::vector<std::string> Registry::names(const std::string& kind) const {
+  PluginKind k{};
+  if (kernel_kind(kind, k)) return names(k);
+  std::vector<std::string> out;
+  for (const auto& [key, e] : entries_)
+    if (e.kind == PluginKind::object && e.object_kind == kind) out.push_back(e.name);
+  return out;
+}
+
+std::vector<std::string> Registry::object_kinds() const {
+  std::vector<std::string> out;
+  for (const auto& [key, e] : entries_)
+    if (e.kind == PluginKind::object &&
+        std::find(out.begin(), out.end(), e.object_kind) == out.end())
+      out.push_back(e.object_kind);
+  return out;
+}
+
+std::vector<const RegistryEntry*> Registry::find_all(const std::string& name) const {
+  std::vector<const RegistryEntry*> out;
+  for (const auto& [key, e] : entries_)
+    if (e.name == name) out.push_back(&e);
+  return out;
+}
+
+std::vector<const RegistryEntry*> Registry::entries() const {
+  std::vector<const RegistryEntry*> out;
+  for (const auto& [key, e] : entries_) out.push_back(&e);
+  return out;
+}
+
+std::vector<std::string> Registry::names(PluginKind kind) const {
+  std::vector<std::string> out;
+  for (const auto& [key, e] : entries_)
+    if (e.kind == kind) out.push_back(e.name);
+  return out;
+}
+
+}  // namespace chord
