@@ -17,8 +17,8 @@
 #include <array>
 #include <chord/element.hpp>
 #include <chord/errors.hpp>
-#include <chord_joint/joint_curve.hpp>
 #include <chord_beam/chord3d.hpp>
+#include <chord_joint/joint_curve.hpp>
 #include <cmath>
 #include <memory>
 #include <string>

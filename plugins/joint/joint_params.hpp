@@ -73,9 +73,8 @@ inline std::vector<std::unique_ptr<JointCurve>> joint_curves(const ElementContex
       p.fail("curves", "no curve for local freedom '" + n + "' (give one for each of the " +
                            std::to_string(names.size()) + " local freedoms)");
     // The built curve is a prototype: each joint freedom takes a virgin copy of it.
-    curves.push_back(
-        ctx.build<JointCurve>("joint_curve", *spec, p.entity() + " 'curves." + n + "'")
-            ->fresh_copy());
+    curves.push_back(ctx.build<JointCurve>("joint_curve", *spec, p.entity() + " 'curves." + n + "'")
+                         ->fresh_copy());
   }
   return curves;
 }

@@ -7,8 +7,8 @@
 /// the curves directly; joint_curves_plugin.cpp only registers them.
 
 #include <algorithm>
-#include <chord_joint/joint_curve.hpp>
 #include <chord/params.hpp>
+#include <chord_joint/joint_curve.hpp>
 #include <limits>
 #include <memory>
 #include <string>

@@ -20,7 +20,8 @@ void register_joint_curves(Registry& registry) {
       "docs/derivations/joint-curves.md)",
       asymmetric_cyclic_schema(), make_asymmetric_cyclic);
   registry.add_object<JointCurve>(
-      "joint_curve", "gap", "contact after a gap (fig. 5.7.d): zero force until the gap closes, then stiff",
+      "joint_curve", "gap",
+      "contact after a gap (fig. 5.7.d): zero force until the gap closes, then stiff",
       gap_curve_schema(), make_gap_curve);
 }
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <chord/app/batch_plan.hpp>
-#include <chord/app/record_files.hpp>
 #include <chord/app/model_builder.hpp>
-#include <chord/params.hpp>
+#include <chord/app/record_files.hpp>
 #include <chord/app/response_spectrum.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_settings.hpp>
 #include <chord/app/yaml_reader.hpp>
+#include <chord/params.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -103,8 +103,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& directory) {
                 std::to_string(kFormat));
   reader(abi);
   if (abi != CHORD_ABI_TAG)
-    reader.fail("written by a chord build of another ABI (" + abi + "; this one: " +
-                CHORD_ABI_TAG + ")");
+    reader.fail("written by a chord build of another ABI (" + abi + "; this one: " + CHORD_ABI_TAG +
+                ")");
   Checkpoint checkpoint;
   reader(checkpoint.header, checkpoint.results, checkpoint.body);
   reader.expect_end();

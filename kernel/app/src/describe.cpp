@@ -92,10 +92,11 @@ void reference_markdown(std::ostream& out, const Registry& registry) {
   }
   // The kernel's kinds, with the plugin-defined ones (e.g. joint curves) before the solvers.
   std::vector<std::pair<PluginKind, std::string>> kinds;
-  for (PluginKind kind : {PluginKind::element, PluginKind::material, PluginKind::section,
-                          PluginKind::integrator})
+  for (PluginKind kind :
+       {PluginKind::element, PluginKind::material, PluginKind::section, PluginKind::integrator})
     kinds.emplace_back(kind, to_string(kind));
-  for (const std::string& kind : registry.object_kinds()) kinds.emplace_back(PluginKind::object, kind);
+  for (const std::string& kind : registry.object_kinds())
+    kinds.emplace_back(PluginKind::object, kind);
   kinds.emplace_back(PluginKind::solver, to_string(PluginKind::solver));
   for (const auto& [kind, kind_key] : kinds) {
     const auto names = registry.names(kind_key);

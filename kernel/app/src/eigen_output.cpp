@@ -1,7 +1,6 @@
 /// \file eigen_output.cpp
 #include <chord/app/eigen_output.hpp>
 #include <chord/core/eigen_analysis.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -60,7 +59,8 @@ void run_eigen_analysis(Model& model, const RunSettings& settings, const Registr
     for (const std::string& name : registry.names(PluginKind::element))
       if (registry.find(PluginKind::element, name)->shape.carries_mass)
         names += (names.empty() ? "" : " or ") + name;
-    summary.message = "no mass: add " + (names.empty() ? "elements that carry mass" : names + " elements") +
+    summary.message = "no mass: add " +
+                      (names.empty() ? "elements that carry mass" : names + " elements") +
                       " for an eigen analysis";
     results.log(summary.message);
     return;

@@ -10,8 +10,8 @@
 #include <chord/app/plugin_loader.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_settings.hpp>
-#include <chord/version.hpp>
 #include <chord/app/yaml_reader.hpp>
+#include <chord/version.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>

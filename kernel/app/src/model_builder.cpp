@@ -1,7 +1,6 @@
+#include <algorithm>
 #include <chord/app/model_builder.hpp>
 #include <chord/params.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -15,8 +14,8 @@ namespace {
 
 std::string id_text(long id) { return std::to_string(id); }
 
-[[noreturn]] void unknown_type(const Value& type_value, const std::string& entity,
-                               PluginKind kind, const Registry& registry) {
+[[noreturn]] void unknown_type(const Value& type_value, const std::string& entity, PluginKind kind,
+                               const Registry& registry) {
   const std::string& type = type_value.as_string(entity);
   const auto names = registry.names(kind);
   const std::string hint = nearest_name(type, names);
@@ -78,8 +77,8 @@ std::shared_ptr<void> build_nested(const std::string& kind, const Value& spec,
                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                          "; registered: " + (list.empty() ? "none" : list));
   }
-  const ParamSet params = validate(e->schema, entity + " " + what + " '" + e->name + "'", spec,
-                                   {"type"});
+  const ParamSet params =
+      validate(e->schema, entity + " " + what + " '" + e->name + "'", spec, {"type"});
   std::shared_ptr<void> made;
   std::string made_as;  // typeid name of the class the factory made
   try {
@@ -140,8 +139,8 @@ void check_references(const ParamSchema& schema, const ParamSet& params, const M
       case ParamType::objects:
         for (std::size_t i = 0; i < v.items().size(); ++i)
           build_nested(spec.kind, v.items()[i],
-                       params.entity() + " '" + spec.name + "[" + std::to_string(i) + "]'",
-                       nullptr, registry, model);
+                       params.entity() + " '" + spec.name + "[" + std::to_string(i) + "]'", nullptr,
+                       registry, model);
         break;
       case ParamType::object_map:
         for (const auto& [key, item] : v.entries())
@@ -310,7 +309,8 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
         nodes.push_back(node_of(list, model, what));
       } else {
         if (!list.is_sequence())
-          throw InputError(list.mark(), what, "expected a list of node ids, found " + list.render());
+          throw InputError(list.mark(), what,
+                           "expected a list of node ids, found " + list.render());
         for (const Value& n : list.items()) nodes.push_back(node_of(n, model, what));
       }
       if (static_cast<int>(nodes.size()) != e.shape.nodes)
@@ -321,8 +321,10 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     };
     std::vector<std::pair<const Value*, std::vector<int>>> connectivity;
     if (const Value* c = item.find("connect")) {
-      if (!c->is_sequence()) throw InputError(c->mark(), entity, "'connect' takes a list of node lists");
-      for (const Value& list : c->items()) connectivity.emplace_back(&list, read_list(list, entity));
+      if (!c->is_sequence())
+        throw InputError(c->mark(), entity, "'connect' takes a list of node lists");
+      for (const Value& list : c->items())
+        connectivity.emplace_back(&list, read_list(list, entity));
     } else if (const Value* n = item.find("nodes")) {
       connectivity.emplace_back(n, read_list(*n, entity));
     } else if (const Value* n1 = item.find("node")) {
@@ -342,8 +344,8 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                 (model.node(nodes[a]).position - model.node(nodes[b]).position).norm();
             if (!(length > 0.0))
               throw InputError(where->mark(), this_entity,
-                               "zero length: nodes " + id_text(model.node(nodes[a]).id) +
-                                   " and " + id_text(model.node(nodes[b]).id) +
+                               "zero length: nodes " + id_text(model.node(nodes[a]).id) + " and " +
+                                   id_text(model.node(nodes[b]).id) +
                                    " coincide (only joint elements may connect coincident nodes)");
           }
       }
@@ -368,7 +370,8 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     } catch (const std::exception& ex) {
       throw InputError(p.item->mark(), p.params.entity(), ex.what());
     }
-    if (!element) throw InputError(p.item->mark(), p.params.entity(), "the plugin created no element");
+    if (!element)
+      throw InputError(p.item->mark(), p.params.entity(), "the plugin created no element");
     model.add_element(ModelElement{p.id, p.entry->name, p.item->mark(), std::move(element)});
   }
 }
@@ -399,9 +402,9 @@ void check_keys(const Value& map, const std::vector<std::string>& keys, const st
   for (const auto& [k, v] : map.entries())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string hint = nearest_name(k, keys);
-      throw InputError(map.key_mark(k), entity,
-                       "unknown key '" + k + "'" +
-                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      throw InputError(
+          map.key_mark(k), entity,
+          "unknown key '" + k + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
 }
 
@@ -413,8 +416,8 @@ int local_of(const Value& v, const Model& model, const std::string& entity) {
     for (const auto& n : model.freedom_names()) list += (list.empty() ? "" : ", ") + n;
     throw InputError(v.mark(), entity,
                      "unknown freedom '" + name + "' in " + std::to_string(model.dimension()) +
-                         "D (use " + list + " or 1.." +
-                         std::to_string(model.freedoms_per_node()) + ")");
+                         "D (use " + list + " or 1.." + std::to_string(model.freedoms_per_node()) +
+                         ")");
   }
   return local;
 }

@@ -1,14 +1,12 @@
-#include <chord/errors.hpp>
-#include <chord/app/plugin_loader.hpp>
-#include <chord/core/core_solvers.hpp>
-#include <chord/version.hpp>
-
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
-
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <chord/app/plugin_loader.hpp>
+#include <chord/core/core_solvers.hpp>
+#include <chord/errors.hpp>
+#include <chord/version.hpp>
 #include <cstdlib>
 #include <set>
 #include <sstream>

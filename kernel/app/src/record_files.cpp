@@ -1,9 +1,8 @@
 /// \file record_files.cpp
 /// Ground-motion records and curve files (PEER AT2, two columns) read into curves.
-#include <chord/app/record_files.hpp>
-
 #include <algorithm>
 #include <cctype>
+#include <chord/app/record_files.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -123,9 +122,9 @@ Curve read_two_column(std::istream& in, const std::string& path, double scale) {
                        "more than the limit of " + std::to_string(max_curve_points) +
                            " points (docs/robustness.md)");
     if (!times.empty() && !(t > times.back()))
-      throw InputError(SourceMark{path, line_number, 1}, "ground motion",
-                       "time goes back: " + std::to_string(t) + " after " +
-                           std::to_string(times.back()));
+      throw InputError(
+          SourceMark{path, line_number, 1}, "ground motion",
+          "time goes back: " + std::to_string(t) + " after " + std::to_string(times.back()));
     times.push_back(t);
     values.push_back(v * scale);
   }

@@ -16,8 +16,7 @@ double peak_ground_acceleration(const Curve& ground, double until) {
   return peak;
 }
 
-std::unique_ptr<TimeIntegrator> default_integrator(const Registry& registry,
-                                                   const SourceMark& mark,
+std::unique_ptr<TimeIntegrator> default_integrator(const Registry& registry, const SourceMark& mark,
                                                    const std::string& entity) {
   const RegistryEntry* e = registry.default_of(PluginKind::integrator);
   if (!e)
@@ -36,7 +35,8 @@ double spectral_acceleration(const Curve& ground, double period, double damping,
                k = omega * omega;
   const double end = until > 0.0 ? std::min(until, ground.end()) : ground.end();
   // Unit mass, at rest: the relative acceleration starts at −a_g.
-  Vector u = Vector::Zero(1), v = Vector::Zero(1), a = Vector::Constant(1, -ground.value(ground.start()));
+  Vector u = Vector::Zero(1), v = Vector::Zero(1),
+         a = Vector::Constant(1, -ground.value(ground.start()));
   Vector du(1), v1(1), a1(1);
   double peak = 0.0;
   const std::vector<double>& times = ground.times();

@@ -1,6 +1,5 @@
 /// \file results_observer.cpp
 #include <chord/app/results_observer.hpp>
-
 #include <limits>
 
 namespace chord {

@@ -1,6 +1,6 @@
 #include <algorithm>
-#include <chord/app/record_files.hpp>
 #include <chord/app/model_builder.hpp>
+#include <chord/app/record_files.hpp>
 #include <chord/app/run_settings.hpp>
 #include <cmath>
 #include <filesystem>

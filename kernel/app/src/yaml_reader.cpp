@@ -1,8 +1,7 @@
-#include <chord/app/yaml_reader.hpp>
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chord/app/yaml_reader.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>

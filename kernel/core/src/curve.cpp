@@ -1,10 +1,9 @@
-#include <chord/core/curve.hpp>
-
 #include <algorithm>
-#include <cmath>
-#include <fstream>
 #include <cctype>
+#include <chord/core/curve.hpp>
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 

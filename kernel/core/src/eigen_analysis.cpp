@@ -64,8 +64,9 @@ bool compute_vibration_modes(Model& model, const AnalysisSettings& settings,
   const Eigen::LLT<Matrix> llt(K);
   if (llt.info() != Eigen::Success) {
     summary.status = "stopped";
-    summary.message = "the tangent stiffness is not positive definite (a mechanism or an unstable "
-                      "state): no vibration modes";
+    summary.message =
+        "the tangent stiffness is not positive definite (a mechanism or an unstable "
+        "state): no vibration modes";
     observer.log(summary.message);
     return false;
   }

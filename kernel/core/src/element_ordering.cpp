@@ -14,9 +14,8 @@
 /// Total work O(sum of node degrees x nodes per element + heap operations), i.e.
 /// O(E log E) for elements with a bounded number of nodes.
 
-#include <chord/core/element_ordering.hpp>
-
 #include <algorithm>
+#include <chord/core/element_ordering.hpp>
 #include <cstdint>
 #include <limits>
 #include <queue>

@@ -53,10 +53,9 @@
 /// two pools (doubles, ints) sized exactly from the elimination schedule and reused by later
 /// factorizations; the front is allocated once at its widest (known from the topology).
 
-#include <chord/core/frontal_solver.hpp>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chord/core/frontal_solver.hpp>
 #include <cmath>
 #include <sstream>
 #include <string>

@@ -1,7 +1,6 @@
 /// \file increment_loop.cpp
-#include <chord/core/increment_loop.hpp>
-
 #include <algorithm>
+#include <chord/core/increment_loop.hpp>
 
 namespace chord {
 

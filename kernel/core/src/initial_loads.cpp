@@ -1,8 +1,7 @@
+#include <algorithm>
 #include <chord/core/element_ordering.hpp>
 #include <chord/core/initial_loads.hpp>
 #include <chord/core/step_reduction.hpp>
-
-#include <algorithm>
 #include <sstream>
 
 namespace chord {
@@ -11,7 +10,8 @@ bool apply_initial_loads(NewtonIteration& newton, StructureState& state, const M
                          const SolutionSettings& solution, AnalysisObserver& observer,
                          RunSummary& summary) {
   const NodalLoads& initial = model.initial_loads();
-  if (initial.force.cwiseAbs().maxCoeff() == 0.0 && initial.displacement.cwiseAbs().maxCoeff() == 0.0)
+  if (initial.force.cwiseAbs().maxCoeff() == 0.0 &&
+      initial.displacement.cwiseAbs().maxCoeff() == 0.0)
     return true;
   // The initial loads as a load-control stage 0 → 1 with step reduction.
   LoadPattern& load = state.load;

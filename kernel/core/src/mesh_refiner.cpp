@@ -2,8 +2,8 @@
 /// Automatic subdivision (thesis 3.4, 7.3.2.2): the kernel side of Element::refine.
 
 #include <algorithm>
-#include <chord/errors.hpp>
 #include <chord/core/mesh_refiner.hpp>
+#include <chord/errors.hpp>
 #include <iomanip>
 #include <sstream>
 

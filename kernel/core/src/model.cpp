@@ -1,9 +1,7 @@
-#include <chord/core/model.hpp>
-
 #include <algorithm>
-#include <stdexcept>
-
 #include <cctype>
+#include <chord/core/model.hpp>
+#include <stdexcept>
 
 namespace chord {
 
@@ -37,9 +35,7 @@ int Model::local_freedom(const std::string& name) const {
   return -1;
 }
 
-bool Model::is_rotation(int local) const {
-  return dimension_ == 2 ? local == 2 : local >= 3;
-}
+bool Model::is_rotation(int local) const { return dimension_ == 2 ? local == 2 : local >= 3; }
 
 int Model::add_node(long id, const Eigen::Vector3d& position, SourceMark mark) {
   const int index = num_nodes();

@@ -57,8 +57,8 @@ void NewtonIteration::default_references(const StructureState& state, double lar
                                          double largest_moment) {
   double fmax = largest_force, mmax = largest_moment;
   const Model& model = model_;
-  for (const Vector* v : {&state.load.nominal_force, &state.load.base_force, &model.initial_loads().force,
-                          &model.nominal_loads().force})
+  for (const Vector* v : {&state.load.nominal_force, &state.load.base_force,
+                          &model.initial_loads().force, &model.nominal_loads().force})
     for (Eigen::Index g = 0; g < v->size(); ++g) {
       const double x = std::abs((*v)[g]);
       if (rotation_[static_cast<std::size_t>(g)])
@@ -133,7 +133,8 @@ void NewtonIteration::start_dynamic_step(const StructureState& state, double dt)
   integrator_->start_step(dt, state.Uc, state.Vc, state.Ac);
 }
 
-void NewtonIteration::kinematics_for(const Vector& du, Vector& velocity, Vector& acceleration) const {
+void NewtonIteration::kinematics_for(const Vector& du, Vector& velocity,
+                                     Vector& acceleration) const {
   integrator_->kinematics(du, velocity, acceleration);
 }
 
@@ -177,7 +178,8 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
         step_increment = state.U - state.Uc;
         integrator_->kinematics(step_increment, state.V, state.A);
       }
-      assembler_.evaluate(state.U, state.Uc, integrator_ ? &kinematics : nullptr, reform, state.forces);
+      assembler_.evaluate(state.U, state.Uc, integrator_ ? &kinematics : nullptr, reform,
+                          state.forces);
     } catch (const SolutionError& e) {
       result.reason = e.what();
       return result;
@@ -193,8 +195,8 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
           w.internal_new * state.forces.internal[g] + w.internal_old * state.forces_c.internal[g] +
           w.damping_new * state.forces.damping[g] + w.damping_old * state.forces_c.damping[g] +
           w.inertia_new * state.forces.inertia[g] + w.inertia_old * state.forces_c.inertia[g];
-      residual[g] =
-          state.load.base_force[g] + w.load_time * state.lambda * state.load.nominal_force[g] - resistance;
+      residual[g] = state.load.base_force[g] +
+                    w.load_time * state.lambda * state.load.nominal_force[g] - resistance;
     }
     if (i > 0) {
       const double norm = force_norm_used ? force_norm(residual) : displacement_norm(du);
@@ -232,9 +234,11 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
     for (int g = 0; g < n; ++g) {
       if (fixed_[static_cast<std::size_t>(g)]) {
         rhs_(g, 0) = state.load.nominal_displacement[g];
-        rhs_(g, 1) = state.load.base_displacement[g] + state.lambda * state.load.nominal_displacement[g] - state.U[g];
+        rhs_(g, 1) = state.load.base_displacement[g] +
+                     state.lambda * state.load.nominal_displacement[g] - state.U[g];
       } else {
-        rhs_(g, 0) = w.load_time * state.load.nominal_force[g];  // the load as the residual weights it
+        rhs_(g, 0) =
+            w.load_time * state.load.nominal_force[g];  // the load as the residual weights it
         rhs_(g, 1) = residual[g];
       }
     }

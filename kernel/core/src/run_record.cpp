@@ -1,6 +1,5 @@
 /// \file run_record.cpp
 #include <chord/core/run_record.hpp>
-
 #include <iomanip>
 #include <sstream>
 

@@ -2,11 +2,10 @@
 /// Proportional loading (thesis 7.1) as a strategy of the increment loop: load,
 /// displacement and element-displacement control, automatic control (7.1.3) with its freedom
 /// switch and increment adaptation, the sign rule (7.5.1.9) and stop conditions.
+#include <algorithm>
 #include <chord/core/increment_loop.hpp>
 #include <chord/core/initial_loads.hpp>
 #include <chord/core/static_analysis.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -30,7 +29,10 @@ class ProportionalLoading final : public StepStrategy {
   /// automatic phase has nothing to continue from or nothing responds.
   bool begin_phase(std::size_t index, AnalysisObserver& observer);
   /// A resumed run continues phase `index` with the control it had.
-  void resume_phase(std::size_t index) { phase_ = &settings_.phases[index]; number_ = static_cast<int>(index) + 1; }
+  void resume_phase(std::size_t index) {
+    phase_ = &settings_.phases[index];
+    number_ = static_cast<int>(index) + 1;
+  }
 
   StepControl attempt(const ReductionLevels& levels) override;
   bool recover(const StepResult& failed, ReductionLevels& levels) override;
@@ -63,15 +65,15 @@ class ProportionalLoading final : public StepStrategy {
   RunSummary& summary_;
   AnalysisObserver* observer_ = nullptr;
   const Phase* phase_ = nullptr;
-  int number_ = 0;                   // the phase's number (1-based)
-  StepControl control_;              // the level-0 control of the current step
+  int number_ = 0;                    // the phase's number (1-based)
+  StepControl control_;               // the level-0 control of the current step
   std::vector<int> failed_controls_;  // freedoms that failed since the last converged step
-  double scale_ = 1.0;               // of the last attempt
-  double before_ = 0.0;              // load factor before the last attempt
-  double time_ = 0.0;                // pseudo-time: level-0 steps done, fractions for sub-steps
-  double last_dlambda_ = 0.0;        // load-factor change of the last converged step
-  long planned_steps_ = 0;           // level-0 steps of all phases (upper bounds); -1: unknown
-  long level0_steps_ = 0;            // level-0 steps done
+  double scale_ = 1.0;                // of the last attempt
+  double before_ = 0.0;               // load factor before the last attempt
+  double time_ = 0.0;                 // pseudo-time: level-0 steps done, fractions for sub-steps
+  double last_dlambda_ = 0.0;         // load-factor change of the last converged step
+  long planned_steps_ = 0;            // level-0 steps of all phases (upper bounds); -1: unknown
+  long level0_steps_ = 0;             // level-0 steps done
 };
 
 std::string ProportionalLoading::freedom_label(int g) const {
@@ -185,8 +187,8 @@ StepControl ProportionalLoading::attempt(const ReductionLevels& levels) {
       const double p = control_.kind == StepControl::Kind::displacement
                            ? pU[control_.freedom]
                            : pU[control_.freedom2] - pU[control_.freedom];
-      trial.displacement_increment = std::abs(phase.increment) * s *
-                                     (phase.increment < 0 ? -1.0 : 1.0) * (p < 0 ? -1.0 : 1.0);
+      trial.displacement_increment =
+          std::abs(phase.increment) * s * (phase.increment < 0 ? -1.0 : 1.0) * (p < 0 ? -1.0 : 1.0);
     }
     control_ = trial;
   }
@@ -238,18 +240,17 @@ void ProportionalLoading::committed(const ReductionLevels& /*levels*/, HistoryRo
 
 std::string ProportionalLoading::step_line(const HistoryRow& row) const {
   std::ostringstream line;
-  line << "step " << std::setw(5) << row.step << "  phase " << row.phase << "  level "
-       << row.level << "  load factor " << std::setw(13) << log_number(row.load_factor, 8)
-       << "  iterations " << std::setw(2) << row.iterations << "  norm "
-       << log_number(row.norm, 3);
+  line << "step " << std::setw(5) << row.step << "  phase " << row.phase << "  level " << row.level
+       << "  load factor " << std::setw(13) << log_number(row.load_factor, 8) << "  iterations "
+       << std::setw(2) << row.iterations << "  norm " << log_number(row.norm, 3);
   return line.str();
 }
 
 std::optional<std::string> ProportionalLoading::stop() const {
   const StructureState& state = loop_.state();
   for (const StopCondition& c : phase_->stop) {
-    const double x = c.quantity == StopCondition::Quantity::load_factor ? state.lambda_c
-                                                                        : state.Uc[c.freedom];
+    const double x =
+        c.quantity == StopCondition::Quantity::load_factor ? state.lambda_c : state.Uc[c.freedom];
     if (x < c.lower || x > c.upper)
       return phase_->label + ": stop condition reached: " + c.label + " = " + log_number(x) +
              " left [" + log_number(c.lower) + ", " + log_number(c.upper) + "]";
@@ -271,8 +272,8 @@ void ProportionalLoading::level0_done(const StepResult& last, int level) {
 
 }  // namespace
 
-void run_static_analysis(Model& model, const AnalysisSettings& settings,
-                         AnalysisObserver& observer, RunSummary& summary) {
+void run_static_analysis(Model& model, const AnalysisSettings& settings, AnalysisObserver& observer,
+                         RunSummary& summary) {
   IncrementLoop loop(model, settings, observer, summary,
                      plan_assembly_order(model, observer, summary), false);
   ProportionalLoading loading(model, settings, loop, summary);
@@ -310,7 +311,8 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings,
        ++p) {
     const Phase& phase = settings.phases[p];
     if (!resumed) {
-      position = LoopPosition{static_cast<int>(p), 0, ReductionLevels(settings.solution.step_reduction)};
+      position =
+          LoopPosition{static_cast<int>(p), 0, ReductionLevels(settings.solution.step_reduction)};
       if (!loading.begin_phase(p, observer)) {
         end = IncrementLoop::End::terminated;
         summary.max_front = std::max(summary.max_front, loop.newton().front().max_front_nodes);

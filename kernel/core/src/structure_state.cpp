@@ -33,10 +33,10 @@ void StructureState::grow(int freedoms) {
     v.conservativeResize(freedoms);
     for (Eigen::Index i = old; i < freedoms; ++i) v[i] = 0.0;
   };
-  for (Vector* v : {&U, &Uc, &Fc, &V, &A, &Vc, &Ac, &load.base_force, &load.base_displacement,
-                    &load.nominal_force, &load.nominal_displacement, &forces.internal,
-                    &forces.damping, &forces.inertia, &forces_c.internal, &forces_c.damping,
-                    &forces_c.inertia})
+  for (Vector* v :
+       {&U, &Uc, &Fc, &V, &A, &Vc, &Ac, &load.base_force, &load.base_displacement,
+        &load.nominal_force, &load.nominal_displacement, &forces.internal, &forces.damping,
+        &forces.inertia, &forces_c.internal, &forces_c.damping, &forces_c.inertia})
     grow(*v);
 }
 

@@ -2,11 +2,10 @@
 /// Time stepping (thesis 7.2) as a strategy of the increment loop: each step applies the
 /// loads of t → t + h (eq. 7.10–7.11) and, in dynamic analysis, the support accelerations
 /// through the integrator's kinematic map; step reduction is automatic time stepping.
+#include <algorithm>
 #include <chord/core/increment_loop.hpp>
 #include <chord/core/initial_loads.hpp>
 #include <chord/core/time_history.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <memory>
@@ -42,8 +41,9 @@ class TimeStepping final : public StepStrategy {
     return control;
   }
   std::string failure(const StepResult& failed) const override {
-    return "stage " + std::to_string(stage_ + 1) + ": no convergence at reduction level 3 at t = " +
-           log_number(time_) + " (" + failed.reason + ")" +
+    return "stage " + std::to_string(stage_ + 1) +
+           ": no convergence at reduction level 3 at t = " + log_number(time_) + " (" +
+           failed.reason + ")" +
            (integrator_ ? "" : "; a static time history cannot pass a limit point");
   }
   void committed(const ReductionLevels& /*levels*/, HistoryRow& row) override {
@@ -154,8 +154,8 @@ void run_time_history(Model& model, const AnalysisSettings& settings, AnalysisOb
                      plan_assembly_order(model, observer, summary), dynamic);
   StructureState& state = loop.state();
   const std::string* checkpoint = observer.resume_body();
-  if (!checkpoint && !apply_initial_loads(loop.newton(), state, model, settings.solution,
-                                          observer, summary)) {
+  if (!checkpoint &&
+      !apply_initial_loads(loop.newton(), state, model, settings.solution, observer, summary)) {
     summary.status = "stopped";
     return;
   }
@@ -180,8 +180,7 @@ void run_time_history(Model& model, const AnalysisSettings& settings, AnalysisOb
     Vector acceleration = Vector::Zero(model.num_freedoms());
     for (const VaryingLoad& l : model.varying_loads())
       if (l.kind == VaryingLoad::Kind::acceleration)
-        acceleration[l.freedom] +=
-            l.value * settings.curves.at(l.curve).value(settings.start_time);
+        acceleration[l.freedom] += l.value * settings.curves.at(l.curve).value(settings.start_time);
     if (!checkpoint) {
       state.set_kinematics(velocity, acceleration);
       observer.log("dynamic analysis, integrator " + settings.integrator.entry->name);
@@ -211,21 +210,21 @@ void run_time_history(Model& model, const AnalysisSettings& settings, AnalysisOb
     initial.has_load_factor = false;
     observer.initial_state(initial, model, state, dynamic);
   }
-  for (std::size_t s = static_cast<std::size_t>(position.segment); s < settings.stages.size(); ++s) {
+  for (std::size_t s = static_cast<std::size_t>(position.segment); s < settings.stages.size();
+       ++s) {
     const Stage& stage = settings.stages[s];
     if (!resumed) {
       stepping.begin_stage(s);
-      position = LoopPosition{static_cast<int>(s), 0, ReductionLevels(settings.solution.step_reduction)};
-      observer.log("stage " + std::to_string(s + 1) + ": to t = " + log_number(stage.end) +
-                   " in " + std::to_string(stage.steps) + " steps of " +
-                   log_number(stepping.dt()));
+      position =
+          LoopPosition{static_cast<int>(s), 0, ReductionLevels(settings.solution.step_reduction)};
+      observer.log("stage " + std::to_string(s + 1) + ": to t = " + log_number(stage.end) + " in " +
+                   std::to_string(stage.steps) + " steps of " + log_number(stepping.dt()));
     }
     resumed = false;
     const IncrementLoop::End end = loop.run(stepping, stage.steps, position);
     if (end != IncrementLoop::End::steps_done) {
       summary.status = "stopped";
-      if (end == IncrementLoop::End::stopped)
-        summary.message = *stepping.stop();
+      if (end == IncrementLoop::End::stopped) summary.message = *stepping.stop();
       return;
     }
     stepping.end_stage();

@@ -1,26 +1,39 @@
-#include <chord/params.hpp>
-
 #include <algorithm>
+#include <chord/params.hpp>
 #include <sstream>
 
 namespace chord {
 
 std::string to_string(ParamType type) {
   switch (type) {
-    case ParamType::real: return "real";
-    case ParamType::integer: return "integer";
-    case ParamType::boolean: return "boolean";
-    case ParamType::string: return "name";
-    case ParamType::reals: return "list of reals";
-    case ParamType::integers: return "list of integers";
-    case ParamType::any: return "structured value";
-    case ParamType::material_ref: return "material name";
-    case ParamType::section_ref: return "section name";
-    case ParamType::node_ref: return "node id";
-    case ParamType::curve_ref: return "curve name";
-    case ParamType::object: return "nested object";
-    case ParamType::objects: return "list of nested objects";
-    case ParamType::object_map: return "map of nested objects";
+    case ParamType::real:
+      return "real";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::boolean:
+      return "boolean";
+    case ParamType::string:
+      return "name";
+    case ParamType::reals:
+      return "list of reals";
+    case ParamType::integers:
+      return "list of integers";
+    case ParamType::any:
+      return "structured value";
+    case ParamType::material_ref:
+      return "material name";
+    case ParamType::section_ref:
+      return "section name";
+    case ParamType::node_ref:
+      return "node id";
+    case ParamType::curve_ref:
+      return "curve name";
+    case ParamType::object:
+      return "nested object";
+    case ParamType::objects:
+      return "list of nested objects";
+    case ParamType::object_map:
+      return "map of nested objects";
   }
   return "?";
 }
@@ -260,9 +273,10 @@ void check_type(const ParamSpec& spec, const Value& v, const std::string& entity
     case ParamType::object_map:
       if (!v.is_map())
         throw InputError(v.mark(), entity,
-                         "'" + spec.name + "' must be a map of keys to " +
-                             display_kind(spec.kind) + " specs, e.g. {rz: {type: ..., "
-                             "parameters}}, found " + v.render());
+                         "'" + spec.name + "' must be a map of keys to " + display_kind(spec.kind) +
+                             " specs, e.g. {rz: {type: ..., "
+                             "parameters}}, found " +
+                             v.render());
       for (const auto& [key, item] : v.entries())
         check_object_spec(spec, item, spec.name + "." + key, entity);
       break;
@@ -307,8 +321,7 @@ ParamSet validate(const ParamSchema& schema, const std::string& entity, const Va
                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                            "; valid keys: " + valid);
     }
-    if (v.is_null())
-      throw InputError(v.mark(), entity, "'" + key + "' is given without a value");
+    if (v.is_null()) throw InputError(v.mark(), entity, "'" + key + "' is given without a value");
     check_type(*spec, v, entity);
     values.emplace_back(key, v);
   }
@@ -317,9 +330,9 @@ ParamSet validate(const ParamSchema& schema, const std::string& entity, const Va
                                    [&](const auto& kv) { return kv.first == spec.name; });
     if (given) continue;
     if (spec.required)
-      throw InputError(map.mark(), entity,
-                       "required parameter '" + spec.name + "' (" + spec.description +
-                           ") is missing");
+      throw InputError(
+          map.mark(), entity,
+          "required parameter '" + spec.name + "' (" + spec.description + ") is missing");
     if (spec.default_text) values.emplace_back(spec.name, default_value(*spec.default_text));
   }
   return ParamSet(entity, map.mark(), std::move(values));

@@ -1,7 +1,6 @@
+#include <algorithm>
 #include <chord/errors.hpp>
 #include <chord/registry.hpp>
-
-#include <algorithm>
 
 namespace chord {
 
@@ -127,8 +126,7 @@ const RegistryEntry* Registry::find(PluginKind kind, const std::string& name) co
   return it == entries_.end() ? nullptr : &it->second;
 }
 
-const RegistryEntry* Registry::find_object(const std::string& kind,
-                                           const std::string& name) const {
+const RegistryEntry* Registry::find_object(const std::string& kind, const std::string& name) const {
   auto it = entries_.find(std::make_tuple(static_cast<int>(PluginKind::object), kind, name));
   return it == entries_.end() ? nullptr : &it->second;
 }

@@ -1,6 +1,5 @@
-#include <chord/value.hpp>
-
 #include <cerrno>
+#include <chord/value.hpp>
 #include <cmath>
 #include <cstdlib>
 
@@ -39,7 +38,8 @@ Value Value::map(std::vector<std::pair<std::string, Value>> entries, SourceMark 
 }
 
 double Value::as_real(const std::string& entity) const {
-  if (kind_ != Kind::scalar) throw InputError(mark_, entity, "expected a number, found " + render());
+  if (kind_ != Kind::scalar)
+    throw InputError(mark_, entity, "expected a number, found " + render());
   const char* begin = text_.c_str();
   char* end = nullptr;
   errno = 0;

@@ -2,18 +2,16 @@
 /// \file context.hpp
 /// What a plugin factory may ask of the model while it builds an object.
 
+#include <Eigen/Core>
 #include <chord/errors.hpp>
 #include <chord/material.hpp>
 #include <chord/params.hpp>
 #include <chord/section.hpp>
 #include <chord/value.hpp>
-
-#include <Eigen/Core>
-
 #include <functional>
-#include <typeinfo>
 #include <memory>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 namespace chord {

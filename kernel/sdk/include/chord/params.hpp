@@ -5,7 +5,6 @@
 /// The kernel validates run-file entries against the schema and `chord describe` prints it.
 
 #include <chord/value.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,7 +44,7 @@ struct ParamSpec {
   std::vector<std::string> allowed;  ///< allowed values for strings (empty = any)
   std::optional<double> min;         ///< inclusive bounds for numbers
   std::optional<double> max;
-  bool min_exclusive = false;        ///< true: value must be > min (e.g. lengths, moduli)
+  bool min_exclusive = false;  ///< true: value must be > min (e.g. lengths, moduli)
   std::string kind;  ///< object, objects, object_map: the registered kind ("material", ...)
 };
 
@@ -59,8 +58,8 @@ class ParamSchema {
   ParamSchema& optional_no_default(std::string name, ParamType type, std::string description);
   /// Constraints on the last declared parameter.
   ParamSchema& allowed(std::vector<std::string> values);
-  ParamSchema& positive();          ///< > 0
-  ParamSchema& non_negative();      ///< >= 0
+  ParamSchema& positive();      ///< > 0
+  ParamSchema& non_negative();  ///< >= 0
   ParamSchema& range(double lo, double hi);
   /// The registered kind of a nested-object parameter (object, objects, object_map).
   ParamSchema& of_kind(std::string kind);

@@ -14,8 +14,8 @@
 
 #define CHORD_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
-#define CHORD_PLUGIN(register_function)                                                   \
-  CHORD_PLUGIN_EXPORT const char* chord_plugin_abi_tag() { return CHORD_ABI_TAG; }       \
-  CHORD_PLUGIN_EXPORT void chord_plugin_register(chord::Registry& registry) {           \
-    register_function(registry);                                                          \
+#define CHORD_PLUGIN(register_function)                                            \
+  CHORD_PLUGIN_EXPORT const char* chord_plugin_abi_tag() { return CHORD_ABI_TAG; } \
+  CHORD_PLUGIN_EXPORT void chord_plugin_register(chord::Registry& registry) {      \
+    register_function(registry);                                                   \
   }

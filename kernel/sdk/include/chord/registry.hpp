@@ -13,10 +13,10 @@
 #include <chord/section.hpp>
 #include <functional>
 #include <map>
-#include <tuple>
-#include <typeinfo>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <typeinfo>
 #include <variant>
 #include <vector>
 
@@ -51,13 +51,13 @@ struct RegistryEntry {
   PluginKind kind = PluginKind::element;
   std::string description;
   ParamSchema schema;
-  std::string library;  ///< path of the library that registered it
-  ElementShape shape;   ///< elements only
+  std::string library;      ///< path of the library that registered it
+  ElementShape shape;       ///< elements only
   std::string object_kind;  ///< objects only: the plugin-defined kind ("joint_curve")
   std::string interface;    ///< objects only: typeid name of the kind's interface class
   bool is_default = false;  ///< the kind's default (integrator, solver), declared by its plugin
-  std::variant<ElementFactory, MaterialFactory, SectionFactory, IntegratorFactory,
-               ObjectFactory, SolverFactory>
+  std::variant<ElementFactory, MaterialFactory, SectionFactory, IntegratorFactory, ObjectFactory,
+               SolverFactory>
       factory;
   /// "element", ..., or the object kind as the engineer reads it ("joint curve").
   std::string kind_name() const;
@@ -77,11 +77,10 @@ class Registry {
   /// std::shared_ptr to `Interface` (the class the kind's users build it as, with
   /// ElementContext::build<Interface>).
   template <class Interface, class Factory>
-  void add_object(std::string kind, std::string name, std::string description,
-                  ParamSchema schema, Factory factory) {
-    add_object(std::move(kind), typeid(Interface).name(), std::move(name),
-               std::move(description), std::move(schema),
-               [factory](const ParamSet& params) -> std::shared_ptr<void> {
+  void add_object(std::string kind, std::string name, std::string description, ParamSchema schema,
+                  Factory factory) {
+    add_object(std::move(kind), typeid(Interface).name(), std::move(name), std::move(description),
+               std::move(schema), [factory](const ParamSet& params) -> std::shared_ptr<void> {
                  std::shared_ptr<Interface> made = factory(params);
                  return made;
                });

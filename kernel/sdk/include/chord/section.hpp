@@ -4,7 +4,6 @@
 /// (area and position) for elements that integrate a uniaxial law over the section.
 
 #include <chord/material.hpp>
-
 #include <memory>
 #include <vector>
 

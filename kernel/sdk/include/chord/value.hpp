@@ -4,7 +4,6 @@
 /// so plugins never depend on the YAML library.
 
 #include <chord/errors.hpp>
-
 #include <map>
 #include <memory>
 #include <string>

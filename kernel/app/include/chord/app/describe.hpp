@@ -4,7 +4,6 @@
 
 #include <chord/params.hpp>
 #include <chord/registry.hpp>
-
 #include <ostream>
 #include <string>
 

@@ -6,7 +6,6 @@
 #include <chord/core/model.hpp>
 #include <chord/registry.hpp>
 #include <chord/value.hpp>
-
 #include <string>
 #include <vector>
 

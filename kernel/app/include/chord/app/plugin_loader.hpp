@@ -5,7 +5,6 @@
 /// it (their code lives in the libraries).
 
 #include <chord/registry.hpp>
-
 #include <filesystem>
 #include <memory>
 #include <string>

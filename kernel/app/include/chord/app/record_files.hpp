@@ -4,7 +4,6 @@
 
 #include <chord/core/curve.hpp>
 #include <chord/errors.hpp>
-
 #include <istream>
 #include <string>
 

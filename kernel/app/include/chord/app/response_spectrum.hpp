@@ -8,7 +8,6 @@
 #include <chord/core/curve.hpp>
 #include <chord/integrator.hpp>
 #include <chord/registry.hpp>
-
 #include <memory>
 
 namespace chord {
@@ -24,8 +23,7 @@ double spectral_acceleration(const Curve& ground, double period, double damping,
 
 /// The integrator its plugin declared the default, with its default parameters; throws
 /// InputError (at `mark`, naming `entity`) when no plugin declares one.
-std::unique_ptr<TimeIntegrator> default_integrator(const Registry& registry,
-                                                   const SourceMark& mark,
+std::unique_ptr<TimeIntegrator> default_integrator(const Registry& registry, const SourceMark& mark,
                                                    const std::string& entity);
 
 /// max |a_g| over the curve's times up to `until` (the whole record when until <= 0).

@@ -6,8 +6,8 @@
 /// (vtk_output.hpp) follow the same rule.
 
 #include <chord/app/progress.hpp>
-#include <chord/core/run_record.hpp>
 #include <chord/app/vtk_output.hpp>
+#include <chord/core/run_record.hpp>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

@@ -5,8 +5,8 @@
 
 #include <chord/app/checkpoint.hpp>
 #include <chord/app/plugin_loader.hpp>
-#include <chord/registry.hpp>
 #include <chord/app/results.hpp>
+#include <chord/registry.hpp>
 #include <chord/value.hpp>
 #include <filesystem>
 #include <string>

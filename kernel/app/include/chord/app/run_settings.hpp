@@ -3,8 +3,8 @@
 /// The analysis and output parts of a run file, validated against the model.
 
 #include <chord/core/analysis_settings.hpp>
-#include <chord/errors.hpp>
 #include <chord/core/model.hpp>
+#include <chord/errors.hpp>
 #include <chord/params.hpp>
 #include <chord/registry.hpp>
 #include <chord/value.hpp>

@@ -10,9 +10,9 @@
 /// (Element::deflected_shape). Points are the initial coordinates and `displacement` moves
 /// them to the committed state (ParaView: Warp By Vector, scale 1 = true shape).
 
+#include <chord/core/model.hpp>
 #include <chord/core/run_record.hpp>
 #include <chord/element.hpp>
-#include <chord/core/model.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>

@@ -3,7 +3,6 @@
 /// Reads a YAML run file into a Value tree that keeps each node's file:line:column.
 
 #include <chord/value.hpp>
-
 #include <string>
 
 namespace chord {

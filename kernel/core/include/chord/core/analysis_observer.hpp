@@ -8,7 +8,6 @@
 #include <chord/core/model.hpp>
 #include <chord/core/run_record.hpp>
 #include <chord/core/structure_state.hpp>
-
 #include <string>
 
 namespace chord {
@@ -22,8 +21,8 @@ class AnalysisObserver {
   /// A line for the run's log only (detail: iterations, events, step reductions).
   virtual void note(const std::string& line) = 0;
   /// The initial state (step 0) before the first step.
-  virtual void initial_state(const HistoryRow& row, const Model& model,
-                             const StructureState& state, bool dynamic) = 0;
+  virtual void initial_state(const HistoryRow& row, const Model& model, const StructureState& state,
+                             bool dynamic) = 0;
   /// A converged, committed step.
   virtual void converged_step(HistoryRow& row, const Model& model, const StructureState& state,
                               bool dynamic) = 0;

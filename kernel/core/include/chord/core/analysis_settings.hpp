@@ -9,7 +9,6 @@
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
 #include <chord/registry.hpp>
-
 #include <map>
 #include <string>
 #include <vector>

@@ -4,9 +4,9 @@
 /// global forces and tangent; forces are summed into the structure resistance, tangents are
 /// kept per element for the frontal solver, which assembles them in the element order.
 
+#include <chord/core/model.hpp>
 #include <chord/element.hpp>
 #include <chord/integrator.hpp>
-#include <chord/core/model.hpp>
 #include <vector>
 
 namespace chord {

@@ -5,7 +5,6 @@
 /// styles, or a plain two-column file), with a scale factor.
 
 #include <chord/errors.hpp>
-
 #include <string>
 #include <vector>
 

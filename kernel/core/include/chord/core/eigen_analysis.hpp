@@ -8,7 +8,6 @@
 #include <chord/core/analysis_settings.hpp>
 #include <chord/core/model.hpp>
 #include <chord/core/run_record.hpp>
-
 #include <vector>
 
 namespace chord {

@@ -16,7 +16,6 @@
 #include <chord/core/step_reduction.hpp>
 #include <chord/core/structure_state.hpp>
 #include <chord/state_archive.hpp>
-
 #include <optional>
 #include <string>
 

@@ -8,7 +8,6 @@
 #include <chord/core/newton_iteration.hpp>
 #include <chord/core/run_record.hpp>
 #include <chord/core/structure_state.hpp>
-
 #include <vector>
 
 namespace chord {

@@ -9,13 +9,12 @@
 /// For checkpoints it keeps a journal: what each refinement read (the parent's state at its
 /// converged trial, the node values), so that a resumed run grows the same mesh.
 
+#include <Eigen/Core>
+#include <array>
 #include <chord/core/model.hpp>
 #include <chord/core/newton_iteration.hpp>
 #include <chord/core/structure_state.hpp>
 #include <chord/state_archive.hpp>
-
-#include <Eigen/Core>
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>

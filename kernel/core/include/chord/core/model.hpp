@@ -5,13 +5,11 @@
 /// (node · freedoms_per_node + local), so nodes added during the analysis (subdivision)
 /// extend the numbering without renumbering the rest.
 
+#include <Eigen/Core>
 #include <chord/element.hpp>
 #include <chord/errors.hpp>
 #include <chord/material.hpp>
 #include <chord/section.hpp>
-
-#include <Eigen/Core>
-
 #include <map>
 #include <memory>
 #include <string>

@@ -12,7 +12,6 @@
 #include <chord/core/solution_refinement.hpp>
 #include <chord/core/structure_state.hpp>
 #include <chord/linear_solver.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>

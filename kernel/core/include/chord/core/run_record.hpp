@@ -5,7 +5,6 @@
 /// (history.csv, summary.json, the progress display, ParaView files).
 
 #include <chord/element.hpp>
-
 #include <map>
 #include <string>
 #include <vector>

@@ -13,7 +13,7 @@ namespace chord {
 
 /// Runs the analysis, reporting to `observer` as it goes (and resuming from its checkpoint
 /// when it has one); fills `summary` (status, message, counts).
-void run_static_analysis(Model& model, const AnalysisSettings& settings,
-                         AnalysisObserver& observer, RunSummary& summary);
+void run_static_analysis(Model& model, const AnalysisSettings& settings, AnalysisObserver& observer,
+                         RunSummary& summary);
 
 }  // namespace chord

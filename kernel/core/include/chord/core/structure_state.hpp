@@ -16,12 +16,12 @@ struct LoadPattern {
 };
 
 struct StructureState {
-  Vector U, Uc;          ///< displacements: trial, committed
-  Vector V, A, Vc, Ac;   ///< velocities and accelerations: trial, committed (dynamic)
-  double lambda = 0.0;   ///< load factor, trial
-  double lambda_c = 0.0; ///< load factor, committed
+  Vector U, Uc;                    ///< displacements: trial, committed
+  Vector V, A, Vc, Ac;             ///< velocities and accelerations: trial, committed (dynamic)
+  double lambda = 0.0;             ///< load factor, trial
+  double lambda_c = 0.0;           ///< load factor, committed
   ForceFamilies forces, forces_c;  ///< resistance by family: trial, committed
-  Vector Fc;             ///< committed resistance (reactions at restrained freedoms)
+  Vector Fc;                       ///< committed resistance (reactions at restrained freedoms)
   LoadPattern load;
 
   /// Everything zero for `freedoms` freedoms.
