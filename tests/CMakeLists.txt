@@ -4,14 +4,14 @@
 # RefinementContext for the subdividing elements (<chord_test/fake_refinement_context.hpp>).
 add_library(chord_test_support INTERFACE)
 target_include_directories(chord_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
-target_link_libraries(chord_test_support INTERFACE chord_kernel)
+target_link_libraries(chord_test_support INTERFACE chord_sdk)
 
 # Unit tests of the kernel itself: one executable of all tests/unit/*.cpp. The plugins'
 # unit tests are in each plugin's tests/ folder (plugins/CMakeLists.txt). The frontal solver
 # is checked against the sparse solver plugin: its object library is linked.
 file(GLOB CHORD_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(chord_unit_tests ${CHORD_UNIT_TESTS})
-target_link_libraries(chord_unit_tests PRIVATE chord_kernel chord_solvers_objects chord_warnings
+target_link_libraries(chord_unit_tests PRIVATE chord_app chord_solvers_objects chord_warnings
                                                GTest::gtest_main)
 target_compile_definitions(chord_unit_tests PRIVATE
   CHORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHORD_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -4,7 +4,7 @@
 # visibility like the plugins) linked into the three plugin libraries.
 add_library(chord_time_schemes STATIC src/newmark_scheme.cpp)
 target_include_directories(chord_time_schemes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(chord_time_schemes PUBLIC chord_kernel PRIVATE chord_warnings)
+target_link_libraries(chord_time_schemes PUBLIC chord_sdk PRIVATE chord_warnings)
 set_target_properties(chord_time_schemes PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

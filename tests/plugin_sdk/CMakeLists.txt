@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(user_plugins LANGUAGES CXX)
 find_package(chord REQUIRED)
-# A truss bar from the plugin SDK alone (chord::kernel).
+# A truss bar from the plugin SDK alone (chord::sdk).
 chord_add_plugin(user_truss SOURCES user_truss.cpp)
 # A beam element from chord::beam's BeamElement2d and a user law.
 chord_add_plugin(user_beam SOURCES user_beam.cpp LIBRARIES chord::beam)

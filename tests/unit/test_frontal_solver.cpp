@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include <chord/core/element_ordering.hpp>
+#include <chord/core/frontal_solver.hpp>
+#include <chord/core/solution_refinement.hpp>
 #include <chord_solvers/sparse_solver.hpp>
-#include "chord/element_ordering.hpp"
-#include "chord/frontal_solver.hpp"
-#include "chord/solution_refinement.hpp"
 
 namespace {
 
