@@ -12,20 +12,18 @@
 # --- plugin SDK ----------------------------------------------------------------------------
 file(GLOB CHORD_SDK_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/chord/*.hpp")
 file(GLOB CHORD_SDK_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sdk/src/*.cpp")
-# The ABI tag a plugin must match (chord/version.hpp): a hash of the SDK headers, taken here
-# at configure time (a header change re-runs it), joined at compile time by the compiler's
-# version, Eigen's alignment and the sanitizer build.
-list(SORT CHORD_SDK_HEADERS)
-set(_chord_sdk_text "")
-foreach(header IN LISTS CHORD_SDK_HEADERS)
-  file(SHA256 "${header}" _chord_header_hash)
-  get_filename_component(_chord_header_name "${header}" NAME)
-  string(APPEND _chord_sdk_text "${_chord_header_name}:${_chord_header_hash}\n")
-endforeach()
-string(SHA256 _chord_sdk_hash "${_chord_sdk_text}")
-string(SUBSTRING "${_chord_sdk_hash}" 0 16 CHORD_SDK_HASH)
+# The ABI tag a plugin must match (chord/version.hpp): a hash of the SDK headers, generated
+# at build time whenever one of them changes (sdk/abi_tag.cmake), joined at compile time by
+# the compiler's version, Eigen's alignment and the sanitizer build.
 set(CHORD_SDK_GENERATED "${CMAKE_CURRENT_BINARY_DIR}/sdk/include")
-configure_file(sdk/abi_tag.hpp.in "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp" @ONLY)
+set(CHORD_ABI_HEADER "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp")
+add_custom_command(OUTPUT "${CHORD_ABI_HEADER}"
+  COMMAND ${CMAKE_COMMAND} "-DHEADERS=${CHORD_SDK_HEADERS}"
+          "-DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/sdk/abi_tag.hpp.in" "-DOUT=${CHORD_ABI_HEADER}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/sdk/abi_tag.cmake"
+  DEPENDS ${CHORD_SDK_HEADERS} sdk/abi_tag.cmake sdk/abi_tag.hpp.in
+  COMMENT "ABI tag of the plugin SDK" VERBATIM)
+add_custom_target(chord_abi_tag DEPENDS "${CHORD_ABI_HEADER}")
 
 add_library(chord_sdk SHARED ${CHORD_SDK_SOURCES})
 add_library(chord::sdk ALIAS chord_sdk)
@@ -34,6 +32,7 @@ target_include_directories(chord_sdk PUBLIC
   $<BUILD_INTERFACE:${CHORD_SDK_GENERATED}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings)
+add_dependencies(chord_sdk chord_abi_tag)
 if(CHORD_SANITIZE)
   # Plugins built against an installed sanitizer SDK get the same flags (same ABI).
   target_compile_options(chord_sdk INTERFACE $<INSTALL_INTERFACE:${CHORD_SANITIZE_FLAGS}>)

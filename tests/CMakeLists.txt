@@ -25,6 +25,10 @@ endif()
 add_test(NAME plugin_sdk.out_of_tree_plugin
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_sdk/run_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/plugin_sdk_work)
+# An out-of-tree element whose parameter is a list of registered materials (nested objects).
+add_test(NAME plugin_sdk.nested_materials
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plugin_nested/run_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/plugin_nested_work)
 
 # Fuzz targets: replayed over a seed corpus in ctest; libFuzzer executables with CHORD_FUZZ=ON.
 add_subdirectory(fuzz)
