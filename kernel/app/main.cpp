@@ -43,7 +43,7 @@ void usage(std::ostream& out) {
          "stage, curve, solution, output)\n"
          "  chord reference                             every name's parameters as Markdown\n\n"
          "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
-         "4 internal error\n";
+         "4 internal error, 5 results could not be written (disk full, file size limit)\n";
 }
 
 struct Options {
@@ -232,6 +232,12 @@ int main(int argc, char** argv) {
   } catch (const PluginError& e) {
     std::cerr << "plugin error: " << e.what() << "\n";
     return exit_plugin;
+  } catch (const OutputFolderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << " — the results are incomplete\n";
+    return exit_output_failed;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_internal;

@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <chord/checkpoint.hpp>
+#include <chord/output_file.hpp>
 #include <chord/version.hpp>
 #include <cstdint>
 #include <cstring>
@@ -31,8 +32,7 @@ void write_all(int fd, const std::string& bytes, const std::filesystem::path& pa
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0)
-      throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(errno));
+    if (n <= 0) throw OutputError(write_failure(path, n < 0 ? errno : ENOSPC));
     done += static_cast<std::size_t>(n);
   }
 }
@@ -56,11 +56,10 @@ void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& 
   const std::filesystem::path path = checkpoint_path(directory);
   const std::filesystem::path tmp = directory / "checkpoint.bin.tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw std::runtime_error("cannot write '" + tmp.string() + "': " + std::strerror(errno));
+  if (fd < 0) throw OutputError(write_failure(tmp, errno));
   try {
     write_all(fd, bytes, tmp);
-    if (::fsync(fd) != 0) throw std::runtime_error("cannot flush '" + tmp.string() + "' to disk");
+    if (::fsync(fd) != 0) throw OutputError(write_failure(tmp, errno));
   } catch (...) {
     ::close(fd);
     throw;
@@ -68,7 +67,7 @@ void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& 
   ::close(fd);
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);  // atomic on POSIX file systems
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "': " + ec.message());
+  if (ec) throw OutputError("cannot rename '" + tmp.string() + "': " + ec.message());
   const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {  // the rename itself to disk
     ::fsync(dir);

@@ -1,9 +1,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cerrno>
 #include <chord/assembler.hpp>
 #include <chord/eigen_analysis.hpp>
 #include <chord/equilibrium.hpp>
 #include <chord/initial_loads.hpp>
+#include <chord/output_file.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -116,6 +118,10 @@ void run_eigen_analysis(Model& model, const RunSettings& settings, ResultsWriter
     results.log("mode " + std::to_string(found) + ": omega " + std::to_string(omega) +
                 " rad/s, period " + std::to_string(1.0 / frequency) + " s");
   }
+  modes.flush();
+  shapes.flush();
+  if (!modes) throw OutputError(write_failure(results.directory() / "modes.csv", errno));
+  if (!shapes) throw OutputError(write_failure(results.directory() / "mode_shapes.csv", errno));
   if (found == 0) {
     summary.status = "stopped";
     summary.message = "no mass: add lumped_mass or cubic_mass elements for an eigen analysis";

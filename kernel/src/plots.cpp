@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <chord/output_file.hpp>
 #include <chord/plots.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -337,12 +338,9 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
     outcome.message = "cannot create " + folder.string() + ": " + ec.message();
     return outcome;
   }
-  for (const auto& [path, text] : data) std::ofstream(path) << text;
+  for (const auto& [path, text] : data) write_file_atomically(path, text);
   const std::filesystem::path script = folder / "plots.gp";
-  {
-    std::ofstream out(script);
-    out << gp.str();
-  }
+  write_file_atomically(script, gp.str());
   for (const auto& f : outcome.files) std::filesystem::remove(f, ec);
   if (!run_gnuplot(gnuplot, script, folder / "gnuplot.log", outcome.message)) return outcome;
   for (const auto& f : outcome.files)

@@ -55,16 +55,20 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory,
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec)
-    throw std::runtime_error("cannot create results folder '" + directory_.string() +
-                             "': " + ec.message());
-  history_.open(directory_ / "history.csv");
-  progress_.open(directory_ / "progress.log");
-  if (!history_ || !progress_)
-    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
-  history_ << "step,phase,time,load_factor,level,iterations,norm";
-  for (const auto& n : track_names) history_ << ',' << n;
-  history_ << '\n';
-  history_.flush();
+    throw OutputFolderError("cannot create the results folder '" + directory_.string() +
+                            "': " + ec.message());
+  try {
+    history_ = OutputFile(directory_ / "history.csv", OutputFile::Mode::truncate);
+    progress_ = OutputFile(directory_ / "progress.log", OutputFile::Mode::truncate);
+  } catch (const OutputError& e) {
+    throw OutputFolderError(std::string(e.what()) + " (the results folder is not usable)");
+  }
+  // A summary or report of an earlier run in this folder would describe this one.
+  for (const char* stale : {"summary.json", "report.md"})
+    std::filesystem::remove(directory_ / stale, ec);
+  std::string header = "step,phase,time,load_factor,level,iterations,norm";
+  for (const auto& n : track_names) header += ',' + n;
+  history_.write(header + '\n');
 }
 
 ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
@@ -73,7 +77,7 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
       quiet_(quiet),
       display_(std::cout, ProgressDisplay::mode_for_stdout(quiet)),
       resumed_(at) {
-  auto cut = [&](const char* name, std::uint64_t bytes, std::ofstream& stream) {
+  auto cut = [&](const char* name, std::uint64_t bytes, OutputFile& stream) {
     const std::filesystem::path path = directory_ / name;
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
@@ -83,19 +87,14 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
                                " bytes)");
     std::filesystem::resize_file(path, bytes, ec);
     if (ec) throw std::runtime_error("cannot resume: cannot cut back '" + path.string() + "'");
-    stream.open(path, std::ios::app);
-    if (!stream) throw std::runtime_error("cannot write '" + path.string() + "'");
+    stream = OutputFile(path, OutputFile::Mode::append);
   };
   cut("history.csv", at.history_bytes, history_);
   cut("progress.log", at.progress_bytes, progress_);
 }
 
 ResultsCheckpoint ResultsWriter::checkpoint() {
-  history_.flush();
-  progress_.flush();
-  ResultsCheckpoint at;
-  if (!history_ || !progress_)
-    throw std::runtime_error("cannot write in results folder '" + directory_.string() + "'");
+  ResultsCheckpoint at;  // every write went through at once (output_file.hpp)
   at.history_bytes = std::filesystem::file_size(directory_ / "history.csv");
   at.progress_bytes = std::filesystem::file_size(directory_ / "progress.log");
   if (vtk_) {
@@ -106,12 +105,13 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
 }
 
 void ResultsWriter::write_step(const HistoryRow& row) {
-  history_ << row.step << ',' << row.phase << ',' << number(row.time) << ','
-           << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level
-           << ',' << row.iterations << ',' << number(row.norm);
-  for (double x : row.tracked) history_ << ',' << number(x);
-  history_ << '\n';
-  history_.flush();
+  std::ostringstream line;
+  line << row.step << ',' << row.phase << ',' << number(row.time) << ','
+       << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level << ','
+       << row.iterations << ',' << number(row.norm);
+  for (double x : row.tracked) line << ',' << number(x);
+  line << '\n';
+  history_.write(line.str());
 }
 
 void ResultsWriter::enable_vtk(int every, int segments) {
@@ -140,10 +140,7 @@ void ResultsWriter::log(const std::string& line) {
   display_.resume();
 }
 
-void ResultsWriter::log_file_only(const std::string& line) {
-  progress_ << line << '\n';
-  progress_.flush();
-}
+void ResultsWriter::log_file_only(const std::string& line) { progress_.write(line + '\n'); }
 
 void ResultsWriter::write_summary(const RunSummary& s) {
   std::ostringstream os;
@@ -167,13 +164,7 @@ void ResultsWriter::write_summary(const RunSummary& s) {
      << "  \"subdivisions\": " << s.subdivisions << ",\n"
      << "  \"nodes\": " << s.nodes << ",\n"
      << "  \"wall_seconds\": " << number(s.wall_seconds) << "\n}\n";
-  const auto tmp = directory_ / "summary.json.tmp";
-  {
-    std::ofstream out(tmp);
-    out << os.str();
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, directory_ / "summary.json", ec);
+  write_file_atomically(directory_ / "summary.json", os.str());
 }
 
 }  // namespace chord

@@ -42,6 +42,8 @@ void look_at_results(const std::string& file, const RunSettings& settings, Resul
                      const RunSummary& summary, const std::map<std::string, int>& at_start) {
   try {
     write_plots_and_report(file, settings, results, summary, at_start);
+  } catch (const OutputError&) {  // a file that cannot be written ends the run (defect 1)
+    throw;
   } catch (const std::exception& e) {  // the analysis results are written: keep its exit code
     results.log("plots/report failed: " + std::string(e.what()));
   }
@@ -182,29 +184,48 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     results.write_summary(summary);
     if (summary_out) *summary_out = summary;
   };
-  try {
-    if (settings.type == "static")
-      run_static_analysis(model, settings, results, summary, checkpoints);
-    else if (settings.type == "eigen")
-      run_eigen_analysis(model, settings, results, summary);
-    else
-      run_time_history(model, settings, results, summary, checkpoints);
-  } catch (const std::exception& e) {
+  // A result file that cannot be written (disk full, size limit, folder removed) ends the
+  // run: summary.json says "failed" with the file and the reason when it can still be
+  // written, and the error goes on to the command line (exit_output_failed).
+  auto output_failed = [&](const OutputError& e) {
     summary.status = "failed";
     summary.message = e.what();
     results.finish_progress(false);
-    results.log("analysis failed: " + summary.message);
+    try {
+      finish();
+    } catch (const OutputError&) {  // the disk is full: the command line still says why
+    }
+  };
+  try {
+    try {
+      if (settings.type == "static")
+        run_static_analysis(model, settings, results, summary, checkpoints);
+      else if (settings.type == "eigen")
+        run_eigen_analysis(model, settings, results, summary);
+      else
+        run_time_history(model, settings, results, summary, checkpoints);
+    } catch (const OutputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      summary.status = "failed";
+      summary.message = e.what();
+      results.finish_progress(false);
+      results.log("analysis failed: " + summary.message);
+      finish();
+      if (look) look_at_results(file, settings, results, summary, elements_at_start);
+      return exit_internal;
+    }
     finish();
+    checkpoints.remove();  // the run ended: nothing to resume
+    results.finish_progress(summary.status == "completed");
+    results.log("status: " + summary.status + " — " + summary.message + " (" +
+                std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
+                " iterations, " + std::to_string(summary.wall_seconds) + " s)");
     if (look) look_at_results(file, settings, results, summary, elements_at_start);
-    return exit_internal;
+  } catch (const OutputError& e) {
+    output_failed(e);
+    throw;
   }
-  finish();
-  checkpoints.remove();  // the run ended: nothing to resume
-  results.finish_progress(summary.status == "completed");
-  results.log("status: " + summary.status + " — " + summary.message + " (" +
-              std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
-              " iterations, " + std::to_string(summary.wall_seconds) + " s)");
-  if (look) look_at_results(file, settings, results, summary, elements_at_start);
   return summary.status == "completed" ? exit_success : exit_stopped;
 }
 

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <chord/output_file.hpp>
 #include <chord/run_report.hpp>
 #include <fstream>
 #include <iomanip>
@@ -109,12 +110,7 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   md << "```\n";
 
   const std::filesystem::path path = directory / "report.md";
-  const std::filesystem::path tmp = directory / "report.md.tmp";
-  {
-    std::ofstream out(tmp);
-    out << md.str();
-  }
-  std::filesystem::rename(tmp, path, ec);
+  write_file_atomically(path, md.str());
   return path;
 }
 

@@ -1,3 +1,5 @@
+#include <cerrno>
+#include <chord/output_file.hpp>
 #include <chord/vtk_output.hpp>
 #include <cmath>
 #include <cstdio>
@@ -108,9 +110,7 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
       segments_(std::max(1, segments)) {
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
-  if (ec)
-    throw std::runtime_error("cannot create VTK folder '" + folder_.string() +
-                             "': " + ec.message());
+  if (ec) throw OutputError("cannot create VTK folder '" + folder_.string() + "': " + ec.message());
   // Files of an earlier run with the same name would look like part of this series.
   if (remove_old)
     for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
@@ -134,9 +134,10 @@ void VtkSeries::restore(const std::string& text, int files) {
       text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
     throw std::runtime_error("checkpoint: the saved ParaView collection is not complete");
   collection_file_.open(collection_, std::ios::out | std::ios::trunc);
-  if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");
+  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
   collection_file_ << text;
   collection_file_.flush();
+  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
   closing_at_ = static_cast<std::streamoff>(text.size() - closing.size());
 }
 
@@ -150,7 +151,7 @@ std::string VtkSeries::collection_text() const {
 
 void VtkSeries::open_collection() {
   collection_file_.open(collection_, std::ios::out | std::ios::trunc);
-  if (!collection_file_) throw std::runtime_error("cannot write '" + collection_.string() + "'");
+  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
   collection_file_ << "<?xml version=\"1.0\"?>\n"
                    << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
                    << "  <Collection>\n";
@@ -160,6 +161,7 @@ void VtkSeries::open_collection() {
 void VtkSeries::write_closing() {
   collection_file_ << "  </Collection>\n</VTKFile>\n";
   collection_file_.flush();
+  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
 }
 
 std::filesystem::path VtkSeries::write(const Model& model, long index, double time_value,
@@ -282,11 +284,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
     for (int t : cell_types) os << t << ' ';
     os << "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
        << "</VTKFile>\n";
-    std::ofstream out(path, std::ios::binary);
-    const std::string text = os.str();
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+    OutputFile(path, OutputFile::Mode::truncate).write(os.str());
   }
   // The new entry goes over the closing tags, which follow it again: the collection is a
   // complete file after every state.

@@ -5,6 +5,7 @@
 /// was already computed. Only committed (equilibrium) states are written. ParaView files
 /// (vtk_output.hpp) follow the same rule.
 
+#include <chord/output_file.hpp>
 #include <chord/progress.hpp>
 #include <chord/vtk_output.hpp>
 #include <cstdint>
@@ -68,7 +69,8 @@ struct ResultsCheckpoint {
 
 class ResultsWriter {
  public:
-  /// Creates the folder and opens the files; throws std::runtime_error when it cannot.
+  /// Creates the folder and opens the files; throws OutputFolderError when it cannot. Every
+  /// later write is checked: a failure throws OutputError naming the file and the reason.
   ResultsWriter(std::filesystem::path directory, const std::vector<std::string>& track_names,
                 bool quiet);
   /// Reopen the folder of a run resumed from a checkpoint: history.csv and progress.log are
@@ -104,8 +106,8 @@ class ResultsWriter {
 
  private:
   std::filesystem::path directory_;
-  std::ofstream history_;
-  std::ofstream progress_;
+  OutputFile history_;
+  OutputFile progress_;
   bool quiet_;
   ProgressDisplay display_;
   std::unique_ptr<VtkSeries> vtk_;

@@ -1,0 +1,77 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chord/output_file.hpp>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+
+namespace chord {
+
+std::string write_failure(const std::filesystem::path& path, int err) {
+  return "cannot write '" + path.string() + "': " + std::strerror(err);
+}
+
+OutputFile::OutputFile(const std::filesystem::path& path, Mode mode) : path_(path) {
+  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::append ? O_APPEND : O_TRUNC);
+  fd_ = ::open(path.c_str(), flags, 0644);
+  if (fd_ < 0) throw OutputError(write_failure(path, errno));
+}
+
+OutputFile::OutputFile(OutputFile&& other) noexcept
+    : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)) {}
+
+OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    path_ = std::move(other.path_);
+    fd_ = std::exchange(other.fd_, -1);
+  }
+  return *this;
+}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void OutputFile::write(const std::string& bytes) {
+  if (fd_ < 0) throw OutputError(write_failure(path_, EBADF));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw OutputError(write_failure(path_, n < 0 ? errno : ENOSPC));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void OutputFile::close() {
+  if (fd_ < 0) return;
+  const int fd = std::exchange(fd_, -1);
+  const bool synced = ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: no fsync (a pipe)
+  const int err = errno;
+  if (::close(fd) != 0 && synced) throw OutputError(write_failure(path_, errno));
+  if (!synced) throw OutputError(write_failure(path_, err));
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  try {
+    OutputFile out(tmp, OutputFile::Mode::truncate);
+    out.write(text);
+    out.close();
+  } catch (const OutputError&) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);  // no half-written temporary left behind
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(write_failure(path, err));
+  }
+}
+
+}  // namespace chord

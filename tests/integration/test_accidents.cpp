@@ -1,0 +1,64 @@
+// Accidents a user has (issue 20, docs/robustness.md "Accidents"): a disk that fills, a
+// leftover folder, a second terminal, an edited record. A run either finishes with complete,
+// consistent files or says clearly that it did not.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "accident_helpers.hpp"
+
+using namespace chord_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const no_pictures =
+    "output:\n  vtk: false\n  plots: false\n  report: false\n  track:\n"
+    "    - {node: 2, dof: uy}\n    - {velocity: {node: 2, dof: uy}}";
+
+}  // namespace
+
+// Defect 1: 1000 steps of history.csv need about 60 kB; a 20 kB file-size limit fills the
+// "disk" half-way. Before the fix: exit 0, "status: completed", history.csv cut mid-line.
+TEST(Accidents, FullDiskEndsTheRunNamingTheFileNeverCompleted) {
+  const std::string file =
+      config_copy("configs/dynamic/cantilever_tip_mass.yaml", "accident_full.yaml", no_pictures);
+  const std::string out = output_path("accident_full");
+  fs::remove_all(out);
+  const RunResult r = run_chord_args({"run", file, "--out", out}, 20000);
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  // history.csv or progress.log, whichever reaches the limit first.
+  EXPECT_NE(r.output.find("error: cannot write '" + out + "/"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("': File too large — the results are incomplete"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("status: completed"), std::string::npos) << r.output;
+  // The summary (small, written after the failure) says failed and why.
+  EXPECT_EQ(summary_field(out, "status"), "failed");
+  EXPECT_NE(summary_field(out, "message").find("cannot write '" + out), std::string::npos);
+}
+
+TEST(Accidents, FullDiskWithParaViewFilesIsNotAnInternalError) {
+  const std::string file =
+      config_copy("configs/dynamic/cantilever_tip_mass.yaml", "accident_full_vtk.yaml",
+                  "output:\n  vtk: true\n  plots: false\n  report: false");
+  const std::string out = output_path("accident_full_vtk");
+  fs::remove_all(out);
+  const RunResult r = run_chord_args({"run", file, "--out", out}, 3000);
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_NE(r.output.find("cannot write '" + out), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+}
+
+TEST(Accidents, UnusableOutputFolderIsBadInputWithThePath) {
+  const std::string file =
+      config_copy("configs/dynamic/cantilever_tip_mass.yaml", "accident_folder.yaml", no_pictures);
+  const std::string plain = write_file("accident_a_file.txt", "not a folder\n");
+  for (const std::string& out : {plain + "/results", std::string("/proc/chord_results")}) {
+    const RunResult r = run_chord_args({"run", file, "--out", out});
+    EXPECT_EQ(r.exit_code, 2) << out << "\n" << r.output;
+    EXPECT_NE(r.output.find("'" + out + "'"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  }
+}
