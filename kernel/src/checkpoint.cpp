@@ -75,6 +75,17 @@ void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& 
   }
 }
 
+void discard_checkpoint(const std::filesystem::path& directory) {
+  for (const std::filesystem::path& file :
+       {checkpoint_path(directory), directory / "checkpoint.bin.tmp"}) {
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+    if (ec)
+      throw OutputFolderError("cannot remove the earlier run's checkpoint '" + file.string() +
+                              "': " + ec.message());
+  }
+}
+
 Checkpoint read_checkpoint(const std::filesystem::path& directory) {
   const std::filesystem::path path = checkpoint_path(directory);
   std::ifstream in(path, std::ios::binary);

@@ -156,6 +156,8 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
       resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
              : std::make_unique<ResultsWriter>(directory, tracks, quiet);
   ResultsWriter& results = *writer;
+  // A checkpoint left by an earlier run would continue that run over this one's files.
+  if (!resume) discard_checkpoint(directory);
   Checkpoints checkpoints(directory, header);
   if (resume) checkpoints.set_resume(*resume);
   if (settings.output.vtk && look)

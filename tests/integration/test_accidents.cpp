@@ -62,3 +62,32 @@ TEST(Accidents, UnusableOutputFolderIsBadInputWithThePath) {
     EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
   }
 }
+
+// Defect 2: a killed checkpointed run leaves checkpoint.bin; another analysis into the same
+// folder without checkpoints must make it unusable. Before the fix, `chord resume` spliced
+// the old checkpoint onto the new history (exit 0, rows of two runs mixed).
+TEST(Accidents, NewRunIntoAFolderDiscardsAnEarlierCheckpoint) {
+  const std::string out = output_path("accident_leftover");
+  fs::remove_all(out);
+  const pid_t first = start_chord({"run", long_run_file("accident_leftover_long.yaml"), "--out",
+                                   out, "--quiet", "--checkpoint-every", "50"},
+                                  output_path("accident_leftover_first.txt"));
+  ASSERT_TRUE(wait_until(first, [&] { return fs::exists(out + "/checkpoint.bin"); }));
+  ::kill(first, SIGKILL);
+  wait_chord(first);
+  ASSERT_TRUE(fs::exists(out + "/checkpoint.bin"));
+
+  const std::string other = config_copy("configs/dynamic/cantilever_tip_mass.yaml",
+                                        "accident_leftover.yaml", no_pictures);
+  const RunResult second = run_chord_args({"run", other, "--out", out, "--quiet"});
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_FALSE(fs::exists(out + "/checkpoint.bin"));
+  const std::string history = read_text(out + "/history.csv");
+
+  const RunResult resumed = run_chord_args({"resume", out, "--quiet"});
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find("no checkpoint in '" + out + "'"), std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(read_text(out + "/history.csv"), history);  // untouched
+  EXPECT_EQ(line_count(out + "/history.csv"), 1001);    // the header and the 1000 steps
+}

@@ -46,6 +46,10 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& directory);
 /// Write atomically; throws std::runtime_error when the file cannot be written.
 void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint);
 
+/// Remove RESULTS_DIR's checkpoint (and a temporary one): a new run into the folder must
+/// not be continued from an earlier run's state. OutputFolderError when it cannot.
+void discard_checkpoint(const std::filesystem::path& directory);
+
 /// Read and check (format, ABI tag of this build, checksum); throws CheckpointError.
 Checkpoint read_checkpoint(const std::filesystem::path& directory);
 
