@@ -8,6 +8,7 @@
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
 #include <chord/plugin_loader.hpp>
+#include <chord/results_lock.hpp>
 #include <chord/run_analysis.hpp>
 #include <chord/run_settings.hpp>
 #include <chord/version.hpp>
@@ -58,6 +59,10 @@ struct Options {
 /// `chord resume DIR`: the run file of DIR's checkpoint, unchanged, continued from it.
 int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
            Registry& registry) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec))
+    throw CheckpointError("'" + directory + "' is not a results folder");
+  const ResultsLock lock(directory, false);  // before reading: another process may be writing
   const Checkpoint checkpoint = read_checkpoint(directory);
   const std::string& file = checkpoint.header.run_file;
   std::ifstream in(file, std::ios::binary);
@@ -73,7 +78,7 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
   load_run_file_plugins(root, file, libraries, registry);
   return run_analysis(root, file, directory, quiet, registry, nullptr, true,
                       RunOptions{checkpoint.header.every, &checkpoint, checkpoint.header.threads,
-                                 checkpoint.header.solver});
+                                 checkpoint.header.solver, true});
 }
 
 /// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or

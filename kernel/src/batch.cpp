@@ -5,6 +5,7 @@
 
 #include <chord/batch.hpp>
 #include <chord/fragility.hpp>
+#include <chord/results_lock.hpp>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -170,6 +171,7 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
   if (out.empty()) out = plan.out;
   if (out.empty()) out = fs::path("results") / fs::path(options.plan).stem();
   fs::create_directories(out / "runs");
+  const ResultsLock lock(out);  // one batch per folder (results_lock.hpp)
 
   std::vector<std::optional<RunRecord>> earlier;
   for (const PlannedRun& run : plan.runs)

@@ -2,6 +2,7 @@
 #include <chord/eigen_analysis.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
+#include <chord/results_lock.hpp>
 #include <chord/run_analysis.hpp>
 #include <chord/run_report.hpp>
 #include <chord/run_settings.hpp>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -152,6 +154,9 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     throw InputError(SourceMark{file, 0, 0}, "checkpoint",
                      "the checkpoint is of a " + header.analysis +
                          " analysis, the run file asks for " + settings.type);
+  // One process per results folder, for the whole run (results_lock.hpp).
+  std::optional<ResultsLock> lock;
+  if (!options.folder_locked) lock.emplace(directory);
   std::unique_ptr<ResultsWriter> writer =
       resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
              : std::make_unique<ResultsWriter>(directory, tracks, quiet);

@@ -91,3 +91,41 @@ TEST(Accidents, NewRunIntoAFolderDiscardsAnEarlierCheckpoint) {
   EXPECT_EQ(read_text(out + "/history.csv"), history);  // untouched
   EXPECT_EQ(line_count(out + "/history.csv"), 1001);    // the header and the 1000 steps
 }
+
+// Defect 3: two processes on one results folder. Before the fix both ran, their rows
+// interleaved in one history.csv. Now the second stops at once, naming the folder and the
+// first process; the lock dies with the first process (SIGKILL included).
+TEST(Accidents, SecondProcessOnAResultsFolderStopsAtOnce) {
+  const std::string out = output_path("accident_two");
+  fs::remove_all(out);
+  const std::string long_file = long_run_file("accident_two_long.yaml");
+  const pid_t first =
+      start_chord({"run", long_file, "--out", out, "--quiet", "--checkpoint-every", "50"},
+                  output_path("accident_two_first.txt"));
+  ASSERT_TRUE(wait_until(first, [&] {
+    return fs::exists(out + "/checkpoint.bin") && line_count(out + "/history.csv") > 100;
+  }));
+  const std::string busy = "the results folder '" + out + "' is in use by another chord process";
+  const std::string other =
+      config_copy("configs/dynamic/cantilever_tip_mass.yaml", "accident_two.yaml", no_pictures);
+  const RunResult run = run_chord_args({"run", other, "--out", out, "--quiet"});
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(busy + " (pid " + std::to_string(first) + ")"), std::string::npos)
+      << run.output;
+  const RunResult resume = run_chord_args({"resume", out, "--quiet"});
+  EXPECT_EQ(resume.exit_code, 2) << resume.output;
+  EXPECT_NE(resume.output.find(busy), std::string::npos) << resume.output;
+  const long rows = line_count(out + "/history.csv");
+  EXPECT_GT(rows, 100);  // the first run's file was not truncated by the second
+  ::kill(first, SIGKILL);
+  wait_chord(first);
+  // Killed: the lock is gone, a resume continues (and is stopped here after some steps).
+  const pid_t resumed =
+      start_chord({"resume", out, "--quiet"}, output_path("accident_two_resume.txt"));
+  EXPECT_TRUE(wait_until(resumed, [&] { return line_count(out + "/history.csv") > rows + 10; }))
+      << read_text(output_path("accident_two_resume.txt"));
+  const RunResult third = run_chord_args({"run", other, "--out", out, "--quiet"});
+  EXPECT_EQ(third.exit_code, 2) << third.output;
+  ::kill(resumed, SIGKILL);
+  wait_chord(resumed);
+}

@@ -30,8 +30,9 @@ void load_run_file_plugins(const Value& root, const std::string& file, PluginLib
 struct RunOptions {
   int checkpoint_every = 0;
   const Checkpoint* resume = nullptr;
-  int threads = 0;     ///< > 0: analysis.solution.threads
-  std::string solver;  ///< not empty: analysis.solver {type: solver} (default parameters)
+  int threads = 0;             ///< > 0: analysis.solution.threads
+  std::string solver;          ///< not empty: analysis.solver {type: solver} (default parameters)
+  bool folder_locked = false;  ///< the caller holds the results folder's ResultsLock
 };
 
 int run_analysis(const Value& root, const std::string& file, std::filesystem::path directory,
