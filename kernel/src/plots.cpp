@@ -29,22 +29,28 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
-/// A gnuplot single-quoted string (a quote is doubled).
+// No text from a run file or a results folder reaches the script as code (issue 20, defect
+// 4): gnuplot runs in the plots folder on fixed file names (quoted() only ever quotes names
+// chord makes up), and labels are single-quoted strings — gnuplot substitutes backquotes
+// (`command`) in double-quoted strings but not in single-quoted ones — with control
+// characters (a newline would end the command) replaced by '?'.
+
+/// A gnuplot single-quoted string (a quote is doubled, control characters replaced).
 std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (char c : s) {
+    if (c == '\'')
+      out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += '?';
+    else
+      out += c;
+  }
   return out + "'";
 }
 
-/// A gnuplot double-quoted label (no escapes needed but quotes and backslashes).
-std::string label(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+/// A label (title, axis name): the same single-quoted string.
+std::string label(const std::string& s) { return quoted(s); }
 
 /// Safe file name part of a column name.
 std::string file_part(const std::string& name) {
@@ -55,22 +61,23 @@ std::string file_part(const std::string& name) {
   return out;
 }
 
-/// Emit the commands that write `body` (set labels, plot) as PNG and SVG.
-void both_formats(std::ostream& gp, const std::filesystem::path& stem, const std::string& body,
-                  std::vector<std::filesystem::path>& files) {
-  const std::filesystem::path png = stem.string() + ".png", svg = stem.string() + ".svg";
+/// Emit the commands that write `body` (set labels, plot) as PNG and SVG: `stem`.png and
+/// `stem`.svg in the plots folder (gnuplot's working directory), `stem` made by file_part.
+void both_formats(std::ostream& gp, const std::filesystem::path& folder, const std::string& stem,
+                  const std::string& body, std::vector<std::filesystem::path>& files) {
+  const std::string png = stem + ".png", svg = stem + ".svg";
   gp << "set terminal @PNG size " << kPlotWidth << "," << kPlotHeight << " noenhanced\n"
-     << "set output " << quoted(png.string()) << "\n"
+     << "set output " << quoted(png) << "\n"
      << body << "set terminal svg size " << kPlotWidth << "," << kPlotHeight
      << " noenhanced background rgb 'white'\n"
-     << "set output " << quoted(svg.string()) << "\n"
+     << "set output " << quoted(svg) << "\n"
      << body << "unset output\n\n";
-  files.push_back(png);
-  files.push_back(svg);
+  files.push_back(folder / png);
+  files.push_back(folder / svg);
 }
 
-/// Run gnuplot on `script`, its output to `log`; true on exit status 0.
-bool run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& script,
+/// Run gnuplot in `folder` on its plots.gp, its output to `log`; true on exit status 0.
+bool run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& folder,
                  const std::filesystem::path& log, std::string& message) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -78,7 +85,8 @@ bool run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::pa
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  const std::string program = gnuplot.string(), file = script.string();
+  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  const std::string program = gnuplot.string(), file = "plots.gp";
   std::vector<char*> argv{const_cast<char*>(program.c_str()), const_cast<char*>(file.c_str()),
                           nullptr};
   pid_t pid = 0;
@@ -209,22 +217,20 @@ void shape_plot(std::ostream& gp, const std::filesystem::path& folder, const std
                 std::map<std::filesystem::path, std::string>& data,
                 std::vector<std::filesystem::path>& files) {
   if (lines.moved.empty()) return;
-  const std::filesystem::path before = folder / (stem + "_initial.csv"),
-                              after = folder / (stem + ".csv");
-  data[before] = blocks(lines.initial);
-  data[after] = blocks(lines.moved);
+  const std::string before = stem + "_initial.csv", after = stem + ".csv";
+  data[folder / before] = blocks(lines.initial);
+  data[folder / after] = blocks(lines.moved);
   std::ostringstream body;
   body << "set title " << label(title) << "\n";
   if (lines.planar)
-    body << "set size ratio -1\nset xlabel 'x'\nset ylabel 'y'\nplot " << quoted(before.string())
-         << " using 1:2 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after.string())
+    body << "set size ratio -1\nset xlabel 'x'\nset ylabel 'y'\nplot " << quoted(before)
+         << " using 1:2 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after)
          << " using 1:2 with lines linestyle 1\nset size noratio\n";
   else
     body << "set view equal xyz\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nsplot "
-         << quoted(before.string())
-         << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after.string())
-         << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
-  both_formats(gp, folder / stem, body.str(), files);
+         << quoted(before) << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, "
+         << quoted(after) << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
+  both_formats(gp, folder, stem, body.str(), files);
 }
 
 }  // namespace
@@ -249,8 +255,7 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
   const std::filesystem::path folder = results / "plots";
   const std::filesystem::path history = results / "history.csv", modes = results / "modes.csv";
   std::ostringstream gp;
-  gp << "# gnuplot script written by chord; run it again with: gnuplot " << quoted("plots.gp")
-     << " (paths are absolute)\n"
+  gp << "# gnuplot script written by chord; run it again in this folder: gnuplot plots.gp\n"
      << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { PNG = 'pngcairo' } else { PNG = 'png' }\n"
      << "set datafile separator ','\nset grid\nset key off\n"
      << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
@@ -265,13 +270,13 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
       if (!line.empty() && rows++ == 0) first = split_csv(line);
     if (rows > 0 && header.size() >= 7) {
       const bool static_run = first.size() > 3 && !first[3].empty();
-      const std::string data = quoted(history.string());
+      const std::string data = quoted("../history.csv");
       if (static_run && header.size() == 7) {
         std::ostringstream body;
         body << "set title 'load factor against step'\nset xlabel 'step'\nset ylabel 'load "
                 "factor'\nplot "
              << data << " skip 1 using 1:4 with linespoints linestyle 1\n";
-        both_formats(gp, folder / "load_factor", body.str(), outcome.files);
+        both_formats(gp, folder, "load_factor", body.str(), outcome.files);
       }
       for (std::size_t c = 7; c < header.size(); ++c) {
         std::ostringstream body;
@@ -283,7 +288,7 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
           body << "set title " << label(header[c] + " against time") << "\nset xlabel 'time'\n"
                << "set ylabel " << label(header[c]) << "\nplot " << data
                << " skip 1 using 3:" << c + 1 << " with lines linestyle 1\n";
-        both_formats(gp, folder / file_part(header[c]), body.str(), outcome.files);
+        both_formats(gp, folder, file_part(header[c]), body.str(), outcome.files);
       }
     }
   }
@@ -293,18 +298,18 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
     while (std::getline(in, line))
       if (!line.empty()) ++rows;
     if (rows > 0) {
-      const std::string data = quoted(modes.string());
+      const std::string modes_data = quoted("../modes.csv");
       std::ostringstream body;
       body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
               "set xtics 1\nset xrange [0.4:"
            << rows + 0.6
            << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
               "set title 'periods'\nset ylabel 'period'\nplot "
-           << data << " skip 1 using 1:4 with boxes linestyle 1\n"
-           << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << data
+           << modes_data << " skip 1 using 1:4 with boxes linestyle 1\n"
+           << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << modes_data
            << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
               "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
-      both_formats(gp, folder / "modes", body.str(), outcome.files);
+      both_formats(gp, folder, "modes", body.str(), outcome.files);
     }
   }
   // Shapes: the last written state of steps.pvd over the initial one; the first mode.
@@ -342,7 +347,7 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
   const std::filesystem::path script = folder / "plots.gp";
   write_file_atomically(script, gp.str());
   for (const auto& f : outcome.files) std::filesystem::remove(f, ec);
-  if (!run_gnuplot(gnuplot, script, folder / "gnuplot.log", outcome.message)) return outcome;
+  if (!run_gnuplot(gnuplot, folder, folder / "gnuplot.log", outcome.message)) return outcome;
   for (const auto& f : outcome.files)
     if (!std::filesystem::is_regular_file(f, ec) || std::filesystem::file_size(f, ec) == 0) {
       outcome.message = "gnuplot did not write " + f.string() + " (see plots/gnuplot.log)";

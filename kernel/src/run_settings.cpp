@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chord/model_builder.hpp>
 #include <chord/run_settings.hpp>
+#include <chord/text_checks.hpp>
 #include <cmath>
 #include <filesystem>
 
@@ -311,7 +312,10 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
   OutputSettings out;
   if (!v || v->is_null()) return out;
   const ParamSet p = validate(output_schema(), "output", *v);
-  if (p.has("directory")) out.directory = p.string("directory");
+  if (p.has("directory")) {
+    reject_control_characters(p.value("directory"), "output.directory");
+    out.directory = p.string("directory");
+  }
   out.every = static_cast<int>(p.integer("every"));
   out.vtk = p.boolean("vtk");
   out.vtk_every = p.has("vtk_every") ? static_cast<int>(p.integer("vtk_every")) : 0;
@@ -532,7 +536,10 @@ SolverChoice read_solver(const Value& analysis, const Registry& registry) {
 
 RunSettings read_run_settings(const Value& root, const Model& model, const Registry& registry) {
   RunSettings s;
-  if (const Value* t = root.find("title")) s.title = t->as_string("title");
+  if (const Value* t = root.find("title")) {
+    s.title = t->as_string("title");
+    reject_control_characters(*t, "title");
+  }
   const Value* analysis = root.find("analysis");
   if (!analysis || !analysis->is_map())
     throw InputError(analysis ? analysis->mark() : root.mark(), "analysis",

@@ -129,3 +129,60 @@ TEST(Accidents, SecondProcessOnAResultsFolderStopsAtOnce) {
   ::kill(resumed, SIGKILL);
   wait_chord(resumed);
 }
+
+namespace {
+
+bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+/// An empty folder to run chord in (files that an injected command would create land here).
+std::string empty_folder(const std::string& name) {
+  const std::string dir = output_path(name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+// Defect 4: text from the run file or a results folder reached the gnuplot script: a newline
+// in output.directory ended the `set output '...'` command and the next line ran `system`.
+TEST(Accidents, NoCommandReachesGnuplotThroughTheOutputFolder) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string cwd = empty_folder("accident_inject_cwd");
+  const std::string injected = "out\nsystem(\"touch X\")\nx";
+  std::string text = read_text(source_path("configs/linear/cantilever_2d.yaml"));
+  text = text.substr(0, text.find("\noutput:") + 1) +
+         "output:\n  directory: \"out\\nsystem(\\\"touch X\\\")\\nx\"\n";
+  const std::string file = write_file("accident_inject.yaml", text);
+  // In the run file: refused with the place (a path is one line of printable text).
+  const RunResult r = run_chord_args({"run", file, "--quiet"}, 0, cwd);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("accident_inject.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("output.directory: control character 0x0a"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(cwd + "/X"));
+  // On the command line (not a run file's value): the plots are drawn, nothing is run.
+  const std::string plain =
+      config_copy("configs/linear/cantilever_2d.yaml", "accident_inject2.yaml",
+                  "output:\n  track:\n    - {node: 2, dof: uy}");
+  const RunResult cli = run_chord_args({"run", plain, "--quiet", "--out", injected}, 0, cwd);
+  EXPECT_EQ(cli.exit_code, 0) << cli.output;
+  EXPECT_FALSE(fs::exists(cwd + "/X"));
+  EXPECT_TRUE(fs::exists(cwd + "/" + injected + "/plots/node2.uy.png"));
+}
+
+// A results folder is data too: a history.csv column named with backquotes (gnuplot runs
+// `...` inside double-quoted strings) or a newline must not run anything under `chord plot`.
+TEST(Accidents, NoCommandReachesGnuplotThroughAResultsFolder) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string cwd = empty_folder("accident_plot_cwd");
+  const std::string dir = cwd + "/results";
+  fs::create_directories(dir);
+  std::ofstream(dir + "/history.csv")
+      << "step,phase,time,load_factor,level,iterations,norm,`touch Y`,a\"\nsystem('touch Z')\n"
+      << "1,1,1,0.5,0,2,1e-9,0.1\n2,1,2,1.0,0,2,1e-9,0.2\n";
+  const RunResult r = run_chord_args({"plot", dir}, 0, cwd);
+  EXPECT_FALSE(fs::exists(cwd + "/Y")) << r.output;
+  EXPECT_FALSE(fs::exists(cwd + "/Z")) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/plots/Y")) << r.output;
+}

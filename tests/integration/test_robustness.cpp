@@ -191,6 +191,12 @@ std::vector<Broken> broken_run_files() {
        "reference load: unknown key 'torque'"},
       {"unknown_analysis_type", replace(c, "type: static", "type: statik"), ":18:9",
        "unknown analysis type 'statik'"},
+      // Issue 20.
+      {"control_character_in_title", replace(c, "title: cantilever", "title: \"canti\\nlever\""),
+       ":1:8", "title: control character 0x0a at character 6"},
+      {"control_character_in_directory",
+       c + "output: {directory: \"out\\nsystem(\\\"touch X\\\")\\nx\"}\n", ":22:21",
+       "output.directory: control character 0x0a"},
   };
 }
 
