@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -189,6 +190,10 @@ void read_nodes(const Value& root, Model& model) {
   for (const auto& [key, coords] : nodes.entries()) {
     const long id = Value::scalar(key, coords.mark()).as_integer("node '" + key + "'");
     const std::string entity = "node " + id_text(id);
+    if (const int earlier = model.node_index(id); earlier >= 0)  // '3' and '03', '2' and '+2'
+      throw InputError(coords.mark(), entity,
+                       "node id given twice: '" + key + "' here and at " +
+                           model.node(earlier).mark.str() + " are both node " + id_text(id));
     const std::vector<double> x = coords.as_reals(entity);
     if (static_cast<int>(x.size()) != dim)
       throw InputError(coords.mark(), entity,
@@ -215,8 +220,14 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
   // largest given, in file order.
   long next_id = 0;
   std::set<long> given;
+  const Value* largest = nullptr;  // where the largest given id is written
+  long numbered = 0;               // elements that take ids after it
   for (const Value& item : elements.items()) {
     if (!item.is_map()) throw InputError(item.mark(), "elements", "expected a map per element");
+    if (const Value* group = item.find("connect"); group && group->is_sequence())
+      numbered += static_cast<long>(group->items().size());
+    else if (!item.find("id"))
+      ++numbered;
     if (const Value* id = item.find("id")) {
       const long value = id->as_integer("element");
       if (item.find("connect"))
@@ -224,10 +235,17 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                          "'id' and 'connect' cannot be combined (a group numbers itself)");
       if (!given.insert(value).second)
         throw InputError(id->mark(), "element " + id_text(value), "element id given twice");
+      if (value >= next_id) largest = id;
       next_id = std::max(next_id, value);
     }
   }
-  ++next_id;
+  if (numbered > 0 && largest && next_id > std::numeric_limits<long>::max() - numbered)
+    throw InputError(largest->mark(), "element " + id_text(next_id),
+                     "the " + std::to_string(numbered) +
+                         " element(s) numbered after the largest given id (connect groups, "
+                         "elements without 'id') would take ids beyond " +
+                         std::to_string(std::numeric_limits<long>::max()) + ": give smaller ids");
+  if (numbered > 0) ++next_id;
 
   // Pass 1: every element's type, parameters and connectivity (ids assigned in order), so
   // that factories can see what else meets at their nodes.

@@ -192,6 +192,15 @@ std::vector<Broken> broken_run_files() {
       {"unknown_analysis_type", replace(c, "type: static", "type: statik"), ":18:9",
        "unknown analysis type 'statik'"},
       // Issue 20.
+      {"duplicate_node_leading_zero", replace(c, "  3: [200, 0]", "  3: [200, 0]\n  03: [300, 0]"),
+       ":9:7", "node 3: node id given twice: '03' here and at "},
+      {"duplicate_node_plus_sign", replace(c, "  3: [200, 0]", "  3: [200, 0]\n  +2: [300, 0]"),
+       ":9:7", "node id given twice: '+2' here and at "},
+      {"element_id_overflow",
+       replace(c, "  - {id: 2, type: elastic_beam, section: bar, nodes: [2, 3]}",
+               "  - {id: 9223372036854775807, type: elastic_beam, section: bar, nodes: [2, 3]}\n"
+               "  - {type: elastic_beam, section: bar, connect: [[1, 3]]}"),
+       ":11:10", "would take ids beyond 9223372036854775807"},
       {"control_character_in_title", replace(c, "title: cantilever", "title: \"canti\\nlever\""),
        ":1:8", "title: control character 0x0a at character 6"},
       {"control_character_in_directory",
