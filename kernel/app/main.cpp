@@ -76,6 +76,11 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
                      "changed since the run started: a checkpoint continues the same run only");
   const Value root = read_yaml_file(file);
   load_run_file_plugins(root, file, libraries, registry);
+  // Records, curve files and plugin libraries too: a resumed run reads what the run read.
+  if (const std::string changed = changed_input(checkpoint.header.inputs); !changed.empty())
+    throw CheckpointError(changed +
+                          " since the run started: a checkpoint continues the same run only "
+                          "(run it again from the start)");
   return run_analysis(root, file, directory, quiet, registry, nullptr, true,
                       RunOptions{checkpoint.header.every, &checkpoint, checkpoint.header.threads,
                                  checkpoint.header.solver, true});

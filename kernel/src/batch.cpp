@@ -3,8 +3,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chord/batch.hpp>
 #include <chord/fragility.hpp>
+#include <chord/input_digests.hpp>
+#include <chord/output_file.hpp>
 #include <chord/results_lock.hpp>
 #include <cmath>
 #include <csignal>
@@ -163,6 +166,36 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
   }
 }
 
+/// The plan, the base run file, every record and plugin library the runs read, as digests in
+/// OUT/batch_inputs.txt: a later batch into OUT that would reuse finished runs refuses to
+/// when one of them changed (its table would mix runs of two models).
+void check_batch_inputs(const BatchPlan& plan, const fs::path& out, bool reuses,
+                        const Registry& registry) {
+  std::vector<fs::path> paths{plan.file, plan.base_file};
+  for (const PlannedRun& run : plan.runs)
+    for (fs::path& p : run_input_paths(run_file_of(plan, run), plan.base_file, registry))
+      paths.push_back(std::move(p));
+  const std::vector<InputDigest> now = digests_of(std::move(paths));
+  const fs::path file = out / "batch_inputs.txt";
+  if (reuses) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::vector<InputDigest> earlier = parse_digests(text.str());
+    std::string changed = changed_input(earlier);
+    for (const InputDigest& d : now)  // a file the earlier batch did not read
+      if (changed.empty() && std::none_of(earlier.begin(), earlier.end(),
+                                          [&](const auto& e) { return e.path == d.path; }))
+        changed = "'" + d.path + "' is new";
+    if (in && !changed.empty())
+      throw InputError(SourceMark{plan.file, 0, 0}, "batch",
+                       changed + " since the earlier batch in '" + out.string() +
+                           "': its finished runs would be mixed with runs of other inputs in "
+                           "one table; give another --out folder or remove that one");
+  }
+  write_file_atomically(file, digests_text(now));
+}
+
 }  // namespace
 
 int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry& registry) {
@@ -177,6 +210,7 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
   for (const PlannedRun& run : plan.runs)
     earlier.push_back(finished_record(plan, run_folder(out, run)));
   BatchScheduler scheduler(plan, std::move(earlier));
+  check_batch_inputs(plan, out, scheduler.reused() > 0, registry);
 
   int rank = 0;
   const int ranks = start_mpi(rank);

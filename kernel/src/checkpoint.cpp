@@ -15,7 +15,7 @@ namespace chord {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'H', 'O', 'R', 'D', 'C', 'K', 'P'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the input digests
 
 /// FNV-1a, 64 bits: catches a truncated or damaged file.
 std::uint64_t checksum(const std::string& bytes) {

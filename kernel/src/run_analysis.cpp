@@ -140,6 +140,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     header.every = options.checkpoint_every;
     header.threads = options.threads;
     header.solver = options.solver;
+    header.inputs = run_inputs(root, file, registry);
   }
   if (header.every > 0)  // refuse now, not at the first checkpoint
     for (const ModelElement& e : model.elements()) {

@@ -186,3 +186,69 @@ TEST(Accidents, NoCommandReachesGnuplotThroughAResultsFolder) {
   EXPECT_FALSE(fs::exists(cwd + "/Z")) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/plots/Y")) << r.output;
 }
+
+// Defect 6: a record edited after the kill was spliced into the resumed run (exit 0).
+TEST(Accidents, ResumeRefusesWhenARecordChanged) {
+  const std::string record = write_file("accident_record.txt", "0 0\n9000 1\n");
+  std::string text = read_text(long_run_file("accident_record_long.yaml"));
+  text = replaced(text, "harmonic: {sine: {omega: 10.0}}",
+                  "harmonic: {file: accident_record.txt, format: two_column}");
+  const std::string file = write_file("accident_record_run.yaml", text);
+  const std::string out = output_path("accident_record");
+  fs::remove_all(out);
+  const pid_t first =
+      start_chord({"run", file, "--out", out, "--quiet", "--checkpoint-every", "50"},
+                  output_path("accident_record_first.txt"));
+  ASSERT_TRUE(wait_until(first, [&] { return fs::exists(out + "/checkpoint.bin"); }))
+      << read_text(output_path("accident_record_first.txt"));
+  ::kill(first, SIGKILL);
+  wait_chord(first);
+  write_file("accident_record.txt", "0 0\n9000 2\n");  // the record edited
+  const std::string capture = output_path("accident_record_resume.txt");
+  const pid_t resumed = start_chord({"resume", out, "--quiet"}, capture);
+  const long rows = line_count(out + "/history.csv");
+  int code = -1;
+  if (wait_until(
+          resumed, [&] { return line_count(out + "/history.csv") > rows + 200; }, &code)) {
+    ::kill(resumed, SIGKILL);
+    wait_chord(resumed);
+    FAIL() << "the resume continued with the edited record";
+  }
+  const std::string said = read_text(capture);
+  EXPECT_EQ(code, 2) << said;
+  std::string expected = fs::absolute(record).lexically_normal().string();
+  expected += "' changed";
+  EXPECT_NE(said.find(expected), std::string::npos) << said;
+  // The unchanged record resumes.
+  write_file("accident_record.txt", "0 0\n9000 1\n");
+  const pid_t again = start_chord({"resume", out, "--quiet"}, capture);
+  EXPECT_TRUE(wait_until(again, [&] { return line_count(out + "/history.csv") > rows + 200; }))
+      << read_text(capture);
+  ::kill(again, SIGKILL);
+  wait_chord(again);
+}
+
+// Defect 6, batch: a base run file changed between two batches into one folder mixed two
+// models in one results.csv; now the second batch refuses, naming the file.
+TEST(Accidents, BatchRefusesToMixRunsOfAChangedBaseFile) {
+  const std::string base =
+      config_copy("configs/linear/cantilever_2d.yaml", "accident_batch_base.yaml",
+                  "output:\n  track:\n    - {node: 2, dof: uy}");
+  const std::string base_text = read_text(base);
+  const std::string plan = write_file(
+      "accident_batch_plan.yaml",
+      "base: accident_batch_base.yaml\nparameters:\n  loads.reference.0.force: [-1.0, -2.0]\n"
+      "outputs:\n  - {name: tip, track: node2.uy, of: max_abs}\n");
+  const std::string out = output_path("accident_batch");
+  fs::remove_all(out);
+  const RunResult first = run_chord_args({"batch", plan, "--out", out, "--quiet"});
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const RunResult same = run_chord_args({"batch", plan, "--out", out, "--quiet"});
+  EXPECT_EQ(same.exit_code, 0) << same.output;  // nothing changed: the runs are reused
+  write_file("accident_batch_base.yaml", replaced(base_text, "E: 200000", "E: 210000"));
+  const RunResult changed = run_chord_args({"batch", plan, "--out", out, "--quiet"});
+  EXPECT_EQ(changed.exit_code, 2) << changed.output;
+  EXPECT_NE(changed.output.find("accident_batch_base.yaml' changed since the earlier batch"),
+            std::string::npos)
+      << changed.output;
+}

@@ -9,6 +9,7 @@
 /// one. Resuming rebuilds the model from the same run file, restores the state and continues:
 /// the results are the same, to the last bit, as those of an uninterrupted run.
 
+#include <chord/input_digests.hpp>
 #include <chord/results.hpp>
 #include <chord/state_archive.hpp>
 #include <filesystem>
@@ -26,11 +27,14 @@ struct CheckpointHeader {
   long step = 0;              ///< committed steps at this checkpoint
   int threads = 0;            ///< --threads of the run (0: the run file's)
   std::string solver;         ///< --solver of the run (empty: the run file's)
+  /// Every file the run read (run file, records, plugin libraries): a resume refuses to
+  /// continue when one of them changed (input_digests.hpp).
+  std::vector<InputDigest> inputs;
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
     ar(self.run_file, self.run_file_text, self.analysis, self.every, self.step, self.threads,
-       self.solver);
+       self.solver, self.inputs);
   }
 };
 
