@@ -27,7 +27,8 @@ inline const char* chord_under_test() {
 /// `capture`; with `file_size_limit` > 0 every file it writes is limited to that many bytes
 /// (RLIMIT_FSIZE, SIGXFSZ ignored: a write past the limit fails with EFBIG, as on a full disk).
 inline pid_t start_chord(const std::vector<std::string>& args, const std::string& capture,
-                         long file_size_limit = 0, const std::string& cwd = "") {
+                         long file_size_limit = 0, const std::string& cwd = "",
+                         long data_limit = 0) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
@@ -42,6 +43,10 @@ inline pid_t start_chord(const std::vector<std::string>& args, const std::string
       const rlimit limit{static_cast<rlim_t>(file_size_limit),
                          static_cast<rlim_t>(file_size_limit)};
       ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    if (data_limit > 0) {  // heap and private mappings (Linux >= 4.7): a memory budget
+      const rlimit limit{static_cast<rlim_t>(data_limit), static_cast<rlim_t>(data_limit)};
+      ::setrlimit(RLIMIT_DATA, &limit);
     }
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(chord_under_test()));
@@ -62,13 +67,13 @@ inline int wait_chord(pid_t pid) {
 
 /// Run chord to its end (see start_chord); the exit code and its output.
 inline RunResult run_chord_args(const std::vector<std::string>& args, long file_size_limit = 0,
-                                const std::string& cwd = "") {
+                                const std::string& cwd = "", long data_limit = 0) {
   static int counter = 0;
   std::filesystem::create_directories(CHORD_TEST_OUTPUT);
   const std::string capture = output_path("accident_capture_" + std::to_string(::getpid()) + "_" +
                                           std::to_string(++counter) + ".txt");
   RunResult r;
-  r.exit_code = wait_chord(start_chord(args, capture, file_size_limit, cwd));
+  r.exit_code = wait_chord(start_chord(args, capture, file_size_limit, cwd, data_limit));
   r.output = read_text(capture);
   return r;
 }

@@ -187,6 +187,28 @@ TEST(Accidents, NoCommandReachesGnuplotThroughAResultsFolder) {
   EXPECT_FALSE(fs::exists(dir + "/plots/Y")) << r.output;
 }
 
+// Defect 7: the YAML tree was built before values were counted, at about 90 bytes per byte
+// of file: a 6 MB run file of 200 000 nodes took about 590 MB. Built from parser events it
+// takes about 230 MB, so `chord check` fits in a 420 MB heap budget (RLIMIT_DATA) where it
+// ran out of memory before (std::bad_alloc, exit 4).
+TEST(Accidents, ReadingARunFileNeedsMemoryInProportionToTheModel) {
+  std::string text =
+      "dimension: 2\nsections:\n  bar: {type: elastic, E: 200000.0, A: 100.0, "
+      "I: 1000.0}\nnodes:\n";
+  for (int n = 1; n <= 200000; ++n)
+    text += "  " + std::to_string(n) + ": [" + std::to_string(n) + ".125, 0.0625]\n";
+  text +=
+      "elements:\n  - {id: 1, type: elastic_beam, section: bar, nodes: [1, 2]}\n"
+      "restraints:\n  - {node: 1, dofs: all}\nloads:\n  reference:\n"
+      "    - {node: 2, dof: uy, force: -1.0}\nanalysis:\n  type: static\n  phases:\n"
+      "    - {control: load, increment: 1.0, steps: 1}\n";
+  const std::string file = write_file("accident_big.yaml", text);
+  ASSERT_GT(fs::file_size(file), 5'900'000u);
+  const RunResult r = run_chord_args({"check", file}, 0, "", 420'000'000L);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ok — 200000 nodes"), std::string::npos) << r.output;
+}
+
 // Defect 6: a record edited after the kill was spliced into the resumed run (exit 0).
 TEST(Accidents, ResumeRefusesWhenARecordChanged) {
   const std::string record = write_file("accident_record.txt", "0 0\n9000 1\n");

@@ -206,6 +206,14 @@ std::vector<Broken> broken_run_files() {
       {"control_character_in_directory",
        c + "output: {directory: \"out\\nsystem(\\\"touch X\\\")\\nx\"}\n", ":22:21",
        "output.directory: control character 0x0a"},
+      {"two_documents", c + "---\ntitle: second\n", ":22:1", "a second YAML document"},
+      {"merge_key",
+       replace(c, "  bar: {type: elastic, E: 200000.0, A: 100.0, I: 1000.0}",
+               "  base: &base {type: elastic, E: 200000.0, A: 100.0, I: 1000.0}\n"
+               "  bar: {<<: *base, A: 200.0}"),
+       ":5:9", "merge keys ('<<: *anchor') are not supported"},
+      {"latin1_title", replace(c, "title: cantilever", "title: poutre en b\xe9ton"), ":1:19",
+       "not UTF-8 text (byte 0xE9)"},
   };
 }
 
