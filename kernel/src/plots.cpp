@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <chord/output_file.hpp>
+#include <chord/plot_thinning.hpp>
 #include <chord/plots.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -260,6 +261,7 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
      << "set datafile separator ','\nset grid\nset key off\n"
      << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
 
+  std::map<std::filesystem::path, std::string> data;  // data files gnuplot reads, by path
   if (std::ifstream in(history); in) {
     std::string header_line, line;
     std::getline(in, header_line);
@@ -270,25 +272,56 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
       if (!line.empty() && rows++ == 0) first = split_csv(line);
     if (rows > 0 && header.size() >= 7) {
       const bool static_run = first.size() > 3 && !first[3].empty();
-      const std::string data = quoted("../history.csv");
-      if (static_run && header.size() == 7) {
-        std::ostringstream body;
-        body << "set title 'load factor against step'\nset xlabel 'step'\nset ylabel 'load "
-                "factor'\nplot "
-             << data << " skip 1 using 1:4 with linespoints linestyle 1\n";
-        both_formats(gp, folder, "load_factor", body.str(), outcome.files);
-      }
+      struct Curve {
+        std::string stem, title, x_label, y_label;
+        std::size_t x, y;  // 0-based columns
+      };
+      std::vector<Curve> curves;
+      if (static_run && header.size() == 7)
+        curves.push_back({"load_factor", "load factor against step", "step", "load factor", 0, 3});
       for (std::size_t c = 7; c < header.size(); ++c) {
-        std::ostringstream body;
         if (static_run)
-          body << "set title " << label("load factor against " + header[c]) << "\nset xlabel "
-               << label(header[c]) << "\nset ylabel 'load factor'\nplot " << data
-               << " skip 1 using " << c + 1 << ":4 with linespoints linestyle 1\n";
+          curves.push_back({file_part(header[c]), "load factor against " + header[c], header[c],
+                            "load factor", c, 3});
         else
-          body << "set title " << label(header[c] + " against time") << "\nset xlabel 'time'\n"
-               << "set ylabel " << label(header[c]) << "\nplot " << data
-               << " skip 1 using 3:" << c + 1 << " with lines linestyle 1\n";
-        both_formats(gp, folder, file_part(header[c]), body.str(), outcome.files);
+          curves.push_back(
+              {file_part(header[c]), header[c] + " against time", "time", header[c], 2, c});
+      }
+      // A long run is drawn from thinned copies of its curves (plot_thinning.hpp).
+      const bool thin = rows > kMaxPlotPoints;
+      if (thin) {
+        std::vector<CurveThinner> thinned(curves.size(), CurveThinner(rows, kMaxPlotPoints));
+        std::ifstream again(history);
+        std::getline(again, line);
+        long row = 0;
+        while (std::getline(again, line)) {
+          if (line.empty()) continue;
+          const std::vector<std::string> cells = split_csv(line);
+          auto cell = [&](std::size_t i) {
+            return i < cells.size() && !cells[i].empty() ? std::strtod(cells[i].c_str(), nullptr)
+                                                         : std::nan("");
+          };
+          for (std::size_t k = 0; k < curves.size(); ++k)
+            thinned[k].add(row, cell(curves[k].x), cell(curves[k].y));
+          ++row;
+        }
+        for (std::size_t k = 0; k < curves.size(); ++k) {
+          std::ostringstream text;
+          text << std::setprecision(12);
+          for (const auto& [x, y] : thinned[k].points()) text << x << ',' << y << '\n';
+          data[folder / (curves[k].stem + "_points.csv")] = text.str();
+        }
+      }
+      for (const Curve& c : curves) {
+        std::ostringstream body;
+        body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label)
+             << "\nset ylabel " << label(c.y_label) << "\nplot ";
+        if (thin)
+          body << quoted(c.stem + "_points.csv") << " using 1:2";
+        else
+          body << quoted("../history.csv") << " skip 1 using " << c.x + 1 << ":" << c.y + 1;
+        body << (static_run ? " with linespoints linestyle 1\n" : " with lines linestyle 1\n");
+        both_formats(gp, folder, c.stem, body.str(), outcome.files);
       }
     }
   }
@@ -313,7 +346,6 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
     }
   }
   // Shapes: the last written state of steps.pvd over the initial one; the first mode.
-  std::map<std::filesystem::path, std::string> data;
   if (const auto files = collection_files(results / "steps.pvd"); !files.empty()) {
     const DrawnLines lines = read_drawn_lines(results / files.back(), 0.0);
     std::ostringstream title;

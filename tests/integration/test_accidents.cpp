@@ -274,3 +274,38 @@ TEST(Accidents, BatchRefusesToMixRunsOfAChangedBaseFile) {
             std::string::npos)
       << changed.output;
 }
+
+// Defect 8: 10^6 steps wrote two 105 MB SVG files. A curve is drawn from at most about
+// kMaxPlotPoints (4000) points keeping the extremes; history.csv stays complete.
+TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  std::string text = read_text(source_path("configs/dynamic/cantilever_tip_mass.yaml"));
+  text = replaced(text, "- {end: 9.0, steps: 1000}", "- {end: 9.0, steps: 40000}");
+  text = text.substr(0, text.find("\noutput:") + 1) +
+         "output:\n  vtk: false\n  report: false\n  track:\n    - {node: 2, dof: uy}\n";
+  const std::string file = write_file("accident_thin.yaml", text);
+  const std::string out = output_path("accident_thin");
+  fs::remove_all(out);
+  const RunResult r = run_chord_args({"run", file, "--out", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto history = read_history(out);
+  ASSERT_EQ(history.at("node2.uy").size(), 40000u);  // complete
+  const std::string points = out + "/plots/node2.uy_points.csv";
+  ASSERT_TRUE(fs::exists(points));
+  const long kept = line_count(points);
+  EXPECT_LE(kept, 4002);
+  EXPECT_GE(kept, 1000);
+  // The extremes are kept exactly (12 digits, as in history.csv).
+  double lo = 1e300, hi = -1e300, thin_lo = 1e300, thin_hi = -1e300;
+  for (double u : history.at("node2.uy")) lo = std::min(lo, u), hi = std::max(hi, u);
+  std::ifstream in(points);
+  std::string line;
+  while (std::getline(in, line)) {
+    const double u = std::stod(line.substr(line.find(',') + 1));
+    thin_lo = std::min(thin_lo, u);
+    thin_hi = std::max(thin_hi, u);
+  }
+  EXPECT_DOUBLE_EQ(thin_lo, lo);
+  EXPECT_DOUBLE_EQ(thin_hi, hi);
+  EXPECT_LT(fs::file_size(out + "/plots/node2.uy.svg"), 1'000'000u);
+}

@@ -1,0 +1,44 @@
+#include <algorithm>
+#include <chord/plot_thinning.hpp>
+#include <cmath>
+
+namespace chord {
+
+CurveThinner::CurveThinner(long rows, long points)
+    : per_bucket_(std::max(1L, (4 * std::max(rows, 1L) + points - 1) / std::max(points, 4L))) {
+  buckets_.resize(static_cast<std::size_t>(std::max(rows, 1L) / per_bucket_ + 1));
+}
+
+void CurveThinner::add(long row, double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y) || row < 0) return;
+  const Kept k{row, x, y};
+  if (first_.row < 0) first_ = k;
+  last_ = k;
+  const auto b = static_cast<std::size_t>(row / per_bucket_);
+  if (b >= buckets_.size()) buckets_.resize(b + 1);
+  Bucket& bucket = buckets_[b];
+  if (bucket.min_x.row < 0 || x < bucket.min_x.x) bucket.min_x = k;
+  if (bucket.max_x.row < 0 || x > bucket.max_x.x) bucket.max_x = k;
+  if (bucket.min_y.row < 0 || y < bucket.min_y.y) bucket.min_y = k;
+  if (bucket.max_y.row < 0 || y > bucket.max_y.y) bucket.max_y = k;
+}
+
+std::vector<std::pair<double, double>> CurveThinner::points() const {
+  std::vector<Kept> kept;
+  if (first_.row >= 0) kept.push_back(first_);
+  for (const Bucket& b : buckets_)
+    for (const Kept& k : {b.min_x, b.max_x, b.min_y, b.max_y})
+      if (k.row >= 0) kept.push_back(k);
+  if (last_.row >= 0) kept.push_back(last_);
+  std::sort(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.row < b.row; });
+  std::vector<std::pair<double, double>> out;
+  long previous = -1;
+  for (const Kept& k : kept) {
+    if (k.row == previous) continue;
+    out.emplace_back(k.x, k.y);
+    previous = k.row;
+  }
+  return out;
+}
+
+}  // namespace chord
