@@ -150,6 +150,10 @@ Curve read_two_column(std::istream& in, const std::string& path, double scale) {
     if (!(ss >> t >> v) || !std::isfinite(t) || !std::isfinite(v * scale))
       throw InputError(SourceMark{path, line_number, 1}, "ground motion",
                        "expected two finite numbers (time, value)");
+    if (std::string rest; ss >> rest && rest[0] != '#')  // issue 20: not a dropped column
+      throw InputError(SourceMark{path, line_number, 1}, "ground motion",
+                       "a third column ('" + rest +
+                           "'): a two_column record has a time and a value on each line");
     if (static_cast<long>(times.size()) == max_curve_points)
       throw InputError(SourceMark{path, line_number, 1}, "ground motion",
                        "more than the limit of " + std::to_string(max_curve_points) +

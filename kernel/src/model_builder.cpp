@@ -2,6 +2,7 @@
 #include <chord/params.hpp>
 
 #include <algorithm>
+#include <chord/step_record.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -14,6 +15,9 @@ namespace chord {
 namespace {
 
 std::string id_text(long id) { return std::to_string(id); }
+
+constexpr double max_coordinate = 1e12;       // |x| of a node (docs/robustness.md)
+constexpr double min_relative_length = 1e-8;  // a member's length over the model's size
 
 [[noreturn]] void unknown_type(const Value& type_value, const std::string& entity,
                                PluginKind kind, const Registry& registry) {
@@ -201,6 +205,13 @@ void read_nodes(const Value& root, Model& model) {
                            std::to_string(dim) + "), found " + std::to_string(x.size()));
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int i = 0; i < dim; ++i) p[i] = x[static_cast<std::size_t>(i)];
+    // Beyond 1e12 the differences between nearby nodes lose their digits (1e308 made nodes
+    // 100 apart "coincide").
+    for (int i = 0; i < dim; ++i)
+      if (!(std::abs(p[i]) <= max_coordinate))
+        throw InputError(coords.mark(), entity,
+                         "coordinate " + coords.items()[static_cast<std::size_t>(i)].text() +
+                             " is beyond the limit of 1e12 (choose other units or origin)");
     model.add_node(id, p, coords.mark());
   }
 }
@@ -214,6 +225,17 @@ int node_of(const Value& v, const Model& model, const std::string& entity) {
 
 void read_elements(const Value& root, const Registry& registry, Model& model) {
   const Value& elements = require(root, "elements", "run file");
+  // The model's size: a member far shorter than it is a typing slip (1e-9 for 1), and its
+  // stiffness would swamp the rest (a "mechanism" elsewhere in the frame).
+  double extent = 0.0;
+  if (model.num_nodes() > 0) {
+    Eigen::Vector3d lo = model.node(0).position, hi = lo;
+    for (int n = 1; n < model.num_nodes(); ++n) {
+      lo = lo.cwiseMin(model.node(n).position);
+      hi = hi.cwiseMax(model.node(n).position);
+    }
+    extent = (hi - lo).maxCoeff();
+  }
   if (!elements.is_sequence())
     throw InputError(elements.mark(), "elements", "expected a list of elements");
   // Ids: given ones first; `connect` groups and entries without id take ids after the
@@ -309,6 +331,14 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                                "zero length: nodes " + id_text(model.node(nodes[a]).id) +
                                    " and " + id_text(model.node(nodes[b]).id) +
                                    " coincide (only joint elements may connect coincident nodes)");
+            if (length < min_relative_length * extent)
+              throw InputError(where->mark(), this_entity,
+                               "length " + log_number(length) + " between nodes " +
+                                   id_text(model.node(nodes[a]).id) + " and " +
+                                   id_text(model.node(nodes[b]).id) +
+                                   " is less than 1e-8 of the model's size " + log_number(extent) +
+                                   " (a slip in a coordinate?): its stiffness would swamp the "
+                                   "frame's");
           }
       }
       // Re-stamp the entity so plugin messages name this element.

@@ -22,9 +22,10 @@ const ParamSchema& phase_schema() {
     s.optional_no_default("steps", ParamType::integer,
                           "number of steps (automatic: the most steps the phase may take)")
         .range(1, max_steps);
-    s.optional("sign", ParamType::string, "keep",
-               "load / unload: sign the increment to follow the loading or unloading path; "
-               "keep: as given")
+    s.optional_no_default("sign", ParamType::string,
+                          "load / unload: sign the increment to follow the loading or unloading "
+                          "path; keep: as given (default: keep for load and displacement "
+                          "control, load for automatic control)")
         .allowed({"load", "unload", "keep"});
     s.optional_no_default("node", ParamType::node_ref, "displacement control: controlled node");
     s.optional_no_default("element", ParamType::integer,
@@ -88,7 +89,9 @@ const ParamSchema& output_schema() {
   static const ParamSchema schema = [] {
     ParamSchema s;
     s.optional_no_default("directory", ParamType::string,
-                          "results folder (default results/<run file stem>; --out overrides)");
+                          "results folder, relative to the working directory (curve files and "
+                          "plugins are relative to the run file) (default results/<run file "
+                          "stem>; --out overrides)");
     s.optional("every", ParamType::integer, "1", "write every n-th converged step")
         .range(1, max_steps);
     s.optional_no_default("track", ParamType::any,
@@ -208,7 +211,10 @@ Phase read_phase(const Value& v, int number, const Model& model) {
   Phase phase;
   phase.mark = v.mark();
   const std::string& control = p.string("control");
-  const std::string& sign = p.string("sign");
+  // Automatic control follows the loading path unless told otherwise (thesis 7.1.3).
+  const std::string sign = p.has("sign")            ? p.string("sign")
+                           : control == "automatic" ? "load"
+                                                    : "keep";
   phase.sign = sign == "load"     ? SignRule::load
                : sign == "unload" ? SignRule::unload
                                   : SignRule::keep;
@@ -258,6 +264,10 @@ Phase read_phase(const Value& v, int number, const Model& model) {
     phase.control = Phase::Control::automatic;
     forbid({"node", "element", "dof"});
     if (sign == "keep") p.fail("sign", "automatic control follows 'load' or 'unload'");
+    if (model.nominal_loads().force.isZero() && model.nominal_loads().displacement.isZero())
+      p.fail("",
+             "automatic control follows the reference loads (loads.reference), and the run "
+             "file gives none");
     phase.rotation = p.string("kind") == "rotation";
     phase.element_control = p.boolean("differential");
     if (phase.stop.empty())
@@ -434,6 +444,8 @@ Curve read_curve(const std::string& name, const Value& v, const std::string& run
   std::filesystem::path path = p.string("file");
   if (path.is_relative()) path = std::filesystem::path(run_file).parent_path() / path;
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    p.fail("file", "ground-motion file '" + path.string() + "' is a folder, not a record");
   if (!std::filesystem::is_regular_file(path, ec))
     p.fail("file", "ground-motion file '" + path.string() + "' does not exist");
   return p.string("format") == "peer_at2" ? read_peer_at2(path.string(), scale)

@@ -212,6 +212,19 @@ std::vector<Broken> broken_run_files() {
                "  base: &base {type: elastic, E: 200000.0, A: 100.0, I: 1000.0}\n"
                "  bar: {<<: *base, A: 200.0}"),
        ":5:9", "merge keys ('<<: *anchor') are not supported"},
+      {"tiny_member", replace(c, "  3: [200, 0]", "  3: [100.000000001, 0]"),
+       ":11:", "is less than 1e-8 of the model's size"},
+      {"huge_coordinate", replace(c, "  3: [200, 0]", "  3: [1e308, 0]"), ":8:6",
+       "node 3: coordinate 1e308 is beyond the limit of 1e12"},
+      {"record_is_a_folder",
+       replace(time_history, "ramp: {points: [[0, 0], [1, 1], [2, 0.5]]}",
+               "ramp: {file: ., format: two_column}"),
+       ":17:", "is a folder, not a record"},
+      {"automatic_without_reference_load",
+       replace(replace(c, "loads:\n  reference:\n    - {node: 3, dof: uy, force: -1.0}\n", ""),
+               "{control: load, increment: 1.0, steps: 2}",
+               "{control: automatic, stop: [{load_factor: {between: [-1, 1]}}]}"),
+       ":17:", "automatic control follows the reference loads (loads.reference)"},
       {"latin1_title", replace(c, "title: cantilever", "title: poutre en b\xe9ton"), ":1:19",
        "not UTF-8 text (byte 0xE9)"},
   };
@@ -249,6 +262,8 @@ std::vector<BrokenRecord> broken_records() {
       {"two_column_time_back", "two_column", "0 0\n0.1 1\n0.05 2\n", ":3:1", "time goes back"},
       {"two_column_one_number", "two_column", "0 0\n0.1\n", ":2:1", "expected two finite numbers"},
       {"two_column_one_point", "two_column", "# only\n0 0\n", ":2:1", "fewer than two points"},
+      {"two_column_three_columns", "two_column", "0 0 5\n0.1 1 6\n", ":1:1",
+       "a third column ('5')"},
   };
 }
 
