@@ -34,7 +34,10 @@ void usage(std::ostream& out) {
          "                                              override solution.threads, solver)\n"
          "  chord resume RESULTS_DIR [--quiet]          continue a killed run from its last "
          "checkpoint\n"
-         "  chord check FILE.yaml                       read and validate only\n"
+         "  chord check FILE.yaml [--allow-run-file-plugins]\n"
+         "                                              read and validate only (the run "
+         "file's\n"
+         "                                              plugins: loaded only when allowed)\n"
          "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
          "RESULTS_DIR/plots\n"
          "  chord batch PLAN.yaml [--out DIR] [--jobs N] run a batch plan (docs/batch.md;\n"
@@ -52,6 +55,7 @@ struct Options {
   std::string file;
   std::string out;
   bool quiet = false;
+  bool allow_run_file_plugins = false;  ///< chord check: load the run file's plugins
   int jobs = 1;
   RunOptions run;  ///< --checkpoint-every, --threads, --solver
 };
@@ -110,6 +114,15 @@ int plot(const std::string& directory) {
 
 int run_or_check(const Options& options, PluginLibraries& libraries, Registry& registry) {
   const Value root = read_yaml_file(options.file);
+  // Loading a library runs its code: checking a run file runs none of its plugins unless
+  // asked (issue 20; the built-in folder and CHORD_PLUGIN_PATH are loaded as always).
+  if (const Value* p = root.find("plugins");
+      options.command == "check" && !options.allow_run_file_plugins && p && !p->is_null() &&
+      !(p->is_sequence() && p->items().empty()))
+    throw PluginError(p->mark().str() +
+                      ": plugins: chord check does not load a run file's plugin libraries "
+                      "(loading a library runs its code); give --allow-run-file-plugins to "
+                      "check the run file with them");
   load_run_file_plugins(root, options.file, libraries, registry);
   if (options.command != "check")
     return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
@@ -166,6 +179,8 @@ int main(int argc, char** argv) {
       options.run.threads = std::stoi(n);
     } else if (args[i] == "--solver" && i + 1 < args.size()) {
       options.run.solver = args[++i];
+    } else if (args[i] == "--allow-run-file-plugins") {
+      options.allow_run_file_plugins = true;
     } else if (args[i] == "--quiet" || args[i] == "-q") {
       options.quiet = true;
     } else if (args[i] == "--help" || args[i] == "-h") {

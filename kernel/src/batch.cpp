@@ -1,5 +1,6 @@
 // `chord batch`: read the plan, run it on local worker processes or MPI ranks, gather the
 // table (results.csv), the IDA curves (ida.dat) and the fragility fit (fragility.json).
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -116,10 +117,14 @@ void write_ida(const BatchPlan& plan, const BatchScheduler& s, const fs::path& o
 
 /// Local workers: one forked process per run (copy-on-write of the loaded plugins), at most
 /// `jobs` at a time, a new one started whenever one ends (a work queue). A run whose process
-/// dies (a crash) is recorded as failed; the others carry on.
-void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, int jobs,
-                 const Registry& registry, const RunLog& log) {
+/// dies (a crash) is recorded as failed; the others carry on. Returns the number of runs
+/// interrupted from outside (no record: the plan must be run again). A worker ends when
+/// the batch process dies (PR_SET_PDEATHSIG), so killing the batch stops its runs.
+int run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, int jobs,
+                const Registry& registry, const RunLog& log) {
   std::map<pid_t, int> running;
+  int interrupted = 0;
+  const pid_t parent = ::getpid();
   while (!s.finished()) {
     while (static_cast<int>(running.size()) < jobs) {
       const std::optional<int> next = s.next();
@@ -129,6 +134,8 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error("cannot start a worker process (fork failed)");
       if (pid == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (::getppid() != parent) std::_Exit(1);  // the batch died before the prctl
         const PlannedRun& run = plan.runs[static_cast<std::size_t>(*next)];
         execute_run(plan, run, run_folder(out, run), registry);
         std::_Exit(0);  // no static destructors or plugin unloading in the child
@@ -154,6 +161,7 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
         // Interrupted from outside (Ctrl-C, a cancelled job): no record, so that running the
         // plan again retries the run.
         died.message = "interrupted (signal " + std::to_string(signal) + "); run the plan again";
+        ++interrupted;
       } else {
         died.message = signal ? "the run's process died (signal " + std::to_string(signal) + ")"
                               : "the run's process ended without a record";
@@ -164,6 +172,7 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
     log(i, *r);
     s.done(i, std::move(*r));
   }
+  return interrupted;
 }
 
 /// The plan, the base run file, every record and plugin library the runs read, as digests in
@@ -244,8 +253,9 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
     run_mpi_master(plan, out, scheduler, ranks, registry, log);
   else if (ranks > 1)
     run_mpi_worker(plan, out, registry);
-  else
-    run_locally(plan, out, scheduler, options.jobs, registry, log);
+
+  int missing = 0;
+  if (ranks <= 1) missing = run_locally(plan, out, scheduler, options.jobs, registry, log);
   if (master) {
     write_table(plan, scheduler, out);
     if (plan.has_intensity) write_ida(plan, scheduler, out);
@@ -255,9 +265,17 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
        << (out / "results.csv").string();
     batch_log << os.str() << "\n";
     std::cout << os.str() << "\n";
+    if (missing > 0) {  // issue 20: an interrupted batch is not a finished one
+      const std::string says = "batch: " + std::to_string(missing) + " of " +
+                               std::to_string(total) +
+                               " runs are missing (interrupted): run the plan again to complete "
+                               "the table";
+      batch_log << says << "\n";
+      std::cerr << says << "\n";
+    }
   }
   finish_mpi();
-  return exit_success;
+  return missing > 0 ? exit_stopped : exit_success;
 }
 
 }  // namespace chord

@@ -50,11 +50,16 @@ std::vector<std::size_t> plan_assembly_order(const Model& model, ResultsWriter& 
   for (const ModelElement& e : model.elements()) element_nodes.push_back(e.element->nodes());
   const ElementOrder order = automatic_order(element_nodes, model.num_nodes());
   std::ostringstream line;
-  line << "element assembly order (thesis 7.3.2.1):";
+  // Resuming: the run file's mesh, before the checkpoint's subdivisions are replayed.
+  line << (results.resumed() ? "resumed run: the initial mesh's element assembly order (thesis "
+                               "7.3.2.1), before the checkpoint's subdivisions:"
+                             : "element assembly order (thesis 7.3.2.1):");
   for (std::size_t i = 0; i < order.order.size(); ++i)
     line << (i % 10 == 0 ? "\n  " : " ") << model.elements()[order.order[i]].id;
   results.log_file_only(line.str());
-  results.log("maximum nodal front: " + std::to_string(order.max_front) + " nodes");
+  results.log(
+      (results.resumed() ? "maximum nodal front of the initial mesh: " : "maximum nodal front: ") +
+      std::to_string(order.max_front) + " nodes");
   summary.max_front = order.max_front;
   return order.order;
 }

@@ -2,6 +2,7 @@
 #include <chord/plugin_loader.hpp>
 #include <chord/version.hpp>
 
+#include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
@@ -81,6 +82,26 @@ void PluginLibraries::load_folder(const std::filesystem::path& folder, Registry&
   for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
     if (entry.is_regular_file() && entry.path().extension() == ".so") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
+  // Loading a library runs its constructors: every library of the folder must export the
+  // plugin entry points (read from its symbol table, nothing run) before any is loaded.
+  for (const auto& f : files) {
+    std::vector<std::string> symbols;
+    try {
+      boost::dll::library_info info(f);
+      symbols = info.symbols();
+    } catch (const std::exception& e) {
+      throw PluginError("plugin folder '" + folder.string() + "': '" + f.filename().string() +
+                        "' is not a readable shared library (" + e.what() +
+                        "); nothing of the folder was loaded");
+    }
+    const auto has = [&](const char* name) {
+      return std::find(symbols.begin(), symbols.end(), name) != symbols.end();
+    };
+    if (!has("chord_plugin_abi_version") || !has("chord_plugin_register"))
+      throw PluginError("plugin folder '" + folder.string() + "' holds '" + f.filename().string() +
+                        "', which is not a chord plugin (no chord_plugin_register symbol): "
+                        "nothing of the folder was loaded (a plugin folder holds plugins only)");
+  }
   for (const auto& f : files) load_file(f, registry);
 }
 

@@ -93,8 +93,14 @@ ResultsWriter::ResultsWriter(std::filesystem::path directory, bool quiet,
   cut("progress.log", at.progress_bytes, progress_);
 }
 
+double ResultsWriter::wall_seconds() const {
+  return (resumed_ ? resumed_->wall_seconds : 0.0) +
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
 ResultsCheckpoint ResultsWriter::checkpoint() {
   ResultsCheckpoint at;  // every write went through at once (output_file.hpp)
+  at.wall_seconds = wall_seconds();
   at.history_bytes = std::filesystem::file_size(directory_ / "history.csv");
   at.progress_bytes = std::filesystem::file_size(directory_ / "progress.log");
   if (vtk_) {

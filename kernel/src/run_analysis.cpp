@@ -125,7 +125,6 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   std::vector<std::string> tracks;
   for (const Track& t : settings.output.track) tracks.push_back(t.name);
 
-  const auto start = std::chrono::steady_clock::now();
   const Checkpoint* resume = options.resume;
   CheckpointHeader header;
   if (resume) {
@@ -187,8 +186,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     summary.elements.clear();
     for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
     summary.nodes = model.num_nodes();
-    summary.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.wall_seconds = results.wall_seconds();  // a resumed run's too
     results.write_summary(summary);
     if (summary_out) *summary_out = summary;
   };

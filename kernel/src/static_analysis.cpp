@@ -356,7 +356,9 @@ void ProportionalLoading::run() {
     resumed = read_checkpoint(*checkpoint, first_phase);
     results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (phase " +
                  std::to_string(first_phase) + ", load factor " +
-                 log_number(equilibrium_.load_factor(), 8) + ")");
+                 log_number(equilibrium_.load_factor(), 8) + "; " +
+                 std::to_string(model_.elements().size()) + " elements, " +
+                 std::to_string(model_.num_nodes()) + " nodes after its subdivisions)");
   } else {
     if (!apply_initial_loads(equilibrium_, model_, settings_.solution, results_, summary_)) {
       summary_.status = "stopped";

@@ -209,7 +209,8 @@ void TimeStepping::run() {
     resumed = true;
     results_.log("resumed from the checkpoint of step " + std::to_string(step_) + " (stage " +
                  std::to_string(progress.stage + 1) + ", t = " + log_number(progress.time, 10) +
-                 ")");
+                 "; " + std::to_string(model_.elements().size()) + " elements, " +
+                 std::to_string(model_.num_nodes()) + " nodes after its subdivisions)");
   } else {
     HistoryRow initial;  // step 0: the initial state at the start time
     initial.time = progress.time;

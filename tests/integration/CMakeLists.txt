@@ -17,7 +17,7 @@ endif()
 gtest_discover_tests(chord_integration_tests DISCOVERY_TIMEOUT 60)
 
 # Faulty plugins for the loader's error paths (not installed, not in the built-in folder).
-foreach(kind 1 2 3)
+foreach(kind 1 2 3 4)
   add_library(chord_bad_plugin_${kind} MODULE bad_plugins.cpp)
   target_link_libraries(chord_bad_plugin_${kind} PRIVATE chord_kernel)
   target_compile_definitions(chord_bad_plugin_${kind} PRIVATE BAD_PLUGIN_KIND=${kind})

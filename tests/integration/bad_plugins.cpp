@@ -1,10 +1,18 @@
 // Deliberately faulty plugin libraries for the robustness tests (built once per
 // BAD_PLUGIN_KIND): 1 is built for another ABI version, 2 registers a taken name, 3 loads
-// cleanly but registers objects that fail during the analysis (docs/robustness.md).
+// cleanly but registers objects that fail during the analysis, 4 is no plugin at all but a
+// library whose constructor leaves a mark (it must never be loaded from a plugin folder)
+// (docs/robustness.md).
 
 #include <chord/plugin.hpp>
 
-#if BAD_PLUGIN_KIND == 1
+#if BAD_PLUGIN_KIND == 4
+#include <cstdlib>
+#include <fstream>
+__attribute__((constructor)) static void leave_a_mark() {
+  if (const char* mark = std::getenv("CHORD_TEST_CONSTRUCTOR_MARK")) std::ofstream(mark) << "ran\n";
+}
+#elif BAD_PLUGIN_KIND == 1
 CHORD_PLUGIN_EXPORT int chord_plugin_abi_version() { return (CHORD_ABI_VERSION + 7) * 2; }
 CHORD_PLUGIN_EXPORT void chord_plugin_register(chord::Registry&) {}
 #elif BAD_PLUGIN_KIND == 2

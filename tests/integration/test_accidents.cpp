@@ -309,3 +309,138 @@ TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
   EXPECT_DOUBLE_EQ(thin_hi, hi);
   EXPECT_LT(fs::file_size(out + "/plots/node2.uy.svg"), 1'000'000u);
 }
+
+namespace {
+
+/// The worker processes of `parent` (Linux /proc).
+std::vector<pid_t> children_of(pid_t parent) {
+  std::ifstream in("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
+                   "/children");
+  std::vector<pid_t> out;
+  for (long pid = 0; in >> pid;) out.push_back(static_cast<pid_t>(pid));
+  return out;
+}
+
+/// Whether `pid` still runs (not gone, not a zombie).
+bool running(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(in, text)) return false;
+  const auto close = text.rfind(')');
+  return close != std::string::npos && close + 2 < text.size() && text[close + 2] != 'Z';
+}
+
+}  // namespace
+
+// Issue 20, smaller mistakes: a batch whose runs were killed exited 0 as if complete, and
+// killing the batch left its workers running.
+TEST(Accidents, InterruptedBatchSaysWhatIsMissingAndItsWorkersDieWithIt) {
+  long_run_file("accident_batch_long.yaml");
+  const std::string plan = write_file("accident_batch_long_plan.yaml",
+                                      "base: accident_batch_long.yaml\nparameters:\n"
+                                      "  loads.varying.0.force: [1000.0, 2000.0]\n"
+                                      "outputs:\n  - {name: tip, track: node2.uy, of: max_abs}\n");
+  const std::string out = output_path("accident_batch_long");
+  fs::remove_all(out);
+  const std::string capture = output_path("accident_batch_long.txt");
+  const pid_t batch = start_chord({"batch", plan, "--out", out, "--jobs", "2", "--quiet"}, capture);
+  ASSERT_TRUE(wait_until(batch, [&] { return children_of(batch).size() == 2; }));
+  for (pid_t worker : children_of(batch)) ::kill(worker, SIGKILL);
+  EXPECT_EQ(wait_chord(batch), 1) << read_text(capture);
+  EXPECT_NE(read_text(capture).find("batch: 2 of 2 runs are missing (interrupted)"),
+            std::string::npos)
+      << read_text(capture);
+
+  const pid_t again = start_chord({"batch", plan, "--out", out, "--jobs", "2", "--quiet"}, capture);
+  ASSERT_TRUE(wait_until(again, [&] { return children_of(again).size() == 2; }));
+  const std::vector<pid_t> workers = children_of(again);
+  ::kill(again, SIGKILL);
+  wait_chord(again);
+  for (pid_t worker : workers) {
+    for (int i = 0; i < 20000 && running(worker); ++i) ::usleep(500);
+    EXPECT_FALSE(running(worker)) << "worker " << worker << " outlived the batch";
+  }
+}
+
+// Issue 20, smaller mistakes: after a resume, progress.log printed the initial mesh's
+// assembly order as the run's own; it now says which mesh it is and what the checkpoint
+// restored.
+TEST(Accidents, ResumedProgressLogSaysWhichMeshItDescribes) {
+  std::string text = read_text(long_run_file("accident_resume_log.yaml"));
+  text = replaced(text, "- {end: 9000.0, steps: 1000000}", "- {end: 60.0, steps: 6000}");
+  const std::string file = write_file("accident_resume_log.yaml", text);
+  const std::string out = output_path("accident_resume_log");
+  fs::remove_all(out);
+  const pid_t first =
+      start_chord({"run", file, "--out", out, "--quiet", "--checkpoint-every", "50"},
+                  output_path("accident_resume_log.txt"));
+  if (!wait_until(first, [&] {
+        return fs::exists(out + "/checkpoint.bin") && line_count(out + "/history.csv") > 200;
+      }))
+    GTEST_SKIP() << "the run ended before it could be killed";
+  ::kill(first, SIGKILL);
+  wait_chord(first);
+  const RunResult r = run_chord_args({"resume", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string log = read_text(out + "/progress.log");
+  EXPECT_NE(log.find("resumed run: the initial mesh's element assembly order"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("nodes after its subdivisions)"), std::string::npos) << log;
+  EXPECT_EQ(line_count(out + "/history.csv"), 6001);
+}
+
+namespace {
+
+const std::string bad_plugins = CHORD_BAD_PLUGIN_DIR;
+
+/// A correct static run file (configs/linear/cantilever_2d.yaml) with `plugins`.
+std::string with_plugins(const std::string& name, const std::string& plugins) {
+  return config_copy("configs/linear/cantilever_2d.yaml", name,
+                     "output:\n  vtk: false\n  plots: false\n  report: false\nplugins: " + plugins);
+}
+
+}  // namespace
+
+// Issue 20, smaller mistakes: `chord check` loaded (and so ran the code of) every plugin a
+// run file names; now it loads none unless asked.
+TEST(Accidents, CheckLoadsNoRunFilePluginUnlessAsked) {
+  const std::string mark = output_path("accident_constructor_ran");
+  fs::remove(mark);
+  ::setenv("CHORD_TEST_CONSTRUCTOR_MARK", mark.c_str(), 1);
+  const std::string file = with_plugins("accident_check_plugins.yaml",
+                                        "['" + bad_plugins + "/libchord_bad_plugin_4.so']");
+  const RunResult r = run_chord_args({"check", file});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("chord check does not load a run file's plugin libraries"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("accident_check_plugins.yaml:"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(mark)) << "the library's code ran under chord check";
+  // Asked: loaded as `chord run` does (and refused: not a plugin).
+  const RunResult allowed = run_chord_args({"check", "--allow-run-file-plugins", file});
+  EXPECT_EQ(allowed.exit_code, 3) << allowed.output;
+  EXPECT_NE(allowed.output.find("is not a chord plugin"), std::string::npos) << allowed.output;
+  ::unsetenv("CHORD_TEST_CONSTRUCTOR_MARK");
+}
+
+// A plugin folder holding a library that is not a plugin: refused from the symbol tables
+// before any library of the folder is loaded (none of their code runs).
+TEST(Accidents, PluginFolderWithANonPluginIsRefusedBeforeLoadingAny) {
+  const std::string folder = output_path("accident_plugin_folder");
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  fs::copy_file(bad_plugins + "/libchord_bad_plugin_3.so", folder + "/libchord_bad_plugin_3.so");
+  fs::copy_file(bad_plugins + "/libchord_bad_plugin_4.so", folder + "/libzz_not_a_plugin.so");
+  const std::string mark = output_path("accident_constructor_ran_2");
+  fs::remove(mark);
+  ::setenv("CHORD_TEST_CONSTRUCTOR_MARK", mark.c_str(), 1);
+  const std::string file = with_plugins("accident_plugin_folder.yaml", "['" + folder + "']");
+  const RunResult r =
+      run_chord_args({"run", file, "--quiet", "--out", output_path("accident_plugin_folder_out")});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("holds 'libzz_not_a_plugin.so', which is not a chord plugin"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(mark)) << "a library of the folder was loaded";
+  ::unsetenv("CHORD_TEST_CONSTRUCTOR_MARK");
+}

@@ -40,7 +40,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 
 RunResult check(const std::string& name, const std::string& text) {
   const std::string path = write_file(name, text);
-  return run_chord("check '" + path + "'");
+  return run_chord("check --allow-run-file-plugins '" + path + "'");
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ struct BatchOptions {
 };
 
 /// Run a plan; returns the exit code (0 when every run was executed, whatever its status;
-/// 2 bad plan). Under mpirun (and when built with MPI) rank 0 schedules and the others work.
+/// 1 when runs were interrupted from outside and are missing from the table; 2 bad plan). Under
+/// mpirun (and when built with MPI) rank 0 schedules and the others work.
 int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry& registry);
 
 /// What a run left: its status (completed | stopped | failed | skipped), message, last time

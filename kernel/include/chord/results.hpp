@@ -8,6 +8,7 @@
 #include <chord/output_file.hpp>
 #include <chord/progress.hpp>
 #include <chord/vtk_output.hpp>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -60,10 +61,12 @@ struct ResultsCheckpoint {
   std::uint64_t progress_bytes = 0;
   std::string vtk_collection;  ///< steps.pvd's text (empty: no ParaView file yet)
   int vtk_files = 0;
+  double wall_seconds = 0.0;  ///< of the run so far, resumed parts included
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
-    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files);
+    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files,
+       self.wall_seconds);
   }
 };
 
@@ -77,6 +80,11 @@ class ResultsWriter {
   /// cut back to where they stood and appended from there; enable_vtk() continues steps.pvd.
   ResultsWriter(std::filesystem::path directory, bool quiet, const ResultsCheckpoint& at);
   const std::filesystem::path& directory() const { return directory_; }
+  /// Whether this continues a run from a checkpoint.
+  bool resumed() const { return resumed_.has_value(); }
+  /// Wall-clock seconds of the whole run: since this writer was made, plus those of the run
+  /// before its checkpoint when resumed.
+  double wall_seconds() const;
   /// Where the files stand now (all flushed).
   ResultsCheckpoint checkpoint();
 
@@ -114,6 +122,7 @@ class ResultsWriter {
   int vtk_every_ = 1;
   int vtk_segments_ = 8;
   std::optional<ResultsCheckpoint> resumed_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 /// JSON string escaping.
