@@ -5,6 +5,7 @@
 #include <chord/batch.hpp>
 #include <chord/checkpoint.hpp>
 #include <chord/describe.hpp>
+#include <chord/mass_check.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
 #include <chord/plugin_loader.hpp>
@@ -127,8 +128,9 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   if (options.command != "check")
     return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
                         options.run);
-  const Model model = build_model(root, registry);
+  Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
+  if (settings.type == "eigen") require_mass_for_eigen(model, root);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
             << model.elements().size() << " elements, " << settings.type << " analysis";
   if (settings.type == "static") std::cout << ", " << settings.phases.size() << " phase(s)";

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chord/eigen_analysis.hpp>
+#include <chord/mass_check.hpp>
 #include <chord/model_builder.hpp>
 #include <chord/plots.hpp>
 #include <chord/results_lock.hpp>
@@ -119,6 +120,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
         validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
                  Value::map({}, root.mark()));
   }
+  if (settings.type == "eigen") require_mass_for_eigen(model, root);  // before any file
   if (directory.empty()) directory = settings.output.directory;
   if (directory.empty())
     directory = std::filesystem::path("results") / std::filesystem::path(file).stem();

@@ -225,6 +225,11 @@ std::vector<Broken> broken_run_files() {
                "{control: load, increment: 1.0, steps: 2}",
                "{control: automatic, stop: [{load_factor: {between: [-1, 1]}}]}"),
        ":17:", "automatic control follows the reference loads (loads.reference)"},
+      {"eigen_without_mass",
+       replace(replace(c, "loads:\n  reference:\n    - {node: 3, dof: uy, force: -1.0}\n", ""),
+               "  type: static\n  phases:\n    - {control: load, increment: 1.0, steps: 2}",
+               "  type: eigen\n  modes: 2"),
+       ":15:9", "eigen analysis: no element gives mass at a free freedom"},
       {"latin1_title", replace(c, "title: cantilever", "title: poutre en b\xe9ton"), ":1:19",
        "not UTF-8 text (byte 0xE9)"},
   };

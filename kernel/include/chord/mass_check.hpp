@@ -1,0 +1,15 @@
+#pragma once
+/// \file mass_check.hpp
+/// An eigen analysis needs mass (thesis 7.5.1.1: K·φ = ω²·M·φ): checked with the run file,
+/// so that `chord check` reports a model without any (issue 20) instead of the run stopping.
+
+#include <chord/model.hpp>
+#include <chord/value.hpp>
+
+namespace chord {
+
+/// Throws InputError at the run file's analysis type when no element gives mass at a free
+/// freedom (the elements' inertia tangents at rest, as run_eigen_analysis assembles them).
+void require_mass_for_eigen(Model& model, const Value& root);
+
+}  // namespace chord
