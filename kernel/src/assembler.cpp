@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chord/assembler.hpp>
+#include <chord/crash_guard.hpp>
 #include <optional>
 #include <string>
 
@@ -77,6 +78,7 @@ void Assembler::compute(std::size_t e, const Vector& U, const Vector& Uc,
   ElementTrial trial{slot.total, slot.increment,
                      element_kinematics ? &*element_kinematics : nullptr, want_tangent};
   try {
+    const ElementCrashScope computing(e);  // a crash inside names the element (crash_guard.hpp)
     element.compute(trial, slot.response);
   } catch (const std::exception& ex) {
     slot.error = ex.what();

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <chord/crash_guard.hpp>
 #include <chord/eigen_analysis.hpp>
 #include <chord/mass_check.hpp>
 #include <chord/model_builder.hpp>
@@ -163,6 +164,8 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
       resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
              : std::make_unique<ResultsWriter>(directory, tracks, quiet);
   ResultsWriter& results = *writer;
+  // A plugin crashing inside an element: summary.json "failed" naming it, exit 3.
+  const CrashGuard crash_guard(model, registry, directory, settings.title);
   // A checkpoint left by an earlier run would continue that run over this one's files.
   if (!resume) discard_checkpoint(directory);
   Checkpoints checkpoints(directory, header);

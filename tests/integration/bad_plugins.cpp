@@ -23,6 +23,8 @@ static void register_duplicate(chord::Registry& registry) {
 }
 CHORD_PLUGIN(register_duplicate)
 #else
+#include <csignal>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -30,7 +32,8 @@ CHORD_PLUGIN(register_duplicate)
 namespace {
 
 /// Uncoupled linear springs between like freedoms of two nodes that go wrong in the
-/// `at_step`-th step: `fault: throw` throws from compute(), `fault: nan` returns NaN forces.
+/// `at_step`-th step: `fault: throw` throws from compute(), `fault: nan` returns NaN forces,
+/// `fault: segfault` and `fault: abort` crash the process from compute().
 class FaultySpring final : public chord::Element {
  public:
   FaultySpring(std::vector<int> nodes, int per_node, double k, std::string fault, long at_step)
@@ -43,6 +46,8 @@ class FaultySpring final : public chord::Element {
   void compute(const chord::ElementTrial& trial, chord::ElementResponse& response) override {
     if (committed_ + 1 >= at_step_ && fault_ == "throw")
       throw std::runtime_error("deliberate fault in step " + std::to_string(committed_ + 1));
+    if (committed_ + 1 >= at_step_ && fault_ == "segfault") std::raise(SIGSEGV);
+    if (committed_ + 1 >= at_step_ && fault_ == "abort") std::abort();
     const Eigen::Index n = per_node_;
     response.force.setZero(2 * n);
     response.stiffness.setZero(2 * n, 2 * n);
@@ -101,7 +106,8 @@ class FaultyMaterial final : public chord::UniaxialMaterial {
 void register_faulty(chord::Registry& registry) {
   chord::ParamSchema spring;
   spring.required("stiffness", chord::ParamType::real, "spring stiffness").positive();
-  spring.required("fault", chord::ParamType::string, "throw or nan").allowed({"throw", "nan"});
+  spring.required("fault", chord::ParamType::string, "throw, nan, segfault or abort")
+      .allowed({"throw", "nan", "segfault", "abort"});
   spring.required("at_step", chord::ParamType::integer, "first step that fails").positive();
   registry.add_element("faulty_spring", "springs that fail in step at_step (tests only)",
                        chord::ElementShape{2, false}, spring,

@@ -444,3 +444,37 @@ TEST(Accidents, PluginFolderWithANonPluginIsRefusedBeforeLoadingAny) {
   EXPECT_FALSE(fs::exists(mark)) << "a library of the folder was loaded";
   ::unsetenv("CHORD_TEST_CONSTRUCTOR_MARK");
 }
+
+// Issue 20, smaller mistakes: a plugin crashing inside an element ended chord with signal
+// 11 or 6, no message and no summary.json.
+TEST(Accidents, CrashingPluginIsReportedWithElementAndPlugin) {
+  const std::string plugin = bad_plugins + "/libchord_bad_plugin_3.so";
+  for (const std::string fault : {"segfault", "abort"}) {
+    SCOPED_TRACE(fault);
+    const std::string file = write_file(
+        "accident_crash_" + fault + ".yaml",
+        "dimension: 2\nsections:\n  bar: {type: elastic, E: 200000.0, A: 100.0, I: 1000.0}\n"
+        "nodes:\n  1: [0, 0]\n  2: [100, 0]\n  3: [100, 50]\nelements:\n"
+        "  - {id: 1, type: elastic_beam, section: bar, nodes: [1, 2]}\n"
+        "  - {id: 2, type: faulty_spring, nodes: [2, 3], stiffness: 1.0, fault: " +
+            fault +
+            ", at_step: 3}\nrestraints:\n  - {nodes: [1, 3], dofs: all}\nloads:\n  reference:\n"
+            "    - {node: 2, dof: uy, force: -1.0}\nanalysis:\n  type: static\n  phases:\n"
+            "    - {control: load, increment: 1.0, steps: 5}\n"
+            "output: {vtk: false, plots: false, report: false}\nplugins: ['" +
+            plugin + "']\n");
+    const std::string out = output_path("accident_crash_" + fault);
+    fs::remove_all(out);
+    const RunResult r = run_chord_args({"run", file, "--quiet", "--out", out});
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("plugin error: element 2 (faulty_spring) of plugin '"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(summary_field(out, "status"), "failed");
+    const std::string message = summary_field(out, "message");
+    EXPECT_NE(message.find("element 2 (faulty_spring) of plugin '"), std::string::npos) << message;
+    EXPECT_NE(message.find("libchord_bad_plugin_3.so' crashed (signal "), std::string::npos)
+        << message;
+    EXPECT_EQ(read_history(out).at("step").size(), 2u);  // steps 1 and 2 converged
+  }
+}
