@@ -1,0 +1,57 @@
+#pragma once
+/// \file section.hpp
+/// Cross-section: elastic resultants for the elastic elements and monitoring points
+/// (area and position) for elements that integrate a uniaxial law over the section.
+
+#include <chord/material.hpp>
+#include <memory>
+#include <vector>
+
+namespace chord {
+
+/// Elastic section resultants. In 2D bending is about local z (use Iz).
+struct ElasticResultants {
+  double E = 0.0;   ///< Young's modulus
+  double G = 0.0;   ///< shear modulus
+  double A = 0.0;   ///< area
+  double Iy = 0.0;  ///< second moment about local y (bending in the local x–z plane)
+  double Iz = 0.0;  ///< second moment about local z (bending in the local x–y plane; 2D "I")
+  double J = 0.0;   ///< torsion constant
+};
+
+/// A point of the section at which the uniaxial material is monitored.
+struct MonitoringPoint {
+  double y = 0.0;     ///< distance from the centroid along local y
+  double z = 0.0;     ///< distance from the centroid along local z
+  double area = 0.0;  ///< area the point represents
+};
+
+/// The section's shape as rectangles and annuli in its centroidal (y, z) axes: what an element
+/// needs for fully plastic resultants (e.g. plastic-hinge interaction surfaces, thesis 3.2.1.1).
+struct SectionOutline {
+  struct Rectangle {
+    double y0 = 0.0, y1 = 0.0, z0 = 0.0, z1 = 0.0;
+  };
+  /// A ring centred at the centroid (inner radius 0: a solid disc).
+  struct Annulus {
+    double outer_radius = 0.0, inner_radius = 0.0;
+  };
+  std::vector<Rectangle> rectangles;
+  std::vector<Annulus> annuli;
+  bool empty() const { return rectangles.empty() && annuli.empty(); }
+};
+
+class Section {
+ public:
+  virtual ~Section() = default;
+  virtual ElasticResultants elastic() const = 0;
+  /// Monitoring points for a requested density (`count` as the user gave it; the
+  /// section decides the pattern). Sections without geometry return an empty list.
+  virtual std::vector<MonitoringPoint> monitoring_points(int dimension, int count) const = 0;
+  /// A virgin copy of the section's material (nullptr for resultant-only sections).
+  virtual std::unique_ptr<UniaxialMaterial> material() const = 0;
+  /// The shape for fully plastic resultants; empty for sections without geometry.
+  virtual SectionOutline outline() const { return {}; }
+};
+
+}  // namespace chord
