@@ -1,6 +1,8 @@
 /// \file eigen_output.cpp
 #include <chord/app/eigen_output.hpp>
 #include <chord/core/eigen_analysis.hpp>
+#include <cerrno>
+#include <chord/app/output_file.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -53,6 +55,10 @@ void run_eigen_analysis(Model& model, const RunSettings& settings, const Registr
     results.log("mode " + std::to_string(number) + ": omega " + std::to_string(omega) +
                 " rad/s, period " + std::to_string(1.0 / frequency) + " s");
   }
+  table.flush();
+  shapes.flush();
+  if (!table) throw OutputError(write_failure(results.directory() / "modes.csv", errno));
+  if (!shapes) throw OutputError(write_failure(results.directory() / "mode_shapes.csv", errno));
   if (modes.omega.empty()) {
     summary.status = "stopped";
     std::string names;  // the registered elements that declare they carry mass

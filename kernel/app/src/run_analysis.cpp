@@ -8,11 +8,15 @@
 #include <chord/app/run_settings.hpp>
 #include <chord/core/static_analysis.hpp>
 #include <chord/core/time_history.hpp>
+#include <chord/app/crash_guard.hpp>
+#include <chord/app/mass_check.hpp>
+#include <chord/app/results_lock.hpp>
 #include <chord/version.hpp>
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -43,6 +47,8 @@ void look_at_results(const std::string& file, const RunSettings& settings, Resul
                      const RunSummary& summary, const std::map<std::string, int>& at_start) {
   try {
     write_plots_and_report(file, settings, results, summary, at_start);
+  } catch (const OutputError&) {  // a file that cannot be written ends the run (defect 1)
+    throw;
   } catch (const std::exception& e) {  // the analysis results are written: keep its exit code
     results.log("plots/report failed: " + std::string(e.what()));
   }
@@ -116,13 +122,13 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
         validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
                  Value::map({}, root.mark()));
   }
+  if (settings.type == "eigen") require_mass_for_eigen(model, root);  // before any file
   if (directory.empty()) directory = settings.output.directory;
   if (directory.empty())
     directory = std::filesystem::path("results") / std::filesystem::path(file).stem();
   std::vector<std::string> tracks;
   for (const Track& t : settings.output.track) tracks.push_back(t.name);
 
-  const auto start = std::chrono::steady_clock::now();
   const Checkpoint* resume = options.resume;
   CheckpointHeader header;
   if (resume) {
@@ -137,6 +143,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     header.every = options.checkpoint_every;
     header.threads = options.threads;
     header.solver = options.solver;
+    header.inputs = run_inputs(root, file, registry);
   }
   if (header.every > 0)  // refuse now, not at the first checkpoint
     for (const ModelElement& e : model.elements()) {
@@ -151,10 +158,17 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     throw InputError(SourceMark{file, 0, 0}, "checkpoint",
                      "the checkpoint is of a " + header.analysis +
                          " analysis, the run file asks for " + settings.type);
+  // One process per results folder, for the whole run (results_lock.hpp).
+  std::optional<ResultsLock> lock;
+  if (!options.folder_locked) lock.emplace(directory);
   std::unique_ptr<ResultsWriter> writer =
       resume ? std::make_unique<ResultsWriter>(directory, quiet, resume->results)
              : std::make_unique<ResultsWriter>(directory, tracks, quiet);
   ResultsWriter& results = *writer;
+  // A plugin crashing inside an element: summary.json "failed" naming it, exit 3.
+  const CrashGuard crash_guard(model, registry, directory, settings.title);
+  // A checkpoint left by an earlier run would continue that run over this one's files.
+  if (!resume) discard_checkpoint(directory);
   Checkpoints checkpoints(directory, header);
   if (resume) checkpoints.set_resume(*resume);
   if (settings.output.vtk && look)
@@ -178,35 +192,53 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     summary.elements.clear();
     for (const ModelElement& e : model.elements()) ++summary.elements[e.type];
     summary.nodes = model.num_nodes();
-    summary.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.wall_seconds = results.wall_seconds();  // a resumed run's too
     results.write_summary(summary);
     if (summary_out) *summary_out = summary;
   };
-  try {
-    ResultsObserver observer(results, settings.output, checkpoints);
-    if (settings.type == "static")
-      run_static_analysis(model, settings, observer, summary);
-    else if (settings.type == "eigen")
-      run_eigen_analysis(model, settings, registry, results, observer, summary);
-    else
-      run_time_history(model, settings, observer, summary);
-  } catch (const std::exception& e) {
+  // A result file that cannot be written (disk full, size limit, folder removed) ends the
+  // run: summary.json says "failed" with the file and the reason when it can still be
+  // written, and the error goes on to the command line (exit_output_failed).
+  auto output_failed = [&](const OutputError& e) {
     summary.status = "failed";
     summary.message = e.what();
     results.finish_progress(false);
-    results.log("analysis failed: " + summary.message);
+    try {
+      finish();
+    } catch (const OutputError&) {  // the disk is full: the command line still says why
+    }
+  };
+  try {
+    try {
+      ResultsObserver observer(results, settings.output, checkpoints);
+      if (settings.type == "static")
+        run_static_analysis(model, settings, observer, summary);
+      else if (settings.type == "eigen")
+        run_eigen_analysis(model, settings, registry, results, observer, summary);
+      else
+        run_time_history(model, settings, observer, summary);
+    } catch (const OutputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      summary.status = "failed";
+      summary.message = e.what();
+      results.finish_progress(false);
+      results.log("analysis failed: " + summary.message);
+      finish();
+      if (look) look_at_results(file, settings, results, summary, elements_at_start);
+      return exit_internal;
+    }
     finish();
+    checkpoints.remove();  // the run ended: nothing to resume
+    results.finish_progress(summary.status == "completed");
+    results.log("status: " + summary.status + " — " + summary.message + " (" +
+                std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
+                " iterations, " + std::to_string(summary.wall_seconds) + " s)");
     if (look) look_at_results(file, settings, results, summary, elements_at_start);
-    return exit_internal;
+  } catch (const OutputError& e) {
+    output_failed(e);
+    throw;
   }
-  finish();
-  checkpoints.remove();  // the run ended: nothing to resume
-  results.finish_progress(summary.status == "completed");
-  results.log("status: " + summary.status + " — " + summary.message + " (" +
-              std::to_string(summary.steps) + " steps, " + std::to_string(summary.iterations) +
-              " iterations, " + std::to_string(summary.wall_seconds) + " s)");
-  if (look) look_at_results(file, settings, results, summary, elements_at_start);
   return summary.status == "completed" ? exit_success : exit_stopped;
 }
 

@@ -292,7 +292,9 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings, Analysi
     resumed = true;
     observer.log("resumed from the checkpoint of step " + std::to_string(loop.steps()) +
                  " (phase " + std::to_string(position.segment + 1) + ", load factor " +
-                 log_number(state.lambda_c, 8) + ")");
+                 log_number(state.lambda_c, 8) + "; " + std::to_string(model.elements().size()) +
+                 " elements, " + std::to_string(model.num_nodes()) +
+                 " nodes after its subdivisions)");
   } else {
     if (!apply_initial_loads(loop.newton(), state, model, settings.solution, observer, summary)) {
       summary.status = "stopped";

@@ -8,6 +8,8 @@
 #include <chord/app/progress.hpp>
 #include <chord/app/vtk_output.hpp>
 #include <chord/core/run_record.hpp>
+#include <chord/app/output_file.hpp>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -25,22 +27,30 @@ struct ResultsCheckpoint {
   std::uint64_t progress_bytes = 0;
   std::string vtk_collection;  ///< steps.pvd's text (empty: no ParaView file yet)
   int vtk_files = 0;
+  double wall_seconds = 0.0;  ///< of the run so far, resumed parts included
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
-    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files);
+    ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files,
+       self.wall_seconds);
   }
 };
 
 class ResultsWriter {
  public:
-  /// Creates the folder and opens the files; throws std::runtime_error when it cannot.
+  /// Creates the folder and opens the files; throws OutputFolderError when it cannot. Every
+  /// later write is checked: a failure throws OutputError naming the file and the reason.
   ResultsWriter(std::filesystem::path directory, const std::vector<std::string>& track_names,
                 bool quiet);
   /// Reopen the folder of a run resumed from a checkpoint: history.csv and progress.log are
   /// cut back to where they stood and appended from there; enable_vtk() continues steps.pvd.
   ResultsWriter(std::filesystem::path directory, bool quiet, const ResultsCheckpoint& at);
   const std::filesystem::path& directory() const { return directory_; }
+  /// Whether this continues a run from a checkpoint.
+  bool resumed() const { return resumed_.has_value(); }
+  /// Wall-clock seconds of the whole run: since this writer was made, plus those of the run
+  /// before its checkpoint when resumed.
+  double wall_seconds() const;
   /// Where the files stand now (all flushed).
   ResultsCheckpoint checkpoint();
 
@@ -70,14 +80,15 @@ class ResultsWriter {
 
  private:
   std::filesystem::path directory_;
-  std::ofstream history_;
-  std::ofstream progress_;
+  OutputFile history_;
+  OutputFile progress_;
   bool quiet_;
   ProgressDisplay display_;
   std::unique_ptr<VtkSeries> vtk_;
   int vtk_every_ = 1;
   int vtk_segments_ = 8;
   std::optional<ResultsCheckpoint> resumed_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 /// JSON string escaping.
