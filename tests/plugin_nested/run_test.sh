@@ -20,7 +20,7 @@ awk -F, 'NR == 6 || NR == 11 {
   print "step " $1 ": reaction " $NF " (closed form " want ")" }' "$work/results/history.csv"
 # A wrong layer spec is refused at its location, by the material's own schema.
 sed 's/fy: 150/fy: 150, typo: 1/' layered_bar.yaml > bad.yaml
-if "$work/prefix/bin/chord" check bad.yaml > bad.out 2>&1; then
+if "$work/prefix/bin/chord" check --allow-run-file-plugins bad.yaml > bad.out 2>&1; then
   echo "a layer with an unknown key was accepted"; exit 1
 fi
 grep -q "bad.yaml:18:" bad.out || { echo "no location in: $(cat bad.out)"; exit 1; }
