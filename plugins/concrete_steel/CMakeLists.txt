@@ -16,3 +16,6 @@ set_target_properties(chord_concrete_steel_laws PROPERTIES CXX_VISIBILITY_PRESET
 chord_add_plugin(chord_concrete_steel SOURCES src/concrete_steel_plugin.cpp
                  LIBRARIES chord_concrete_steel_laws)
 # The unit tests (tests/) are added by tests/CMakeLists.txt, after GoogleTest is found.
+# The stress-strain curves of docs/materials.md (tools/material_curves draws them); not installed.
+add_executable(chord_material_curves tools/material_curves.cpp)
+target_link_libraries(chord_material_curves PRIVATE chord_concrete_steel_laws chord_warnings)
