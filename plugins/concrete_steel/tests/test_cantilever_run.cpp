@@ -87,3 +87,23 @@ TEST(ConcreteSteelRun, CantileverMomentCurvatureFollowsTheMenegottoPintoLayerSum
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ConcreteSteelRun, PositiveConcreteStrengthIsRefusedWithItsPlace) {
+  std::string text = chord_test::read_text(std::string(CONCRETE_STEEL_TEST_DIR) +
+                                           "/cantilever_moment_cycles.yaml");
+  const std::string steel = "steel: {type: menegotto_pinto, fy: 250, E: 200000, b: 0.01}";
+  const auto at = text.find(steel);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, steel.size(), "steel: {type: concrete, fc: 30}");
+  const std::string file = chord_test::write_file("concrete_positive_fc.yaml", text);
+  const chord_test::RunResult r = chord_test::run_chord(
+      "run '" + file + "' --quiet --out '" + chord_test::output_path("concrete_positive_fc") + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("concrete_positive_fc.yaml:11:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("material 'steel': 'fc': must be negative"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
