@@ -211,6 +211,24 @@ TEST(Concrete, TensionEnvelopeStartsAtTheZeroStressStrainAfterCompression) {
   }
 }
 
+TEST(Concrete, OneIncrementAcrossBranchesEqualsManySmallSteps) {
+  // A monotonic increment may cross several branches (unloading at Ec, the Er/2 line, crack
+  // opening; or the secant, crack closure, the reloading line, the envelope): its result must
+  // be that of the incremental path, whatever the iterations of a step try.
+  const std::vector<std::pair<double, double>> paths = {
+      {-0.003, 0.0005}, {0.0008, -0.004}, {-0.0015, -0.0007}, {-0.0052, 0.002}};
+  for (const auto& [first, second] : paths) {
+    auto one = make();
+    auto many = make();
+    StrainDriver a(*one), b(*many);
+    a.go(first, 40);
+    b.go(first, 40);
+    a.go(second, 1);
+    b.go(second, 2000);
+    EXPECT_NEAR(a.last().stress, b.last().stress, 1e-10) << first << " -> " << second;
+  }
+}
+
 TEST(Concrete, TangentIsTheDerivativeOfStressAlongACyclicPath) {
   auto m = make();
   StrainDriver d(*m);
