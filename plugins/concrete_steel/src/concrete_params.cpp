@@ -28,9 +28,9 @@ const char* const kConfinedConcreteDescription =
     "confined concrete of Mander, Priestley & Park (1988), compression negative: "
     "s = fcc x r/(r - 1 + x^r), x = e/eps_cc, r = Ec/(Ec - fcc/eps_cc), eps_cc = eps_c0 (1 + "
     "5 (fcc/fc - 1)); fcc given, or from the effective lateral confining stress fl (equal: "
-    "fcc = fc (-1.254 + 2.254 sqrt(1 + 7.94 fl/fc) - 2 fl/fc)), fl_x/fl_y (rectangular, "
+    "fcc = fc (-1.254 + 2.254 sqrt(1 + 7.94 fl/|fc|) - 2 fl/|fc|)), fl_x/fl_y (rectangular, "
     "five-parameter surface), or circular hoops fl = ke rho_s fyh/2; crushing at eps_cu (given, "
-    "or Priestley's 0.004 + 1.4 rho_s fyh eps_su/fcc), residual fcu beyond; tension and "
+    "or Priestley's -(0.004 + 1.4 rho_s fyh eps_su/|fcc|)), residual fcu beyond; tension and "
     "cyclic rules as `concrete` (Yassin 1994)";
 
 ParamSchema& add_shear_modulus_params(ParamSchema& schema, const char* default_nu) {
@@ -160,7 +160,7 @@ ParamSchema confined_concrete_schema() {
                            "by fl, by fl_x and fl_y, or by rho_s and fyh")
       .optional_no_default("fl", ParamType::real,
                            "effective lateral confining stress f'l, equal on both axes, positive: "
-                           "fcc = fc (-1.254 + 2.254 sqrt(1 + 7.94 fl/fc) - 2 fl/fc)")
+                           "fcc = fc (-1.254 + 2.254 sqrt(1 + 7.94 fl/|fc|) - 2 fl/|fc|)")
       .positive()
       .optional_no_default("fl_x", ParamType::real,
                            "effective lateral confining stress along one axis of a rectangular "
