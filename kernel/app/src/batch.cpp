@@ -1,10 +1,15 @@
 // `chord batch`: read the plan, run it on local worker processes or MPI ranks, gather the
 // table (results.csv), the IDA curves (ida.dat) and the fragility fit (fragility.json).
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chord/app/batch.hpp>
 #include <chord/app/fragility.hpp>
+#include <algorithm>
+#include <chord/app/input_digests.hpp>
+#include <chord/app/output_file.hpp>
+#include <chord/app/results_lock.hpp>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -112,10 +117,14 @@ void write_ida(const BatchPlan& plan, const BatchScheduler& s, const fs::path& o
 
 /// Local workers: one forked process per run (copy-on-write of the loaded plugins), at most
 /// `jobs` at a time, a new one started whenever one ends (a work queue). A run whose process
-/// dies (a crash) is recorded as failed; the others carry on.
-void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, int jobs,
-                 const Registry& registry, const RunLog& log) {
+/// dies (a crash) is recorded as failed; the others carry on. Returns the number of runs
+/// interrupted from outside (no record: the plan must be run again). A worker ends when
+/// the batch process dies (PR_SET_PDEATHSIG), so killing the batch stops its runs.
+int run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, int jobs,
+                const Registry& registry, const RunLog& log) {
   std::map<pid_t, int> running;
+  int interrupted = 0;
+  const pid_t parent = ::getpid();
   while (!s.finished()) {
     while (static_cast<int>(running.size()) < jobs) {
       const std::optional<int> next = s.next();
@@ -125,6 +134,8 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error("cannot start a worker process (fork failed)");
       if (pid == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (::getppid() != parent) std::_Exit(1);  // the batch died before the prctl
         const PlannedRun& run = plan.runs[static_cast<std::size_t>(*next)];
         execute_run(plan, run, run_folder(out, run), registry);
         std::_Exit(0);  // no static destructors or plugin unloading in the child
@@ -150,6 +161,7 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
         // Interrupted from outside (Ctrl-C, a cancelled job): no record, so that running the
         // plan again retries the run.
         died.message = "interrupted (signal " + std::to_string(signal) + "); run the plan again";
+        ++interrupted;
       } else {
         died.message = signal ? "the run's process died (signal " + std::to_string(signal) + ")"
                               : "the run's process ended without a record";
@@ -160,6 +172,37 @@ void run_locally(const BatchPlan& plan, const fs::path& out, BatchScheduler& s, 
     log(i, *r);
     s.done(i, std::move(*r));
   }
+  return interrupted;
+}
+
+/// The plan, the base run file, every record and plugin library the runs read, as digests in
+/// OUT/batch_inputs.txt: a later batch into OUT that would reuse finished runs refuses to
+/// when one of them changed (its table would mix runs of two models).
+void check_batch_inputs(const BatchPlan& plan, const fs::path& out, bool reuses,
+                        const Registry& registry) {
+  std::vector<fs::path> paths{plan.file, plan.base_file};
+  for (const PlannedRun& run : plan.runs)
+    for (fs::path& p : run_input_paths(run_file_of(plan, run), plan.base_file, registry))
+      paths.push_back(std::move(p));
+  const std::vector<InputDigest> now = digests_of(std::move(paths));
+  const fs::path file = out / "batch_inputs.txt";
+  if (reuses) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::vector<InputDigest> earlier = parse_digests(text.str());
+    std::string changed = changed_input(earlier);
+    for (const InputDigest& d : now)  // a file the earlier batch did not read
+      if (changed.empty() && std::none_of(earlier.begin(), earlier.end(),
+                                          [&](const auto& e) { return e.path == d.path; }))
+        changed = "'" + d.path + "' is new";
+    if (in && !changed.empty())
+      throw InputError(SourceMark{plan.file, 0, 0}, "batch",
+                       changed + " since the earlier batch in '" + out.string() +
+                           "': its finished runs would be mixed with runs of other inputs in "
+                           "one table; give another --out folder or remove that one");
+  }
+  write_file_atomically(file, digests_text(now));
 }
 
 }  // namespace
@@ -170,11 +213,13 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
   if (out.empty()) out = plan.out;
   if (out.empty()) out = fs::path("results") / fs::path(options.plan).stem();
   fs::create_directories(out / "runs");
+  const ResultsLock lock(out);  // one batch per folder (results_lock.hpp)
 
   std::vector<std::optional<RunRecord>> earlier;
   for (const PlannedRun& run : plan.runs)
     earlier.push_back(finished_record(plan, run_folder(out, run)));
   BatchScheduler scheduler(plan, std::move(earlier));
+  check_batch_inputs(plan, out, scheduler.reused() > 0, registry);
 
   int rank = 0;
   const int ranks = start_mpi(rank);
@@ -208,8 +253,9 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
     run_mpi_master(plan, out, scheduler, ranks, registry, log);
   else if (ranks > 1)
     run_mpi_worker(plan, out, registry);
-  else
-    run_locally(plan, out, scheduler, options.jobs, registry, log);
+
+  int missing = 0;
+  if (ranks <= 1) missing = run_locally(plan, out, scheduler, options.jobs, registry, log);
   if (master) {
     write_table(plan, scheduler, out);
     if (plan.has_intensity) write_ida(plan, scheduler, out);
@@ -219,9 +265,17 @@ int run_batch(const BatchOptions& options, PluginLibraries& libraries, Registry&
        << (out / "results.csv").string();
     batch_log << os.str() << "\n";
     std::cout << os.str() << "\n";
+    if (missing > 0) {  // issue 20: an interrupted batch is not a finished one
+      const std::string says = "batch: " + std::to_string(missing) + " of " +
+                               std::to_string(total) +
+                               " runs are missing (interrupted): run the plan again to complete "
+                               "the table";
+      batch_log << says << "\n";
+      std::cerr << says << "\n";
+    }
   }
   finish_mpi();
-  return exit_success;
+  return missing > 0 ? exit_stopped : exit_success;
 }
 
 }  // namespace chord

@@ -11,6 +11,8 @@
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_settings.hpp>
 #include <chord/app/yaml_reader.hpp>
+#include <chord/app/mass_check.hpp>
+#include <chord/app/results_lock.hpp>
 #include <chord/version.hpp>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,10 @@ void usage(std::ostream& out) {
          "                                              override solution.threads, solver)\n"
          "  chord resume RESULTS_DIR [--quiet]          continue a killed run from its last "
          "checkpoint\n"
-         "  chord check FILE.yaml                       read and validate only\n"
+         "  chord check FILE.yaml [--allow-run-file-plugins]\n"
+         "                                              read and validate only (the run "
+         "file's\n"
+         "                                              plugins: loaded only when allowed)\n"
          "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
          "RESULTS_DIR/plots\n"
          "  chord batch PLAN.yaml [--out DIR] [--jobs N] run a batch plan (docs/batch.md;\n"
@@ -43,7 +48,7 @@ void usage(std::ostream& out) {
          "stage, curve, solution, output)\n"
          "  chord reference                             every name's parameters as Markdown\n\n"
          "exit codes: 0 success, 1 analysis stopped early, 2 bad input, 3 plugin problem, "
-         "4 internal error\n";
+         "4 internal error, 5 results could not be written (disk full, file size limit)\n";
 }
 
 struct Options {
@@ -51,6 +56,7 @@ struct Options {
   std::string file;
   std::string out;
   bool quiet = false;
+  bool allow_run_file_plugins = false;  ///< chord check: load the run file's plugins
   int jobs = 1;
   RunOptions run;  ///< --checkpoint-every, --threads, --solver
 };
@@ -58,6 +64,10 @@ struct Options {
 /// `chord resume DIR`: the run file of DIR's checkpoint, unchanged, continued from it.
 int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
            Registry& registry) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec))
+    throw CheckpointError("'" + directory + "' is not a results folder");
+  const ResultsLock lock(directory, false);  // before reading: another process may be writing
   const Checkpoint checkpoint = read_checkpoint(directory);
   const std::string& file = checkpoint.header.run_file;
   std::ifstream in(file, std::ios::binary);
@@ -71,9 +81,14 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
                      "changed since the run started: a checkpoint continues the same run only");
   const Value root = read_yaml_file(file);
   load_run_file_plugins(root, file, libraries, registry);
+  // Records, curve files and plugin libraries too: a resumed run reads what the run read.
+  if (const std::string changed = changed_input(checkpoint.header.inputs); !changed.empty())
+    throw CheckpointError(changed +
+                          " since the run started: a checkpoint continues the same run only "
+                          "(run it again from the start)");
   return run_analysis(root, file, directory, quiet, registry, nullptr, true,
                       RunOptions{checkpoint.header.every, &checkpoint, checkpoint.header.threads,
-                                 checkpoint.header.solver});
+                                 checkpoint.header.solver, true});
 }
 
 /// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
@@ -100,12 +115,22 @@ int plot(const std::string& directory) {
 
 int run_or_check(const Options& options, PluginLibraries& libraries, Registry& registry) {
   const Value root = read_yaml_file(options.file);
+  // Loading a library runs its code: checking a run file runs none of its plugins unless
+  // asked (issue 20; the built-in folder and CHORD_PLUGIN_PATH are loaded as always).
+  if (const Value* p = root.find("plugins");
+      options.command == "check" && !options.allow_run_file_plugins && p && !p->is_null() &&
+      !(p->is_sequence() && p->items().empty()))
+    throw PluginError(p->mark().str() +
+                      ": plugins: chord check does not load a run file's plugin libraries "
+                      "(loading a library runs its code); give --allow-run-file-plugins to "
+                      "check the run file with them");
   load_run_file_plugins(root, options.file, libraries, registry);
   if (options.command != "check")
     return run_analysis(root, options.file, options.out, options.quiet, registry, nullptr, true,
                         options.run);
-  const Model model = build_model(root, registry);
+  Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
+  if (settings.type == "eigen") require_mass_for_eigen(model, root);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
             << model.elements().size() << " elements, " << settings.type << " analysis";
   if (settings.type == "static") std::cout << ", " << settings.phases.size() << " phase(s)";
@@ -156,6 +181,8 @@ int main(int argc, char** argv) {
       options.run.threads = std::stoi(n);
     } else if (args[i] == "--solver" && i + 1 < args.size()) {
       options.run.solver = args[++i];
+    } else if (args[i] == "--allow-run-file-plugins") {
+      options.allow_run_file_plugins = true;
     } else if (args[i] == "--quiet" || args[i] == "-q") {
       options.quiet = true;
     } else if (args[i] == "--help" || args[i] == "-h") {
@@ -232,6 +259,12 @@ int main(int argc, char** argv) {
   } catch (const PluginError& e) {
     std::cerr << "plugin error: " << e.what() << "\n";
     return exit_plugin;
+  } catch (const OutputFolderError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << " — the results are incomplete\n";
+    return exit_output_failed;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_internal;

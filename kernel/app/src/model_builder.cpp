@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <chord/app/model_builder.hpp>
+#include <chord/core/run_record.hpp>
 #include <chord/params.hpp>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +15,9 @@ namespace chord {
 namespace {
 
 std::string id_text(long id) { return std::to_string(id); }
+
+constexpr double max_coordinate = 1e12;       // |x| of a node (docs/robustness.md)
+constexpr double min_relative_length = 1e-8;  // a member's length over the model's size
 
 [[noreturn]] void unknown_type(const Value& type_value, const std::string& entity, PluginKind kind,
                                const Registry& registry) {
@@ -242,6 +247,10 @@ void read_nodes(const Value& root, Model& model) {
   for (const auto& [key, coords] : nodes.entries()) {
     const long id = Value::scalar(key, coords.mark()).as_integer("node '" + key + "'");
     const std::string entity = "node " + id_text(id);
+    if (const int earlier = model.node_index(id); earlier >= 0)  // '3' and '03', '2' and '+2'
+      throw InputError(coords.mark(), entity,
+                       "node id given twice: '" + key + "' here and at " +
+                           model.node(earlier).mark.str() + " are both node " + id_text(id));
     const std::vector<double> x = coords.as_reals(entity);
     if (static_cast<int>(x.size()) != dim)
       throw InputError(coords.mark(), entity,
@@ -249,6 +258,13 @@ void read_nodes(const Value& root, Model& model) {
                            std::to_string(dim) + "), found " + std::to_string(x.size()));
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int i = 0; i < dim; ++i) p[i] = x[static_cast<std::size_t>(i)];
+    // Beyond 1e12 the differences between nearby nodes lose their digits (1e308 made nodes
+    // 100 apart "coincide").
+    for (int i = 0; i < dim; ++i)
+      if (!(std::abs(p[i]) <= max_coordinate))
+        throw InputError(coords.mark(), entity,
+                         "coordinate " + coords.items()[static_cast<std::size_t>(i)].text() +
+                             " is beyond the limit of 1e12 (choose other units or origin)");
     model.add_node(id, p, coords.mark());
   }
 }
@@ -262,14 +278,31 @@ int node_of(const Value& v, const Model& model, const std::string& entity) {
 
 void read_elements(const Value& root, const Registry& registry, Model& model) {
   const Value& elements = require(root, "elements", "run file");
+  // The model's size: a member far shorter than it is a typing slip (1e-9 for 1), and its
+  // stiffness would swamp the rest (a "mechanism" elsewhere in the frame).
+  double extent = 0.0;
+  if (model.num_nodes() > 0) {
+    Eigen::Vector3d lo = model.node(0).position, hi = lo;
+    for (int n = 1; n < model.num_nodes(); ++n) {
+      lo = lo.cwiseMin(model.node(n).position);
+      hi = hi.cwiseMax(model.node(n).position);
+    }
+    extent = (hi - lo).maxCoeff();
+  }
   if (!elements.is_sequence())
     throw InputError(elements.mark(), "elements", "expected a list of elements");
   // Ids: given ones first; `connect` groups and entries without id take ids after the
   // largest given, in file order.
   long next_id = 0;
   std::set<long> given;
+  const Value* largest = nullptr;  // where the largest given id is written
+  long numbered = 0;               // elements that take ids after it
   for (const Value& item : elements.items()) {
     if (!item.is_map()) throw InputError(item.mark(), "elements", "expected a map per element");
+    if (const Value* group = item.find("connect"); group && group->is_sequence())
+      numbered += static_cast<long>(group->items().size());
+    else if (!item.find("id"))
+      ++numbered;
     if (const Value* id = item.find("id")) {
       const long value = id->as_integer("element");
       if (item.find("connect"))
@@ -277,10 +310,17 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                          "'id' and 'connect' cannot be combined (a group numbers itself)");
       if (!given.insert(value).second)
         throw InputError(id->mark(), "element " + id_text(value), "element id given twice");
+      if (value >= next_id) largest = id;
       next_id = std::max(next_id, value);
     }
   }
-  ++next_id;
+  if (numbered > 0 && largest && next_id > std::numeric_limits<long>::max() - numbered)
+    throw InputError(largest->mark(), "element " + id_text(next_id),
+                     "the " + std::to_string(numbered) +
+                         " element(s) numbered after the largest given id (connect groups, "
+                         "elements without 'id') would take ids beyond " +
+                         std::to_string(std::numeric_limits<long>::max()) + ": give smaller ids");
+  if (numbered > 0) ++next_id;
 
   // Pass 1: every element's type, parameters and connectivity (ids assigned in order), so
   // that factories can see what else meets at their nodes.
@@ -347,6 +387,14 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
                                "zero length: nodes " + id_text(model.node(nodes[a]).id) + " and " +
                                    id_text(model.node(nodes[b]).id) +
                                    " coincide (only joint elements may connect coincident nodes)");
+            if (length < min_relative_length * extent)
+              throw InputError(where->mark(), this_entity,
+                               "length " + log_number(length) + " between nodes " +
+                                   id_text(model.node(nodes[a]).id) + " and " +
+                                   id_text(model.node(nodes[b]).id) +
+                                   " is less than 1e-8 of the model's size " + log_number(extent) +
+                                   " (a slip in a coordinate?): its stiffness would swamp the "
+                                   "frame's");
           }
       }
       // Re-stamp the entity so plugin messages name this element.

@@ -203,7 +203,9 @@ void run_time_history(Model& model, const AnalysisSettings& settings, AnalysisOb
     resumed = true;
     observer.log("resumed from the checkpoint of step " + std::to_string(loop.steps()) +
                  " (stage " + std::to_string(position.segment + 1) +
-                 ", t = " + log_number(stepping.time(), 10) + ")");
+                 ", t = " + log_number(stepping.time(), 10) + "; " +
+                 std::to_string(model.elements().size()) + " elements, " +
+                 std::to_string(model.num_nodes()) + " nodes after its subdivisions)");
   } else {
     HistoryRow initial;  // step 0: the initial state at the start time
     initial.time = stepping.time();

@@ -10,6 +10,7 @@
 /// the results are the same, to the last bit, as those of an uninterrupted run.
 
 #include <chord/app/results.hpp>
+#include <chord/app/input_digests.hpp>
 #include <chord/state_archive.hpp>
 #include <filesystem>
 #include <optional>
@@ -26,11 +27,14 @@ struct CheckpointHeader {
   long step = 0;              ///< committed steps at this checkpoint
   int threads = 0;            ///< --threads of the run (0: the run file's)
   std::string solver;         ///< --solver of the run (empty: the run file's)
+  /// Every file the run read (run file, records, plugin libraries): a resume refuses to
+  /// continue when one of them changed (input_digests.hpp).
+  std::vector<InputDigest> inputs;
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
     ar(self.run_file, self.run_file_text, self.analysis, self.every, self.step, self.threads,
-       self.solver);
+       self.solver, self.inputs);
   }
 };
 
@@ -45,6 +49,10 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& directory);
 
 /// Write atomically; throws std::runtime_error when the file cannot be written.
 void write_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint);
+
+/// Remove RESULTS_DIR's checkpoint (and a temporary one): a new run into the folder must
+/// not be continued from an earlier run's state. OutputFolderError when it cannot.
+void discard_checkpoint(const std::filesystem::path& directory);
 
 /// Read and check (format, ABI tag of this build, checksum); throws CheckpointError.
 Checkpoint read_checkpoint(const std::filesystem::path& directory);
