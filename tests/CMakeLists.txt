@@ -49,6 +49,10 @@ add_test(NAME plugin_sdk.nested_materials
 add_test(NAME layout.plugin_includes_and_links
          COMMAND ${PROJECT_SOURCE_DIR}/tools/check-plugin-layout ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})
+# The kernel's layering: SDK <- core <- app (no yaml-cpp or MPI in the core), on the sources
+# and on the built libraries.
+add_test(NAME layout.kernel_layering
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/check-layering ${PROJECT_BINARY_DIR})
 
 # Fuzz targets: replayed over a seed corpus in ctest; libFuzzer executables with CHORD_FUZZ=ON.
 add_subdirectory(fuzz)

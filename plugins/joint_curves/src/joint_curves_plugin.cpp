@@ -1,6 +1,6 @@
 /// \file joint_curves_plugin.cpp
 /// Registers the joint curves `linear`, `asymmetric_cyclic` and `gap`: objects of the kind
-/// "joint_curve" that this plugin defines for the joint element (chord_joint/joint_curve.hpp).
+/// "joint_curve" that this plugin defines for the joint element (chord_joint_curve/joint_curve.hpp).
 
 #include <chord/plugin.hpp>
 

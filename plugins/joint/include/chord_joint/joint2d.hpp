@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <chord/element.hpp>
-#include <chord_joint/joint_curve.hpp>
+#include <chord_joint_curve/joint_curve.hpp>
 #include <cmath>
 #include <memory>
 #include <string>

@@ -18,7 +18,7 @@
 #include <chord/element.hpp>
 #include <chord/errors.hpp>
 #include <chord_beam/chord3d.hpp>
-#include <chord_joint/joint_curve.hpp>
+#include <chord_joint_curve/joint_curve.hpp>
 #include <cmath>
 #include <memory>
 #include <string>

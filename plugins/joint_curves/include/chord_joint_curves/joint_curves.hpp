@@ -7,7 +7,7 @@
 /// the curves directly; joint_curves_plugin.cpp only registers them.
 
 #include <algorithm>
-#include <chord_joint/joint_curve.hpp>
+#include <chord_joint_curve/joint_curve.hpp>
 #include <chord/params.hpp>
 #include <chord/trial_committed.hpp>
 #include <limits>
