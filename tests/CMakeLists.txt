@@ -17,6 +17,17 @@ if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)  # found by plugins/solvers
 endif()
 gtest_discover_tests(chord_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Plugin unit tests: every plugins/<name>/tests/CMakeLists.txt, built here once GoogleTest is found.
+file(GLOB CHORD_PLUGIN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/plugins/*/tests")
+foreach(dir IN LISTS CHORD_PLUGIN_TEST_DIRS)
+  if(EXISTS "${dir}/CMakeLists.txt")
+    get_filename_component(plugin_dir "${dir}" DIRECTORY)
+    get_filename_component(plugin "${plugin_dir}" NAME)
+    add_subdirectory("${dir}" "${CMAKE_CURRENT_BINARY_DIR}/plugins/${plugin}")
+  endif()
+endforeach()
+
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt")
   add_subdirectory(integration)
 endif()

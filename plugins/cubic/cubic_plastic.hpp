@@ -66,11 +66,25 @@ class GaussSection {
   using MatrixS = Eigen::Matrix<double, Ns, Ns>;
 
   GaussSection(const std::vector<MonitoringPoint>& points, const UniaxialMaterial& prototype)
-      : points_(points), E0_(prototype.young_modulus()) {
+      : GaussSection(points, std::vector<const UniaxialMaterial*>{&prototype}) {}
+
+  /// One material per point, a fresh copy of prototypes[point.material] (fibre sections).
+  GaussSection(const std::vector<MonitoringPoint>& points,
+               const std::vector<const UniaxialMaterial*>& prototypes)
+      : points_(points) {
     const std::size_t n = points_.size();
     materials_.reserve(n);
-    for (std::size_t m = 0; m < n; ++m) materials_.push_back(prototype.fresh_copy());
-    committed_.assign(n, {0.0, 0.0, E0_});
+    E0_.reserve(n);
+    for (std::size_t m = 0; m < n; ++m) {
+      const int k = points_[m].material;
+      if (k < 0 || static_cast<std::size_t>(k) >= prototypes.size() || !prototypes[k])
+        throw std::invalid_argument("cubic element: a monitoring point's material index is " +
+                                    std::to_string(k) + ", the section has " +
+                                    std::to_string(prototypes.size()) + " materials");
+      materials_.push_back(prototypes[k]->fresh_copy());
+      E0_.push_back(prototypes[k]->young_modulus());
+      committed_.push_back({0.0, 0.0, E0_.back()});
+    }
     trial_ = committed_;
   }
 
@@ -113,8 +127,8 @@ class GaussSection {
   /// Number of points whose committed tangent is below yielded_tangent_fraction·E.
   int yielded_points() const {
     int n = 0;
-    for (const PointState& p : committed_)
-      if (p.tangent < yielded_tangent_fraction * E0_) ++n;
+    for (std::size_t m = 0; m < committed_.size(); ++m)
+      if (committed_[m].tangent < yielded_tangent_fraction * E0_[m]) ++n;
     return n;
   }
   /// Committed resultants Σ aσd.
@@ -151,7 +165,7 @@ class GaussSection {
 
  private:
   std::vector<MonitoringPoint> points_;
-  double E0_;
+  std::vector<double> E0_;  ///< initial modulus of each point's material
   std::vector<std::unique_ptr<UniaxialMaterial>> materials_;
   std::vector<PointState> committed_;
   std::vector<PointState> trial_;
@@ -200,11 +214,17 @@ class CubicPlastic {
   using Response = typename Layout::Response;
 
   /// `points`: one Gauss section's monitoring points (both sections use them);
-  /// `prototype`: the material, copied fresh per point; `L` the initial chord length;
-  /// `GJ` the elastic torsional rigidity (3D only). Throws std::invalid_argument for no
-  /// points, a non-positive area or L, or (3D) GJ <= 0.
+  /// `prototype`: the material, copied fresh per point (every point's `material` index 0); `L` the
+  /// initial chord length; `GJ` the elastic torsional rigidity (3D only). Throws
+  /// std::invalid_argument for no points, a non-positive area or L, or (3D) GJ <= 0.
   CubicPlastic(const std::vector<MonitoringPoint>& points, const UniaxialMaterial& prototype,
                double L, double GJ = 0.0)
+      : CubicPlastic(points, std::vector<const UniaxialMaterial*>{&prototype}, L, GJ) {}
+
+  /// Several materials (fibre sections): point m takes a fresh copy of
+  /// prototypes[points[m].material].
+  CubicPlastic(const std::vector<MonitoringPoint>& points,
+               const std::vector<const UniaxialMaterial*>& prototypes, double L, double GJ = 0.0)
       : length_(L), GJ_(GJ) {
     if (points.empty()) throw std::invalid_argument("cubic element: no monitoring points");
     for (const MonitoringPoint& p : points)
@@ -214,7 +234,7 @@ class CubicPlastic {
       throw std::invalid_argument("cubic element: L must be > 0");
     if (Planes == 2 && !(GJ > 0.0))
       throw std::invalid_argument("cubic element: GJ must be > 0 in 3D");
-    for (int g = 0; g < 2; ++g) sections_.emplace_back(points, prototype);
+    for (int g = 0; g < 2; ++g) sections_.emplace_back(points, prototypes);
     for (int p = 0; p < Planes; ++p) {
       const int i = Layout::theta1[p], j = Layout::theta2[p];
       strain_hessian_(i, i) = strain_hessian_(j, j) = 4.0 / 30.0;  // ∂²ε/∂θ², eq. 3.35.a

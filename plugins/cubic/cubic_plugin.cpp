@@ -6,6 +6,7 @@
 /// spread_element3d.hpp), 2D and 3D.
 
 #include <algorithm>
+#include <array>
 #include <chord/context.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "cubic_plastic.hpp"
+#include "fibre_yield.hpp"
 #include "spread_element2d.hpp"
 #include "spread_element3d.hpp"
 
@@ -42,6 +44,31 @@ std::vector<chord::MonitoringPoint> points_of(const chord::Section& section,
   } catch (const chord::InputError& e) {  // too few points for the section's pattern
     params.fail("monitoring_points", "section '" + params.string("section") + "': " + e.detail());
   }
+}
+
+/// The materials of a section's monitoring points (several for fibre sections): `owned`
+/// keeps the copies, `prototypes` indexes them by MonitoringPoint::material.
+struct PointMaterials {
+  std::vector<std::unique_ptr<chord::UniaxialMaterial>> owned;
+  std::vector<const chord::UniaxialMaterial*> prototypes;
+};
+
+PointMaterials point_materials(const chord::Section& section, const chord::ParamSet& params,
+                               const chord::UniaxialMaterial& material) {
+  PointMaterials out;
+  const int n = section.material_count();
+  if (n <= 1) {
+    out.prototypes.push_back(&material);
+    return out;
+  }
+  for (int k = 0; k < n; ++k) {
+    out.owned.push_back(section.point_material(k));
+    if (!out.owned.back() || !(out.owned.back()->young_modulus() > 0.0))
+      params.fail("section", "section '" + params.string("section") + "': material " +
+                                 std::to_string(k) + " is missing or has E <= 0");
+    out.prototypes.push_back(out.owned.back().get());
+  }
+  return out;
 }
 
 std::unique_ptr<chord::Element> make_cubic(const chord::ElementContext& ctx,
@@ -63,12 +90,13 @@ std::unique_ptr<chord::Element> make_cubic(const chord::ElementContext& ctx,
                                "sections given by resultants)");
   if (!(material->young_modulus() > 0.0))
     params.fail("section", "section '" + name + "' has a material with E <= 0");
+  const PointMaterials materials = point_materials(section, params, *material);
 
   if (dim == 2) {
     chord::beam::reject_orientation_in_2d(params, "cubic");
     const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
     return std::make_unique<chord::beam::BeamElement2d<CubicPlastic2d>>(
-        nodes, chord, CubicPlastic2d(points, *material, chord.length()));
+        nodes, chord, CubicPlastic2d(points, materials.prototypes, chord.length()));
   }
 
   const chord::ElasticResultants r = section.elastic();
@@ -81,7 +109,7 @@ std::unique_ptr<chord::Element> make_cubic(const chord::ElementContext& ctx,
   }
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   return std::make_unique<chord::beam::BeamElement3d<CubicPlastic3d>>(
-      nodes, chord, CubicPlastic3d(points, *material, chord.initial_length(), GJ));
+      nodes, chord, CubicPlastic3d(points, materials.prototypes, chord.initial_length(), GJ));
 }
 
 /// Largest distance of the section's outline from the centroid along local y (2D).
@@ -104,6 +132,37 @@ void set_spread_material(SpreadSectionData& s, const chord::Section& section,
                                "' has no geometry or no material: quartic_spread checks yield at "
                                "the extreme fibres and inserts cubic elements, so it needs a "
                                "rectangular, circular_hollow or i_section section");
+  if (section.material_count() > 1) {  // fibre sections: per-fibre first yield
+    for (int k = 0; k < section.material_count(); ++k) {
+      std::shared_ptr<const chord::UniaxialMaterial> m = section.point_material(k);
+      if (!m || !(m->young_modulus() > 0.0))
+        params.fail("section", "section '" + name + "': material " + std::to_string(k) +
+                                   " is missing or has E <= 0");
+      s.point_materials.push_back(std::move(m));
+    }
+    const chord::ElasticResultants r = section.elastic();
+    s.fibre_check.EA = r.E * r.A;
+    s.fibre_check.EIz = r.E * r.Iz;
+    s.fibre_check.EIy = r.E * r.Iy;
+    std::vector<std::array<double, 2>> limits;
+    for (const auto& m : s.point_materials)
+      limits.push_back(chord::cubic::first_yield_stresses(*m));
+    bool any = false;
+    for (const chord::MonitoringPoint& p : s.points) {
+      const auto k = static_cast<std::size_t>(p.material);
+      const auto& lim = limits.at(k);
+      any = any || std::isfinite(lim[0]) || std::isfinite(lim[1]);
+      s.fibre_check.fibres.push_back(
+          {p.y, p.z, s.point_materials[k]->young_modulus(), lim[0], lim[1]});
+    }
+    if (!any)
+      params.fail("section", "no material of section '" + name +
+                                 "' departs from its linear law (elastic?): quartic_spread "
+                                 "would never refine; use quartic");
+    s.yield_stress = material->yield_stress();
+    s.material = std::move(material);
+    return;
+  }
   s.yield_stress = material->yield_stress();
   if (!(s.yield_stress > 0.0))
     params.fail("section", "the material of section '" + name +
@@ -124,7 +183,9 @@ std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::E
   s->inertia = r.Iz;
   s->extreme_fibre = extreme_fibre(section.outline());
   s->points = points_of(section, params, 2);
-  set_spread_material(*s, section, params, !s->points.empty() && s->extreme_fibre > 0.0);
+  set_spread_material(
+      *s, section, params,
+      !s->points.empty() && (s->extreme_fibre > 0.0 || section.material_count() > 1));
   return s;
 }
 
@@ -141,7 +202,8 @@ std::shared_ptr<const chord::cubic::SpreadSection3d> spread_section_3d(
   s->inertia_z = r.Iz;
   s->outline = section.outline();
   s->points = points_of(section, params, 3);
-  set_spread_material(*s, section, params, !s->points.empty() && !s->outline.empty());
+  set_spread_material(*s, section, params,
+                      !s->points.empty() && (!s->outline.empty() || section.material_count() > 1));
   return s;
 }
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "cubic_plastic.hpp"
+#include "fibre_yield.hpp"
 #include "spread_pattern.hpp"
 
 namespace chord::cubic {
@@ -41,6 +42,19 @@ struct SpreadSection {
   double yield_stress = 0.0;            ///< f_y of the material (first yield)
   std::vector<MonitoringPoint> points;  ///< of one Gauss section of a cubic
   std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
+  /// Sections of several materials (fibre, RC; fibre_yield.hpp): the points' material
+  /// prototypes by MonitoringPoint::material, and the per-fibre first-yield check that
+  /// replaces the extreme-fibre one. Empty: `material` everywhere, the check above.
+  std::vector<std::shared_ptr<const UniaxialMaterial>> point_materials;
+  FibreYieldCheck fibre_check;
+
+  /// The cubic children's material prototypes, by MonitoringPoint::material.
+  std::vector<const UniaxialMaterial*> prototypes() const {
+    if (point_materials.empty()) return {material.get()};
+    std::vector<const UniaxialMaterial*> out;
+    for (const auto& m : point_materials) out.push_back(m.get());
+    return out;
+  }
 };
 
 class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
@@ -75,6 +89,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     for (const double g : {1.0 - 1.0 / std::sqrt(3.0), 1.0 + 1.0 / std::sqrt(3.0)}) {
       const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
       const double M = beam::quartic2d_moment(L, f, v, quartic.imperfection(), x);
+      if (!s.fibre_check.empty()) {
+        worst = std::max(worst, s.fibre_check.utilisation(f(2), M));
+        continue;
+      }
       const double sigma = std::abs(f(2)) / s.area + std::abs(M) * s.extreme_fibre / s.inertia;
       worst = std::max(worst, sigma / s.yield_stress);
     }
@@ -128,7 +146,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
       if (piece.cubic) {
         auto e = std::make_unique<Cubic>(
             std::vector<int>{at[p], at[p + 1]}, geometry.chord,
-            CubicPlastic2d(section_->points, *section_->material, geometry.chord.length()));
+            CubicPlastic2d(section_->points, section_->prototypes(), geometry.chord.length()));
         e->adopt(uc, committed_rotation());
         r.elements.push_back({"cubic", std::move(e)});
         char span[64];

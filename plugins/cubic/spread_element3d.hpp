@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "cubic_plastic.hpp"
+#include "fibre_yield.hpp"
 #include "spread_pattern.hpp"
 
 namespace chord::cubic {
@@ -48,6 +49,17 @@ struct SpreadSection3d {
   double yield_stress = 0.0;                         ///< f_y of the material (first yield)
   std::vector<MonitoringPoint> points;               ///< of one Gauss section of a 3D cubic
   std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
+  /// Sections of several materials: as SpreadSection (spread_element2d.hpp).
+  std::vector<std::shared_ptr<const UniaxialMaterial>> point_materials;
+  FibreYieldCheck fibre_check;
+
+  /// The cubic children's material prototypes, by MonitoringPoint::material.
+  std::vector<const UniaxialMaterial*> prototypes() const {
+    if (point_materials.empty()) return {material.get()};
+    std::vector<const UniaxialMaterial*> out;
+    for (const auto& m : point_materials) out.push_back(m.get());
+    return out;
+  }
 
   /// Largest |σ| on the outline for the linear stress σ(y, z) = F/A − y·Mz/Iz − z·My/Iy:
   /// at the corners of the rectangles, and |F|/A + R·|(Mz/Iz, My/Iy)| on a ring of outer
@@ -100,8 +112,11 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
       const double Mz = beam::quartic2d_moment(L, {f(0), f(2), f(4)}, v, imp.y, x);
       const double My = beam::quartic2d_moment(L, {f(1), f(3), f(4)}, w, imp.z, x);
-      worst =
-          std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
+      if (!section_->fibre_check.empty())
+        worst = std::max(worst, section_->fibre_check.utilisation(f(4), Mz, My));
+      else
+        worst =
+            std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
     }
     return worst;
   }
@@ -156,7 +171,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       if (piece.cubic) {
         auto e = std::make_unique<Cubic>(
             ends, g.chord,
-            CubicPlastic3d(section_->points, *section_->material, lc, quartic.section().GJ));
+            CubicPlastic3d(section_->points, section_->prototypes(), lc, quartic.section().GJ));
         e->adopt(st.chord, st.y, st.q);
         r.elements.push_back({"cubic", std::move(e)});
         char span[64];

@@ -35,9 +35,13 @@ std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::E
   const chord::Section& section = ctx.section(params.string("section"));
   const chord::SectionOutline outline = section.outline();
   if (outline.empty())
-    params.fail("section", "the plastic-hinge element needs a section with a shape "
-                           "(rectangular, circular_hollow, i_section, ...) for its interaction "
-                           "surface; section '" + params.string("section") + "' has none");
+    params.fail("section",
+                "the plastic-hinge element needs a section with a shape "
+                "(rectangular, circular_hollow, i_section, ...) for its interaction "
+                "surface; section '" +
+                    params.string("section") +
+                    "' has none (a fibre section has one only when every material "
+                    "has a yield stress)");
   double fy = 0.0;
   if (params.has("yield_stress")) {
     fy = params.real("yield_stress");

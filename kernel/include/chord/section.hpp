@@ -25,6 +25,7 @@ struct MonitoringPoint {
   double y = 0.0;     ///< distance from the centroid along local y
   double z = 0.0;     ///< distance from the centroid along local z
   double area = 0.0;  ///< area the point represents
+  int material = 0;   ///< which of the section's materials: Section::point_material(material)
 };
 
 /// The section's shape as rectangles and annuli in its centroidal (y, z) axes: what an element
@@ -49,8 +50,17 @@ class Section {
   /// Monitoring points for a requested density (`count` as the user gave it; the
   /// section decides the pattern). Sections without geometry return an empty list.
   virtual std::vector<MonitoringPoint> monitoring_points(int dimension, int count) const = 0;
-  /// A virgin copy of the section's material (nullptr for resultant-only sections).
+  /// A virgin copy of the section's material (nullptr for resultant-only sections). For a
+  /// section of several materials (fibre sections): its reference material, whose E and G
+  /// the elastic resultants are weighted to.
   virtual std::unique_ptr<UniaxialMaterial> material() const = 0;
+  /// A virgin copy of the material of the monitoring points whose `material` index is
+  /// `index`, 0 ≤ index < material_count(). One-material sections: material().
+  virtual std::unique_ptr<UniaxialMaterial> point_material(int /*index*/) const {
+    return material();
+  }
+  /// How many materials the monitoring points refer to (1: every point is material()).
+  virtual int material_count() const { return 1; }
   /// The shape for fully plastic resultants; empty for sections without geometry.
   virtual SectionOutline outline() const { return {}; }
 };

@@ -5,8 +5,16 @@
 ///
 /// Local axes as in plugins/sections/section_geometry.hpp: y across the depth (web of an
 /// I-section), z across the width (flanges). Mz = ∫σ y dA (bending in the x–y plane),
-/// My = ∫σ z dA. All sections here are doubly symmetric, so the surface is symmetric in the
-/// sign of F, My and Mz and the sign convention of the moments is immaterial.
+/// My = ∫σ z dA. The surface of eq. 3.4–3.6 is symmetric in the sign of F, My and Mz: exact
+/// in form for doubly symmetric sections. A section not balanced about its centroid in a
+/// bending direction (plastic neutral axis off the centroid, or unequal extents: a tee about
+/// z, a channel about y, an angle, a fibre section of several yield stresses) has an exact
+/// interaction that is only centrally symmetric (M(F) for sagging ≠ M(F) for hogging at the
+/// same F ≠ 0). For those the plastic moments are still exact (neutral axis at the plastic
+/// neutral axis, found by bisection) and f1, f2, ψ are fitted to both branches together
+/// (fit_unbalanced_moment, fit_unbalanced_psi): the one even function lies between the
+/// branches, so the surface is approximate there by about half their difference (reported
+/// by the fit errors); doubly symmetric sections take the original, unchanged path.
 ///
 /// Reconstruction of eq. 3.4–3.6 (the OCR of the thesis is garbled there):
 ///   (3.4)  Mz = f1(F): reduced plastic moment about z;  My = f2(F): about y;
@@ -124,6 +132,17 @@ inline double area(const PlasticSectionShape& s) {
   return a;
 }
 
+/// Total first moments {∫y dA, ∫z dA} of the outline (annuli are centred: none).
+inline std::array<double, 2> first_moments(const PlasticSectionShape& s) {
+  double sy = 0, sz = 0;
+  for (const auto& b : s.outline.rectangles) {
+    const double a = (b.y1 - b.y0) * (b.z1 - b.z0);
+    sy += a * 0.5 * (b.y0 + b.y1);
+    sz += a * 0.5 * (b.z0 + b.z1);
+  }
+  return {sy, sz};
+}
+
 /// max of n·x over the section for n = (cos θ, sin θ) in the (y, z) plane.
 inline double extent(const PlasticSectionShape& s, double theta) {
   const double ny = std::cos(theta), nz = std::sin(theta);
@@ -152,16 +171,44 @@ inline Resultants stress_block(const PlasticSectionShape& s, double fy, double t
     sy += r[1];
     sz += r[2];
   }
-  // Total first moments vanish (centroidal axes), so ∫σ y = fy (S⁺ − S⁻) = 2 fy S⁺.
-  return {fy * (2 * ap - area(s)), 2 * fy * sz, 2 * fy * sy};
+  // ∫σ y = fy (S⁺ − S⁻) = fy (2 S⁺ − S), S the total first moment: 0 about the centroid of
+  // an outline of one yield stress (a fibre section's strength-weighted outline about its
+  // E-weighted centroid may have S ≠ 0).
+  const auto S = first_moments(s);
+  return {fy * (2 * ap - area(s)), fy * (2 * sz - S[1]), fy * (2 * sy - S[0])};
 }
 
-/// Exact plastic moments at F = 0.
+/// Neutral-axis offset c of zero axial force for normal direction θ: 0 when the section is
+/// balanced about its centroid in that direction (|F(c = 0)| ≤ 1e-12 Fp, every doubly
+/// symmetric shape), otherwise found by bisection (the plastic neutral axis of an
+/// unsymmetric shape, e.g. a tee bent about local z, is not through the centroid).
+inline double plastic_neutral_axis(const PlasticSectionShape& s, double fy, double theta) {
+  const double Fp = fy * area(s);
+  if (std::abs(stress_block(s, fy, theta, 0.0).F) <= 1e-12 * Fp) return 0.0;
+  const double lo = -extent(s, theta + std::numbers::pi), hi = extent(s, theta);
+  double a = lo, b = hi;  // F(c) falls from +Fp at lo to −Fp at hi
+  for (int k = 0; k < 200 && b - a > 1e-15 * (std::abs(a) + std::abs(b)); ++k) {
+    const double mid = 0.5 * (a + b);
+    (stress_block(s, fy, theta, mid).F > 0 ? a : b) = mid;
+  }
+  return 0.5 * (a + b);
+}
+
+/// Whether the section is symmetric for bending with neutral-axis normal θ in the sense the
+/// surface of eq. 3.4–3.6 assumes: plastic neutral axis through the centroid and equal
+/// extents on both sides (then M(F) is even in F).
+inline bool balanced(const PlasticSectionShape& s, double fy, double theta) {
+  const double e1 = extent(s, theta), e2 = extent(s, theta + std::numbers::pi);
+  return plastic_neutral_axis(s, fy, theta) == 0.0 && std::abs(e1 - e2) <= 1e-12 * (e1 + e2);
+}
+
+/// Exact plastic moments at F = 0 (neutral axis at the plastic neutral axis).
 inline double plastic_moment_z(const PlasticSectionShape& s, double fy) {
-  return stress_block(s, fy, 0.0, 0.0).Mz;
+  return stress_block(s, fy, 0.0, plastic_neutral_axis(s, fy, 0.0)).Mz;
 }
 inline double plastic_moment_y(const PlasticSectionShape& s, double fy) {
-  return stress_block(s, fy, std::numbers::pi / 2, 0.0).My;
+  const double theta = std::numbers::pi / 2;
+  return stress_block(s, fy, theta, plastic_neutral_axis(s, fy, theta)).My;
 }
 
 }  // namespace plastic
@@ -426,6 +473,7 @@ class InteractionSurface {
   static PiecewiseCubic fit_reduced_moment(const PlasticSectionShape& s, double fy, double theta,
                                            double Fp, double Mp, double* error) {
     using namespace plastic;
+    if (!balanced(s, fy, theta)) return fit_unbalanced_moment(s, fy, theta, Fp, Mp, error);
     const double rho = extent(s, theta);
     auto moment = [&](const Resultants& r) { return theta == 0.0 ? r.Mz : r.My; };
     // Exact samples: the neutral axis swept from the centroid (p = 0) to the edge (p = 1).
@@ -467,12 +515,68 @@ class InteractionSurface {
     return best;
   }
 
+  /// f(|F|/Fp)/Mp for a section not balanced about its centroid in direction θ (a tee about
+  /// z, a channel about y; see the file comment): the exact M(F) of the direction's two
+  /// branches — tension growing from the plastic neutral axis c0 (F > 0) and compression
+  /// growing (F < 0) — differ, while eq. 3.4 has one even f. The fit takes both branches'
+  /// samples against |F|, node values the mean of the branches, end slope the mean of the two
+  /// tips' exact slopes (dM/d|F| = −(distance of the last fibre)), so f lies between the two
+  /// branches: exact at F = 0 (f(0) = Mp) and at |F| = Fp, approximate between (the error is
+  /// reported by f1_fit_error/f2_fit_error).
+  static PiecewiseCubic fit_unbalanced_moment(const PlasticSectionShape& s, double fy, double theta,
+                                              double Fp, double Mp, double* error) {
+    using namespace plastic;
+    const double c0 = plastic_neutral_axis(s, fy, theta);
+    const double lo = -extent(s, theta + std::numbers::pi), hi = extent(s, theta);
+    auto moment = [&](const Resultants& r) { return std::abs(theta == 0.0 ? r.Mz : r.My); };
+    std::vector<detail::Sample> samples;
+    constexpr int n = 600;
+    for (int k = 0; k <= n; ++k) {
+      for (const double end : {lo, hi}) {
+        const auto r = stress_block(s, fy, theta, c0 + (end - c0) * k / n);
+        samples.push_back({std::abs(r.F) / Fp, moment(r) / Mp});
+      }
+    }
+    auto branch_at = [&](double p, double end) {  // |F| = p Fp on the branch towards `end`
+      const double sign = end < c0 ? 1.0 : -1.0;
+      const double c = detail::bisect(
+          [&](double cc) { return sign * stress_block(s, fy, theta, cc).F / Fp - p; },
+          std::min(c0, end), std::max(c0, end));
+      return moment(stress_block(s, fy, theta, c)) / Mp;
+    };
+    const double s3 = -0.5 * (hi - lo) * Fp / Mp;
+    std::vector<double> grid, gv;
+    for (int k = 1; k < 40; ++k) {
+      grid.push_back(k / 40.0);
+      gv.push_back(0.5 * (branch_at(k / 40.0, lo) + branch_at(k / 40.0, hi)));
+    }
+    PiecewiseCubic best;
+    double best_err = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      for (std::size_t j = i + 1; j < grid.size(); ++j) {
+        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {1.0, gv[i], gv[j], 0.0},
+                                           {0.0, 0.0, 0.0, s3}, {true, false, false, true}, samples);
+        if (!detail::concave(pc)) continue;
+        const double e = detail::max_error(pc, samples);
+        if (e < best_err) {
+          best_err = e;
+          best = pc;
+        }
+      }
+    if (!std::isfinite(best_err))
+      throw std::runtime_error("interaction surface: no convex fit of the reduced moment");
+    *error = best_err;
+    return best;
+  }
+
   /// ψ(cb) at F = 0: the exact biaxial interaction, neutral axis through the centroid.
   /// ψ at axial level p = |F|/Fp: the exact interaction at that F, moments normalized by the
   /// fitted f2(F), f1(F).
   static PiecewiseCubic fit_psi(const PlasticSectionShape& s, double fy,
                                 const InteractionSurface& is, double p, double* error) {
     using namespace plastic;
+    if (!balanced(s, fy, 0.0) || !balanced(s, fy, std::numbers::pi / 2))
+      return fit_unbalanced_psi(s, fy, is, p, error);
     const double F = p * is.Fp_, my0 = is.f2(F), mz0 = is.f1(F);
     auto point = [&](double theta) {
       const double rho = extent(s, theta);
@@ -501,6 +605,76 @@ class InteractionSurface {
     std::vector<double> gv;
     for (double g : grid) gv.push_back(exact_at(g));
     const double v0 = samples.back().y, v1 = samples.front().y;  // cb = 0 (θ = π/2), cb = 1
+    PiecewiseCubic best;
+    double best_err = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      for (std::size_t j = i + 1; j < grid.size(); ++j) {
+        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {v0, gv[i], gv[j], v1},
+                                           {0.0, 0.0, 0.0, 0.0}, {false, false, false, false},
+                                           samples);
+        const double e = detail::max_error(pc, samples);
+        if (e < best_err) {
+          best_err = e;
+          best = pc;
+        }
+      }
+    *error = best_err;
+    return best;
+  }
+
+  /// ψ at axial level p for a section unbalanced in some direction: the exact interaction
+  /// over all four quadrants of the moment plane (which differ), folded into cb ∈ [0, 1]
+  /// against the fitted f1, f2; node values the mean over the four quadrant branches, slopes
+  /// least squares, so ψ lies among the branches.
+  static PiecewiseCubic fit_unbalanced_psi(const PlasticSectionShape& s, double fy,
+                                           const InteractionSurface& is, double p, double* error) {
+    using namespace plastic;
+    auto point = [&](double theta, double sign) {
+      const double F = sign * p * is.Fp_;
+      const double lo = -extent(s, theta + std::numbers::pi), hi = extent(s, theta);
+      const double c =
+          detail::bisect([&](double cc) { return stress_block(s, fy, theta, cc).F - F; }, lo, hi);
+      const auto r = stress_block(s, fy, theta, c);
+      const double my = r.My / is.f2(F), mz = r.Mz / is.f1(F);
+      const double m2 = my * my + mz * mz;
+      return detail::Sample{mz * mz / m2, std::sqrt(m2)};
+    };
+    // F < 0 needs no samples of its own: the interaction is centrally symmetric, so the
+    // quadrants at −F are those at +F turned by π.
+    std::vector<detail::Sample> samples;
+    const int n = 720;
+    const std::vector<double> signs{1.0};
+    for (const double sg : signs)
+      for (int k = 0; k < n; ++k) samples.push_back(point(2 * std::numbers::pi * k / n, sg));
+    // Mean over the quadrant branches of the exact value at cb (cb(θ) monotone in each).
+    auto mean_at = [&](double cb) {
+      double sum = 0;
+      int count = 0;
+      for (const double sg : signs)
+        for (int q = 0; q < 4; ++q) {
+          const double a = q * std::numbers::pi / 2, b = a + std::numbers::pi / 2;
+          const double th = detail::bisect([&](double t) { return point(t, sg).x - cb; }, a, b);
+          sum += point(th, sg).y;
+          ++count;
+        }
+      return sum / count;
+    };
+    auto mean_axis = [&](double theta0) {  // cb = 1 at θ = 0, π; cb = 0 at θ = ±π/2
+      double sum = 0;
+      int count = 0;
+      for (const double sg : signs)
+        for (const double th : {theta0, theta0 + std::numbers::pi}) {
+          sum += point(th, sg).y;
+          ++count;
+        }
+      return sum / count;
+    };
+    const std::vector<double> grid{0.01, 0.02, 0.05, 0.1, 0.15, 0.2,  0.25, 0.3,
+                                   0.35, 0.4,  0.45, 0.5, 0.55, 0.6,  0.65, 0.7,
+                                   0.75, 0.8,  0.85, 0.9, 0.95, 0.98, 0.99};
+    std::vector<double> gv;
+    for (double g : grid) gv.push_back(mean_at(g));
+    const double v0 = mean_axis(std::numbers::pi / 2), v1 = mean_axis(0.0);
     PiecewiseCubic best;
     double best_err = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < grid.size(); ++i)
