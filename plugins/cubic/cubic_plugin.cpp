@@ -257,10 +257,11 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
 chord::ParamSchema spread_schema() {
   chord::ParamSchema schema;
   schema.required("section", chord::ParamType::section_ref,
-                  "cross-section with geometry (rectangular, circular_hollow or i_section): "
-                  "elastic E, A, I for the quartic; extreme fibre and the material's yield "
-                  "stress for the yield check; monitoring points and material for the cubic "
-                  "elements inserted");
+                  "cross-section with geometry (rectangular, circular_hollow, i_section, the "
+                  "steel shapes, fibre or RC sections): elastic E, A, I for the quartic; "
+                  "extreme fibre and the material's yield stress for the yield check (fibre "
+                  "sections of several materials: each fibre's first yield, docs/sections.md); "
+                  "monitoring points and materials for the cubic elements inserted");
   schema
       .optional("monitoring_points", chord::ParamType::integer, "20",
                 "monitoring-point density per Gauss section of the cubic elements inserted, as "
@@ -284,9 +285,11 @@ chord::ParamSchema spread_schema() {
 chord::ParamSchema cubic_schema() {
   chord::ParamSchema schema;
   schema.required("section", chord::ParamType::section_ref,
-                  "cross-section with geometry (rectangular, circular_hollow or i_section): its "
-                  "monitoring points and material (one material copy per point and Gauss "
-                  "section); in 3D its elastic G*J gives the (elastic) torsion");
+                  "cross-section with geometry (rectangular, circular_hollow, i_section, box, "
+                  "channel, tee, angle, fibre, rc_rectangular, rc_circular): its monitoring "
+                  "points and their materials (one material copy per point and Gauss section; "
+                  "a fibre section's points are its fibres, each with its own material); in 3D "
+                  "its elastic G*J gives the (elastic) torsion");
   schema
       .optional("monitoring_points", chord::ParamType::integer, "20",
                 "monitoring-point density per Gauss section (thesis fig. 3.11), as the section "
@@ -295,7 +298,8 @@ chord::ParamSchema cubic_schema() {
                 "grid of about that many points (>= 4); circular_hollow = points on the ring "
                 "(>= 4; I exact), merged into layers in 2D; i_section 2D = layers of about equal "
                 "thickness over the depth, flanges and web (>= 3), 3D = points on the flange "
-                "and web mid-lines (>= 5)")
+                "and web mid-lines (>= 5); box, channel, tee, angle: layers (2D) or points on "
+                "the walls (3D); fibre sections: ignored (the fibres)")
       .range(1, 10000);
   chord::beam::add_orientation_params(schema);
   return schema;

@@ -187,10 +187,14 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       }
     }
     char line[160];
-    std::snprintf(line, sizeof line,
-                  "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49 biaxial): cubic "
-                  "elements over",
-                  worst);
+    std::snprintf(
+        line, sizeof line,
+        !section_->fibre_check.empty()
+            ? "first yield of a fibre (strain over its elastic limit up to %.4f times, "
+              "fibre_yield.hpp): cubic elements over"
+            : "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49 biaxial): cubic "
+              "elements over",
+        worst);
     r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
     return r;
   }

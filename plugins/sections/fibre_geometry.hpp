@@ -35,7 +35,16 @@ struct Fibre {
   int material = 0;
 };
 
+/// At most this many fibres per patch (and per section, fibre_section.hpp).
+inline constexpr long max_fibres = 1000000;
+
 namespace fibre_detail {
+
+inline void check_divisions(int n1, int n2) {
+  if (n1 < 1 || n2 < 1) throw std::invalid_argument("divisions must be at least 1");
+  if (static_cast<long>(n1) * n2 > max_fibres)
+    throw std::invalid_argument("too many fibres in one patch (at most 1000000)");
+}
 
 using Point = std::array<double, 2>;  // (y, z)
 
@@ -99,7 +108,7 @@ inline void add_quadrilateral(std::vector<Fibre>& out,
 /// Fibres of an annular-sector patch (angles in radians; see the file comment).
 inline void add_annular_sector(std::vector<Fibre>& out, double yc, double zc, double ri, double ro,
                                double t0, double t1, int nr, int nt, int material) {
-  if (nr < 1 || nt < 1) throw std::invalid_argument("divisions must be at least 1");
+  fibre_detail::check_divisions(nr, nt);
   if (!(ri >= 0.0 && ro > ri)) throw std::invalid_argument("radii must satisfy 0 <= inner < outer");
   if (!(t1 > t0) || t1 - t0 > 2.0 * std::numbers::pi * (1.0 + 1e-12))
     throw std::invalid_argument("angles must rise by more than 0 and at most 360 degrees");
@@ -138,7 +147,7 @@ inline void add_bar(std::vector<Fibre>& out, double y, double z, double a, int m
 /// n bars from (y0, z0) to (y1, z1), both ends included (n = 1: the midpoint).
 inline void add_straight_layer(std::vector<Fibre>& out, double y0, double z0, double y1, double z1,
                                int n, double a, int material) {
-  if (n < 1) throw std::invalid_argument("a layer needs at least 1 bar");
+  if (n < 1 || n > 100000) throw std::invalid_argument("a layer has 1 to 100000 bars");
   for (int k = 0; k < n; ++k) {
     const double t = n == 1 ? 0.5 : double(k) / (n - 1);
     add_bar(out, y0 + t * (y1 - y0), z0 + t * (z1 - z0), a, material);
@@ -148,7 +157,7 @@ inline void add_straight_layer(std::vector<Fibre>& out, double y0, double z0, do
 /// n bars on a circle (angles in radians, from +y towards +z), t0 to t1 inclusive.
 inline void add_circular_layer(std::vector<Fibre>& out, double yc, double zc, double r, double t0,
                                double t1, int n, double a, int material) {
-  if (n < 1) throw std::invalid_argument("a layer needs at least 1 bar");
+  if (n < 1 || n > 100000) throw std::invalid_argument("a layer has 1 to 100000 bars");
   for (int k = 0; k < n; ++k) {
     const double t = n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1);
     add_bar(out, yc + r * std::cos(t), zc + r * std::sin(t), a, material);

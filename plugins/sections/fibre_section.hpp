@@ -232,7 +232,7 @@ inline ParamSchema straight_layer_schema() {
       .required("start", ParamType::reals, "[y, z] of the first bar")
       .required("end", ParamType::reals, "[y, z] of the last bar")
       .required("bars", ParamType::integer, "number of bars, equally spaced (1: at the midpoint)")
-      .positive()
+      .range(1, 100000)
       .optional_no_default("area", ParamType::real, "area of one bar")
       .positive()
       .optional_no_default("diameter", ParamType::real, "bar diameter (area pi d^2/4)")
@@ -247,7 +247,7 @@ inline ParamSchema circular_layer_schema() {
       .required("radius", ParamType::real, "radius of the circle through the bar centres")
       .positive()
       .required("bars", ParamType::integer, "number of bars, equally spaced")
-      .positive()
+      .range(1, 100000)
       .optional_no_default("angles", ParamType::reals,
                            "[first, last] bar in degrees from local +y towards +z (default a "
                            "full circle from 0)")
@@ -401,6 +401,8 @@ inline ParamSchema fibre_schema() {
 /// Sets the reference material and J of a model from `p` (shared by fibre and RC sections).
 inline void finish_model(FibreModel& m, const ParamSet& p) {
   if (m.fibres.empty()) p.fail("", "the section has no fibres: give patches, layers or fibres");
+  if (static_cast<long>(m.fibres.size()) > max_fibres)
+    p.fail("", "too many fibres (" + std::to_string(m.fibres.size()) + "; at most 1000000)");
   m.reference = 0;
   if (p.has("reference_material")) {
     const std::string& name = p.string("reference_material");

@@ -45,7 +45,7 @@ struct BarSet {
 inline ParamSchema bar_set_schema() {
   ParamSchema s;
   s.required("bars", ParamType::integer, "number of bars")
-      .non_negative()
+      .range(0, 1000)
       .optional_no_default("diameter", ParamType::real, "bar diameter (area pi d^2/4)")
       .positive()
       .optional_no_default("area", ParamType::real, "area of one bar")
@@ -60,7 +60,6 @@ inline BarSet bar_set(const ParamSet& p, const std::string& key) {
   if (!v.is_map()) p.fail(key, "give {bars: n, diameter: d} or {bars: n, area: a}");
   const ParamSet b = validate(bar_set_schema(), p.entity() + ", " + key, v);
   const long n = b.integer("bars");
-  if (n > 1000) b.fail("bars", "at most 1000 bars");
   if (n == 0) return {};
   return {static_cast<int>(n), fibre_input::bar_area(b)};
 }
@@ -79,7 +78,7 @@ inline void common_schema(ParamSchema& s, const std::string& core_default) {
       .optional("core_divisions", ParamType::integers, core_default,
                 "fibres of the core (see the section's description)")
       .optional("cover_divisions", ParamType::integer, "2", "fibres across the cover thickness")
-      .positive()
+      .range(1, 1000)
       .optional_no_default("reference_material", ParamType::material_ref,
                            "material whose E and G the elastic resultants are weighted to "
                            "(default core_material)")
@@ -135,11 +134,13 @@ inline std::unique_ptr<Section> make_rc_rectangular(const SectionContext& ctx, c
     add_quadrilateral(m.fibres, {{{y0, z0}, {y1, z0}, {y1, z1}, {y0, z1}}}, ny, nz, mat);
     m.rectangles.push_back({{y0, y1, z0, z1}, first, m.fibres.size(), mat});
   };
-  rect(-yc, yc, -zc, zc, n[0], n[1], core);
-  rect(yc, h / 2, -b / 2, b / 2, nc, n[1], cover);    // top strip
-  rect(-h / 2, -yc, -b / 2, b / 2, nc, n[1], cover);  // bottom strip
-  rect(-yc, yc, -b / 2, -zc, n[0], nc, cover);        // side strips
-  rect(-yc, yc, zc, b / 2, n[0], nc, cover);
+  fibre_input::guarded(p, [&] {
+    rect(-yc, yc, -zc, zc, n[0], n[1], core);
+    rect(yc, h / 2, -b / 2, b / 2, nc, n[1], cover);    // top strip
+    rect(-h / 2, -yc, -b / 2, b / 2, nc, n[1], cover);  // bottom strip
+    rect(-yc, yc, -b / 2, -zc, n[0], nc, cover);        // side strips
+    rect(-yc, yc, zc, b / 2, n[0], nc, cover);
+  });
   const rc_detail::BarSet top = rc_detail::bar_set(p, "top"),
                           bottom = rc_detail::bar_set(p, "bottom");
   const rc_detail::BarSet sides = rc_detail::bar_set(p, "sides");
@@ -169,8 +170,10 @@ inline std::unique_ptr<Section> make_rc_circular(const SectionContext& ctx, cons
   const int cover = m.material_index(ctx, rc_detail::cover_material(p), p, "cover_material");
   const int steel = m.material_index(ctx, p.string("steel"), p, "steel");
   const double R = D / 2 - c, two_pi = 2.0 * std::numbers::pi;
-  add_annular_sector(m.fibres, 0.0, 0.0, 0.0, R, 0.0, two_pi, n[0], n[1], core);
-  add_annular_sector(m.fibres, 0.0, 0.0, R, D / 2, 0.0, two_pi, nc, n[1], cover);
+  fibre_input::guarded(p, [&] {
+    add_annular_sector(m.fibres, 0.0, 0.0, 0.0, R, 0.0, two_pi, n[0], n[1], core);
+    add_annular_sector(m.fibres, 0.0, 0.0, R, D / 2, 0.0, two_pi, nc, n[1], cover);
+  });
   const rc_detail::BarSet bars = rc_detail::bar_set(p, "bars");
   if (bars.count == 0) p.fail("bars", "give at least one bar");
   add_circular_layer(m.fibres, 0.0, 0.0, R, 0.0, two_pi * (1.0 - 1.0 / bars.count), bars.count,

@@ -28,9 +28,11 @@
 ///  - 2D: layers about count over the depth, thickness s = (overall depth)/count: each
 ///    rectangle gets max(1, round(h/s)) layers across its height h, of its width; layers at
 ///    the same height (the two walls of a box) are merged (count ≥ 2).
-///  - 3D: a grid per rectangle with spacing about s = Σ(longer side of each rectangle)/count,
-///    max(1, round(h/s)) × max(1, round(w/s)) points, so thin walls get points on their
-///    mid-line as the I-section's thin-walled pattern (count ≥ 4).
+///  - 3D: a grid per rectangle with spacing s = Σ(longer side of each rectangle)/count,
+///    max(1, round(h/s)) × max(1, round(w/s)) points: about `count` points on the walls'
+///    mid-lines while s exceeds the wall thicknesses (the I-section's thin-walled pattern);
+///    a finer `count` also puts several points across each wall, so the total then grows
+///    faster than count (count ≥ 4).
 
 #include <algorithm>
 #include <chord/section.hpp>

@@ -3,10 +3,11 @@
 # sanitizer build too) and, with CHORD_FUZZ=ON and clang, as a libFuzzer executable.
 set(CHORD_FUZZ_MUTATIONS 200 CACHE STRING "mutations of each seed in the fuzz replay tests")
 file(GLOB_RECURSE CHORD_FUZZ_RUN_FILE_SEEDS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/configs/*.yaml")
-# The plastic-hinge models take ~60 ms each to build (Release): fewer mutations of those.
+# The plastic-hinge models take ~60 ms each to build (Release): fewer mutations of those
+# (configs/steel/ holds a plastic-hinge portal too).
 set(CHORD_FUZZ_HINGE_SEEDS ${CHORD_FUZZ_RUN_FILE_SEEDS})
-list(FILTER CHORD_FUZZ_HINGE_SEEDS INCLUDE REGEX "/plastic_hinge/")
-list(FILTER CHORD_FUZZ_RUN_FILE_SEEDS EXCLUDE REGEX "/plastic_hinge/")
+list(FILTER CHORD_FUZZ_HINGE_SEEDS INCLUDE REGEX "/(plastic_hinge|steel)/")
+list(FILTER CHORD_FUZZ_RUN_FILE_SEEDS EXCLUDE REGEX "/(plastic_hinge|steel)/")
 file(GLOB CHORD_FUZZ_GROUND_MOTION_SEEDS CONFIGURE_DEPENDS
      "${PROJECT_SOURCE_DIR}/configs/ground-motions/*.AT2"
      "${CMAKE_CURRENT_SOURCE_DIR}/ground-motion-seeds/*")

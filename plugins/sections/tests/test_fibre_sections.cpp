@@ -362,6 +362,10 @@ TEST(FibreSection, InputErrorsNameThePatch) {
                 .find("area"),
             std::string::npos);
   EXPECT_NE(error_of("{}").find("no fibres"), std::string::npos);
+  EXPECT_NE(error_of("{patches: [{type: rectangle, material: conc, y: [0, 1], z: [0, 1], "
+                     "divisions: [10000, 10000]}]}")
+                .find("too many fibres"),
+            std::string::npos);
   EXPECT_NE(error_of("{reference_material: soft, fibres: [{material: conc, y: 0, z: 0, area: 1}]}")
                 .find("not a material of the section"),
             std::string::npos);

@@ -11,6 +11,7 @@
 #include <chord/yaml_reader.hpp>
 #include <chord_beam/interaction_surface.hpp>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -136,8 +137,8 @@ TEST(SteelShapes, AngleResultantsAndProductOfInertiaExact) {
   expect_rel(g.properties.Iy, Iy, 1e-10, "Iy");
   expect_rel(g.Iyz, Iyz, 1e-10, "Iyz");
   expect_rel(g.properties.J, (b + d - t) * t * t * t / 3, 1e-10, "J");
-  // The principal axes are turned from the legs: tan 2a = -2 Iyz/(Iz - Iy) (here about 23.7°
-  // for the unequal angle, as in the steel tables' tan α = 0.44 of a 150 x 100 x 10).
+  // The principal axes are turned from the legs: tan 2a = -2 Iyz/(Iz - Iy), 24.0° here for
+  // the unequal angle (steel tables, with root fillets, give a little less).
   const double alpha = 0.5 * std::atan2(-2 * Iyz, Iz - Iy);
   EXPECT_GT(std::abs(alpha), 0.35);
   EXPECT_LT(std::abs(alpha), 0.48);
@@ -249,6 +250,10 @@ TEST(SteelShapes, PlasticMomentAndSquashLoadFromFibresWithinHalfAPercent) {
     const auto p3 = rectangles_points(c.g.rectangles, 3, 1000, c.name);
     expect_rel(kFy * points_area(p2), kFy * c.g.properties.A, 1e-12, c.name + " squash 2D");
     expect_rel(kFy * points_area(p3), kFy * c.g.properties.A, 1e-12, c.name + " squash 3D");
+    std::printf("%s: Mpz 2D (%zu layers) %+.2e, 3D (%zu points) %+.2e; Mpy 3D %+.2e\n",
+                c.name.c_str(), p2.size(), points_plastic_moment(p2, true, kFy) / (kFy * c.Zz) - 1,
+                p3.size(), points_plastic_moment(p3, true, kFy) / (kFy * c.Zz) - 1,
+                points_plastic_moment(p3, false, kFy) / (kFy * c.Zy) - 1);
     expect_rel(points_plastic_moment(p2, true, kFy), kFy * c.Zz, 5e-3, c.name + " Mpz 2D");
     expect_rel(points_plastic_moment(p3, true, kFy), kFy * c.Zz, 5e-3, c.name + " Mpz 3D");
     expect_rel(points_plastic_moment(p3, false, kFy), kFy * c.Zy, 5e-3, c.name + " Mpy 3D");

@@ -1,0 +1,115 @@
+// End-to-end runs of the fibre and reinforced-concrete sections (plugins/sections, issue 22)
+// and of the steel box section: configs/rc/ and configs/steel/ (reference numbers in their
+// header comments and docs/sections.md).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "run_chord.hpp"
+
+using namespace chord_test;
+
+namespace {
+
+using History = std::map<std::string, std::vector<double>>;
+
+std::string run_case(const std::string& config, const std::string& name) {
+  const std::string out = output_path("rc_" + name);
+  const RunResult r = run_chord("run '" + source_path(config) + "' --out '" + out + "' --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(summary_field(out, "status"), "completed") << summary_field(out, "message");
+  return out;
+}
+
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+}  // namespace
+
+// The classic column test: constant axial load, cyclic drift to 3 %. Statics with P-delta
+// at every step (base moment = H (L + v) + P u, the load staying vertical: 1e-6), the peak
+// lateral loads of the run file's header (regression, 0.5 %), and the loops' degradation:
+// back at zero drift after the last cycle the column carries less than half its peak.
+TEST(RcSections, CantileverColumnCyclicHysteresis) {
+  const History h = read_history(run_case("configs/rc/cantilever_column_cyclic.yaml", "column"));
+  const auto& H = h.at("load_factor");  // kN
+  const auto& u = h.at("node9.ux");
+  const auto& v = h.at("node9.uy");
+  const auto& M = h.at("reaction.node1.rz");
+  for (std::size_t k = 0; k < H.size(); ++k) {
+    const double statics = H[k] * 1000.0 * (1600.0 + v[k]) + 480000.0 * u[k];
+    EXPECT_NEAR(M[k], statics, 1e-6 * std::abs(statics) + 1.0) << "step " << k + 1;
+  }
+  EXPECT_NEAR(max_of(H), 162.33, 0.005 * 162.33);
+  EXPECT_NEAR(min_of(H), -156.14, 0.005 * 156.14);
+  EXPECT_NEAR(max_of(u), 48.0, 1e-9);
+  EXPECT_NEAR(min_of(u), -48.0, 1e-9);
+  EXPECT_LT(std::abs(H.back()), 0.5 * max_of(H));
+  EXPECT_NEAR(u.back(), 0.0, 1e-9);
+}
+
+// Pushover with P-delta: one quartic_spread element against a 20-element cubic mesh, the
+// peak lateral load within 2 % (the issue's acceptance; measured 0.13 %).
+TEST(RcSections, PushoverOneSpreadElementMatchesAFineCubicMesh) {
+  const std::string spread = run_case("configs/rc/cantilever_pushover_spread.yaml", "spread");
+  const std::string cubic = run_case("configs/rc/cantilever_pushover_cubic.yaml", "cubic");
+  const double ps = max_of(read_history(spread).at("load_factor"));
+  const double pc = max_of(read_history(cubic).at("load_factor"));
+  std::printf(
+      "RC column pushover: peak %.3f kN (quartic_spread) vs %.3f kN (20 cubic); "
+      "wall time %s s vs %s s\n",
+      ps, pc, summary_field(spread, "wall_seconds").c_str(),
+      summary_field(cubic, "wall_seconds").c_str());
+  EXPECT_NEAR(ps, pc, 0.02 * pc);
+  EXPECT_GT(pc, 150.0);  // the section's strength less P-delta, not an elastic column
+  // The spread element refined itself where the fibres yielded.
+  EXPECT_NE(summary_field(spread, "subdivisions"), "0");
+}
+
+// The 3-storey frame: base shear in equilibrium with the applied loads at every step
+// (6 kN per unit load factor, 1e-6), the peak of the header (regression, 1 %), and the
+// members refined into cubic elements.
+TEST(RcSections, ThreeStoreyFramePushover) {
+  const std::string out = run_case("configs/rc/frame_3storey_pushover.yaml", "frame_push");
+  const History h = read_history(out);
+  const auto& lf = h.at("load_factor");
+  for (std::size_t k = 0; k < lf.size(); ++k) {
+    const double V =
+        h.at("reaction.node1.ux")[k] + h.at("reaction.node2.ux")[k] + h.at("reaction.node3.ux")[k];
+    EXPECT_NEAR(V, -6000.0 * lf[k], 1e-6 * 6000.0 * std::abs(lf[k]) + 1e-3) << "step " << k + 1;
+  }
+  EXPECT_NEAR(max_of(lf), 57.58, 0.01 * 57.58);
+  EXPECT_NE(summary_field(out, "subdivisions"), "0");
+}
+
+// The same frame under El Centro: completes the 10 s, the roof drift of the header
+// (regression, 2 %), and a peak base shear of the order of the pushover's strength (between
+// 0.8 and 1.2 times 345.5 kN: yielding limits it; damping and higher modes add to it).
+TEST(RcSections, ThreeStoreyFrameGroundMotion) {
+  const History h = read_history(run_case("configs/rc/frame_3storey_el_centro.yaml", "frame_gm"));
+  double drift = 0, shear = 0;
+  for (std::size_t k = 0; k < h.at("time").size(); ++k) {
+    drift = std::max(drift, std::abs(h.at("node31.ux")[k] - h.at("node1.ux")[k]));
+    shear = std::max(shear, std::abs(h.at("reaction.node1.ux")[k] + h.at("reaction.node2.ux")[k] +
+                                     h.at("reaction.node3.ux")[k]));
+  }
+  EXPECT_NEAR(h.at("time").back(), 10.0, 1e-9);
+  EXPECT_NEAR(drift, 71.03, 0.02 * 71.03);
+  EXPECT_GT(shear, 0.8 * 345.5e3);
+  EXPECT_LT(shear, 1.2 * 345.5e3);
+}
+
+// The box portal: the combined mechanism's rigid-plastic load factor is 1 (header); axial
+// force and P-delta keep the peak below it, within 3 % (as the I-section portal frame).
+TEST(SteelSections, BoxPortalFrameCollapse) {
+  const History h = read_history(run_case("configs/steel/box_portal_frame.yaml", "box_portal"));
+  const double top = max_of(h.at("load_factor"));
+  EXPECT_LT(top, 1.0);
+  EXPECT_GT(top, 0.97);
+}
