@@ -113,3 +113,89 @@ TEST(SteelSections, BoxPortalFrameCollapse) {
   EXPECT_LT(top, 1.0);
   EXPECT_GT(top, 0.97);
 }
+
+namespace {
+
+/// The cantilever pushover of configs/rc/cantilever_pushover_spread.yaml as a 3D model: the
+/// column along global y, local y along global x (orientation), pushed along x; the same
+/// fibres in 3D (the core has one division across z, so the section is the 2D one spread
+/// over z); the out-of-plane freedoms are free, the model's symmetry keeps it in the x-y plane.
+std::string three_d_column(const std::string& element) {
+  std::string yaml = read_text(source_path("configs/rc/cantilever_pushover_spread.yaml"));
+  yaml = yaml.substr(yaml.find("materials:"));
+  const std::size_t a = yaml.find("nodes:"), b = yaml.find("restraints:");
+  std::string mesh = "nodes:\n  1: [0, 0, 0]\n";
+  const int n = element == "cubic" ? 20 : 1;
+  for (int i = 1; i <= n; ++i)
+    mesh += "  " + std::to_string(i + 1) + ": [0, " + std::to_string(1600.0 * i / n) + ", 0]\n";
+  mesh += "elements:\n";
+  for (int i = 1; i <= n; ++i)
+    mesh += "  - {type: " + element + ", section: column, nodes: [" + std::to_string(i) + ", " +
+            std::to_string(i + 1) + "], orientation: [1, 0, 0]}\n";
+  yaml = "title: 3D RC cantilever\ndimension: 3\n" + yaml.substr(0, a) + mesh + yaml.substr(b);
+  const std::string top = std::to_string(n + 1);
+  std::string out;
+  for (std::size_t p = 0; p < yaml.size(); ++p) {  // node 2 -> the top node
+    if (yaml.compare(p, 8, "node: 2,") == 0) {
+      out += "node: " + top + ",";
+      p += 7;
+    } else {
+      out += yaml[p];
+    }
+  }
+  return write_file("rc_column_3d_" + element + ".yaml", out);
+}
+
+}  // namespace
+
+// Fibre sections in 3D: one quartic_spread element and 20 cubic elements in space give the
+// planar pushover of the 2D run (peak within 0.5 % of the 2D quartic_spread's, and within
+// 2 % of each other): the 3D fibres, their materials and the per-fibre yield check in space.
+TEST(RcSections, ThreeDimensionalPushoverMatchesThePlanarOne) {
+  const double planar =
+      max_of(read_history(run_case("configs/rc/cantilever_pushover_spread.yaml", "spread_2d"))
+                 .at("load_factor"));
+  const auto run3d = [](const std::string& element) {
+    const std::string out = output_path("rc_3d_" + element);
+    const RunResult r =
+        run_chord("run '" + three_d_column(element) + "' --out '" + out + "' --quiet");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return max_of(read_history(out).at("load_factor"));
+  };
+  const double spread = run3d("quartic_spread"), cubic = run3d("cubic");
+  std::printf("3D RC column: peak %.3f kN (quartic_spread), %.3f kN (20 cubic); 2D %.3f kN\n",
+              spread, cubic, planar);
+  EXPECT_NEAR(spread, planar, 0.005 * planar);
+  EXPECT_NEAR(spread, cubic, 0.02 * cubic);
+}
+
+// A steel fibre section in quartic_hinge: the box portal with its section written as four
+// rectangle patches of the walls, whose outline is the box's four rectangles, so the run is
+// the box section's: load factors equal to 1e-6 (measured 3e-9: the fibre section's
+// centroid comes from sums, off by rounding, which the surface fit and the hinge's return
+// to the surface, converged to 1e-7 of the norm, pass on).
+TEST(SteelSections, FibreBoxInPlasticHingeEqualsTheBoxSection) {
+  std::string yaml = read_text(source_path("configs/steel/box_portal_frame.yaml"));
+  const std::size_t a = yaml.find("  rhs:"), b = yaml.find("nodes:");
+  yaml = yaml.substr(0, a) +
+         "  rhs: {type: fibre, patches: [\n"
+         "    {type: rectangle, material: steel, y: [0.138, 0.15], z: [-0.1, 0.1], divisions: [2, "
+         "10]},\n"
+         "    {type: rectangle, material: steel, y: [-0.15, -0.138], z: [-0.1, 0.1], divisions: "
+         "[2, 10]},\n"
+         "    {type: rectangle, material: steel, y: [-0.138, 0.138], z: [-0.1, -0.09], divisions: "
+         "[20, 1]},\n"
+         "    {type: rectangle, material: steel, y: [-0.138, 0.138], z: [0.09, 0.1], divisions: "
+         "[20, 1]}]}\n" +
+         yaml.substr(b);
+  const std::string fibre_out = output_path("rc_box_fibre");
+  const RunResult r = run_chord("run '" + write_file("box_portal_fibre.yaml", yaml) + "' --out '" +
+                                fibre_out + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto fibre = read_history(fibre_out).at("load_factor");
+  const auto box =
+      read_history(run_case("configs/steel/box_portal_frame.yaml", "box_ref")).at("load_factor");
+  ASSERT_EQ(fibre.size(), box.size());
+  for (std::size_t k = 0; k < box.size(); ++k)
+    EXPECT_NEAR(fibre[k], box[k], 1e-6 * std::abs(box[k]));
+}
