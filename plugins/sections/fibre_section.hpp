@@ -59,8 +59,14 @@ struct FibreModel {
                      const std::string& key) {
     for (std::size_t k = 0; k < material_names.size(); ++k)
       if (material_names[k] == name) return static_cast<int>(k);
-    std::unique_ptr<UniaxialMaterial> m = ctx.material(name);
-    if (!m) p.fail(key, "no material '" + name + "'");
+    // The kernel checks top-level material names; names inside patches and layers are
+    // checked here (the context may return null or throw for an unknown name).
+    std::unique_ptr<UniaxialMaterial> m;
+    try {
+      m = ctx.material(name);
+    } catch (const std::out_of_range&) {
+    }
+    if (!m) p.fail(key, "no material '" + name + "' in `materials:`");
     if (!(m->young_modulus() > 0.0)) p.fail(key, "material '" + name + "' has E <= 0");
     material_names.push_back(name);
     materials.push_back(std::move(m));

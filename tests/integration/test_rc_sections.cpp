@@ -199,3 +199,25 @@ TEST(SteelSections, FibreBoxInPlasticHingeEqualsTheBoxSection) {
   for (std::size_t k = 0; k < box.size(); ++k)
     EXPECT_NEAR(fibre[k], box[k], 1e-6 * std::abs(box[k]));
 }
+
+// Bad input inside a fibre section: exit code 2, the file, line and column of the item and
+// the entity (section, layer) in the message.
+TEST(RcSections, BadFibreInputNamesTheLayerAndItsPlace) {
+  std::string yaml = read_text(source_path("configs/rc/cantilever_pushover_spread.yaml"));
+  const std::size_t a = yaml.find("  column:"), b = yaml.find("nodes:");
+  yaml = yaml.substr(0, a) +
+         "  column:\n"
+         "    type: fibre\n"
+         "    patches:\n"
+         "      - {type: rectangle, material: core, y: [-200, 200], z: [-200, 200], divisions: "
+         "[20, 1]}\n"
+         "    layers:\n"
+         "      - {type: straight, material: rebars, start: [160, -160], end: [160, 160], bars: "
+         "3, diameter: 20}\n" +
+         yaml.substr(b);
+  const RunResult r = run_chord("check '" + write_file("rc_bad_layer.yaml", yaml) + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rc_bad_layer.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("section 'column', layer 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no material 'rebars'"), std::string::npos) << r.output;
+}
