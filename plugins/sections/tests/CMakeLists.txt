@@ -3,8 +3,14 @@
 # interaction surface, and section moment-curvature through the cubic element's Gauss section.
 file(GLOB SECTIONS_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(chord_sections_tests ${SECTIONS_TESTS})
-target_link_libraries(chord_sections_tests PRIVATE chord_kernel chord_beam chord_warnings
-                      GTest::gtest_main)
+# The kernel (one library, or chord_app over chord_core and chord_sdk after issue 19's split:
+# the tests read YAML text, an application service).
+if(TARGET chord_kernel)
+  target_link_libraries(chord_sections_tests PRIVATE chord_kernel)
+else()
+  target_link_libraries(chord_sections_tests PRIVATE chord_app)
+endif()
+target_link_libraries(chord_sections_tests PRIVATE chord_beam chord_warnings GTest::gtest_main)
 # Plugin headers by folder: "sections/...", "cubic/...", "materials/...".
 target_include_directories(chord_sections_tests PRIVATE "${PROJECT_SOURCE_DIR}/plugins")
 if(TARGET chord_concrete_steel_laws)

@@ -8,7 +8,11 @@
 #ifdef CHORD_HAVE_CONCRETE_STEEL
 
 #include <chord/params.hpp>
+#if __has_include(<chord/app/yaml_reader.hpp>)  // the kernel split of issue 19
+#include <chord/app/yaml_reader.hpp>
+#else
 #include <chord/yaml_reader.hpp>
+#endif
 #include <chord_concrete_steel/material_params.hpp>
 #include <cmath>
 #include <cstdio>

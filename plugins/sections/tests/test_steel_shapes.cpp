@@ -8,7 +8,11 @@
 #include <algorithm>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
+#if __has_include(<chord/app/yaml_reader.hpp>)  // the kernel split of issue 19
+#include <chord/app/yaml_reader.hpp>
+#else
 #include <chord/yaml_reader.hpp>
+#endif
 #include <chord_beam/interaction_surface.hpp>
 #include <cmath>
 #include <cstdio>
