@@ -3,12 +3,12 @@
 # interaction surface, and section moment-curvature through the cubic element's Gauss section.
 file(GLOB SECTIONS_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(chord_sections_tests ${SECTIONS_TESTS})
-# The kernel (one library, or chord_app over chord_core and chord_sdk after issue 19's split:
-# the tests read YAML text, an application service).
-if(TARGET chord_kernel)
-  target_link_libraries(chord_sections_tests PRIVATE chord_kernel)
+# The SDK only (chord_kernel before issue 19's split): the tests read their YAML with
+# flow_yaml.hpp, not the application's reader.
+if(TARGET chord_sdk)
+  target_link_libraries(chord_sections_tests PRIVATE chord_sdk)
 else()
-  target_link_libraries(chord_sections_tests PRIVATE chord_app)
+  target_link_libraries(chord_sections_tests PRIVATE chord_kernel)
 endif()
 target_link_libraries(chord_sections_tests PRIVATE chord_beam chord_warnings GTest::gtest_main)
 # Plugin headers by folder: "sections/...", "cubic/...", "materials/...".

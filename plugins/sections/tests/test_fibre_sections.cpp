@@ -9,11 +9,6 @@
 
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
-#if __has_include(<chord/app/yaml_reader.hpp>)  // the kernel split of issue 19
-#include <chord/app/yaml_reader.hpp>
-#else
-#include <chord/yaml_reader.hpp>
-#endif
 #include <chord_beam/interaction_surface.hpp>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +19,7 @@
 
 #include "cubic/cubic_plastic.hpp"
 #include "cubic/fibre_yield.hpp"
+#include "flow_yaml.hpp"
 #include "materials/bilinear_material.hpp"
 #include "materials/elastic_material.hpp"
 #include "sections/fibre_section.hpp"
@@ -57,7 +53,7 @@ class Context : public chord::SectionContext {
 
 template <class Schema, class Factory>
 std::unique_ptr<chord::Section> build(Schema schema, Factory factory, const std::string& yaml) {
-  const chord::Value v = chord::read_yaml_text(yaml, "test.yaml");
+  const chord::Value v = sections_test::flow_yaml(yaml);
   return factory(Context{}, chord::validate(schema(), "section 's'", v));
 }
 

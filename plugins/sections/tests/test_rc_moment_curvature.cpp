@@ -8,11 +8,6 @@
 #ifdef CHORD_HAVE_CONCRETE_STEEL
 
 #include <chord/params.hpp>
-#if __has_include(<chord/app/yaml_reader.hpp>)  // the kernel split of issue 19
-#include <chord/app/yaml_reader.hpp>
-#else
-#include <chord/yaml_reader.hpp>
-#endif
 #include <chord_concrete_steel/material_params.hpp>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +18,7 @@
 #include <vector>
 
 #include "cubic/cubic_plastic.hpp"
+#include "flow_yaml.hpp"
 #include "sections/rc_sections.hpp"
 
 namespace {
@@ -30,7 +26,7 @@ namespace {
 using chord::UniaxialMaterial;
 
 chord::ParamSet params(const chord::ParamSchema& schema, const std::string& yaml) {
-  return chord::validate(schema, "material 'm'", chord::read_yaml_text(yaml, "test.yaml"));
+  return chord::validate(schema, "material 'm'", sections_test::flow_yaml(yaml));
 }
 
 // Cover: Kent–Scott–Park concrete; core: Mander confined concrete; bars: Menegotto–Pinto.
@@ -106,12 +102,11 @@ SectionLaw chord_law(const chord::Section& section) {
 TEST(RcMomentCurvature, ChordAgreesWithAnIndependentIntegrationToOnePerMille) {
   const auto section = chord::sections::make_rc_rectangular(
       Context{}, chord::validate(chord::sections::rc_rectangular_schema(), "section 'col'",
-                                 chord::read_yaml_text(
+                                 sections_test::flow_yaml(
                                      "{width: 300, depth: 500, cover: 40, core_material: core, "
                                      "cover_material: cover, steel: steel, top: {bars: 3, "
                                      "diameter: 20}, bottom: {bars: 3, diameter: 20}, "
-                                     "core_divisions: [105, 1], cover_divisions: 10}",
-                                     "test.yaml")));
+                                     "core_divisions: [105, 1], cover_divisions: 10}")));
 
   // Independent: 4000 strips over the depth, each split into core (|y| < h/2 − c, width
   // b − 2c) and cover concrete, and the two layers of three bars at y = ±(h/2 − c); each

@@ -8,11 +8,6 @@
 #include <algorithm>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
-#if __has_include(<chord/app/yaml_reader.hpp>)  // the kernel split of issue 19
-#include <chord/app/yaml_reader.hpp>
-#else
-#include <chord/yaml_reader.hpp>
-#endif
 #include <chord_beam/interaction_surface.hpp>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "flow_yaml.hpp"
 #include "materials/bilinear_material.hpp"
 #include "sections/steel_shapes.hpp"
 
@@ -49,7 +45,7 @@ std::unique_ptr<chord::Section> build(const chord::ParamSchema& schema,
                                       std::unique_ptr<chord::Section> (*factory)(
                                           const chord::SectionContext&, const chord::ParamSet&),
                                       const std::string& yaml) {
-  const chord::Value v = chord::read_yaml_text(yaml, "test.yaml");
+  const chord::Value v = sections_test::flow_yaml(yaml);
   return factory(Context{}, chord::validate(schema, "section 's'", v));
 }
 
