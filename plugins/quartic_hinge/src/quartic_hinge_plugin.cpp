@@ -38,7 +38,9 @@ std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::E
                 "the plastic-hinge element needs a section with a shape "
                 "(rectangular, circular_hollow, i_section, ...) for its interaction "
                 "surface; section '" +
-                    params.string("section") + "' has none");
+                    params.string("section") +
+                    "' has none (a fibre section has one only when every material "
+                    "has a yield stress)");
   double fy = 0.0;
   if (params.has("yield_stress")) {
     fy = params.real("yield_stress");
