@@ -10,7 +10,7 @@ add_library(chord_concrete_steel_laws OBJECT
   src/concrete_params.cpp
   src/menegotto_pinto_params.cpp)
 target_include_directories(chord_concrete_steel_laws PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(chord_concrete_steel_laws PUBLIC chord_sdk PRIVATE chord_warnings)
+target_link_libraries(chord_concrete_steel_laws PUBLIC chord_sdk chord_beam PRIVATE chord_warnings)
 set_target_properties(chord_concrete_steel_laws PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                            VISIBILITY_INLINES_HIDDEN ON)
 chord_add_plugin(chord_concrete_steel SOURCES src/concrete_steel_plugin.cpp

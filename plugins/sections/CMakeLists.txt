@@ -2,7 +2,7 @@
 # types 1-3) and box, channel, tee, angle; fibre and reinforced-concrete sections (issue 22).
 # Its code is still all in headers (include/chord_sections/): the objects library is an
 # INTERFACE library until it has sources.
-chord_plugin_objects(chord_sections)
+chord_plugin_objects(chord_sections LIBRARIES chord_beam)  # section_shape.hpp, the outline
 chord_add_plugin(chord_sections SOURCES src/sections_plugin.cpp LIBRARIES chord_sections_objects)
 # The shapes', fibre and RC sections' tests: resultants, plastic resultants through
 # chord_beam's interaction surface, moment-curvature through the cubic element's section

@@ -130,7 +130,7 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
                         options.run);
   Model model = build_model(root, registry);
   const RunSettings settings = read_run_settings(root, model, registry);
-  if (settings.type == "eigen") require_mass_for_eigen(model, root);
+  if (settings.type == "eigen") require_mass_for_eigen(model, root, registry);
   std::cout << options.file << ": ok — " << model.num_nodes() << " nodes, "
             << model.elements().size() << " elements, " << settings.type << " analysis";
   if (settings.type == "static") std::cout << ", " << settings.phases.size() << " phase(s)";

@@ -3,7 +3,7 @@
 
 namespace chord {
 
-void require_mass_for_eigen(Model& model, const Value& root) {
+void require_mass_for_eigen(Model& model, const Value& root, const Registry& registry) {
   const int n = model.num_freedoms();
   const Vector zero = Vector::Zero(n);
   // The tangent with factors (0, 0, 1) is the mass matrix (as in run_eigen_analysis).
@@ -23,9 +23,14 @@ void require_mass_for_eigen(Model& model, const Value& root) {
   if (any) return;
   const Value* analysis = root.find("analysis");
   const Value* type = analysis && analysis->is_map() ? analysis->find("type") : nullptr;
+  std::string names;  // the registered elements that declare they carry mass
+  for (const std::string& name : registry.names(PluginKind::element))
+    if (registry.find(PluginKind::element, name)->shape.carries_mass)
+      names += (names.empty() ? "" : " or ") + name;
   throw InputError(type ? type->mark() : root.mark(), "eigen analysis",
-                   "no element gives mass at a free freedom (K·φ = ω²·M·φ needs M): add "
-                   "lumped_mass or cubic_mass elements");
+                   "no element gives mass at a free freedom (K·φ = ω²·M·φ needs M): add " +
+                       (names.empty() ? std::string("elements that carry mass")
+                                      : names + " elements"));
 }
 
 }  // namespace chord

@@ -122,7 +122,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
         validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
                  Value::map({}, root.mark()));
   }
-  if (settings.type == "eigen") require_mass_for_eigen(model, root);  // before any file
+  if (settings.type == "eigen") require_mass_for_eigen(model, root, registry);  // before any file
   if (directory.empty()) directory = settings.output.directory;
   if (directory.empty())
     directory = std::filesystem::path("results") / std::filesystem::path(file).stem();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/errors.hpp>
 #include <chord_concrete_steel/material_params.hpp>
 #include <chord_concrete_steel/yassin_concrete.hpp>
@@ -61,7 +62,7 @@ TEST(Concrete, FocalPointOnTheInitialTangentAndTheCrushingLine) {
   // The reloading line from the crushing point has slope lambda Ec.
   EXPECT_NEAR(c.reloading_line(eps_cu).slope, lambda * Ec, 1e-9);
   EXPECT_EQ(m->young_modulus(), Ec);
-  EXPECT_EQ(m->yield_stress(), 0.0);
+  EXPECT_EQ(chord::yield_stress_of(*m), 0.0);
   EXPECT_NEAR(m->shear_modulus(), Ec / 2.4, 1e-9);  // nu = 0.2 by default
 }
 

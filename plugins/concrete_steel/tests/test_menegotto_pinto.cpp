@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/errors.hpp>
 #include <chord_concrete_steel/material_params.hpp>
 #include <chord_concrete_steel/menegotto_pinto.hpp>
@@ -61,7 +62,7 @@ TEST(MenegottoPinto, VirginCurveEqualsTheClosedFormWithR0) {
   // At the yield strain: s = fy (b + (1 - b) 2^(-1/R0)).
   auto m = make();
   EXPECT_NEAR(m->trial(ey).stress, fy * (b + (1.0 - b) * std::pow(2.0, -1.0 / R0)), 1e-10);
-  EXPECT_EQ(m->yield_stress(), fy);
+  EXPECT_EQ(chord::yield_stress_of(*m), fy);
   EXPECT_EQ(m->young_modulus(), E);
   EXPECT_NEAR(m->shear_modulus(), E / 2.6, 1e-9);  // nu = 0.3 by default
 }

@@ -5,6 +5,7 @@
 /// refines itself into `cubic` elements where yield appears (spread_element2d.hpp,
 /// spread_element3d.hpp), 2D and 3D.
 
+#include <chord_beam/section_shape.hpp>
 #include <algorithm>
 #include <array>
 #include <chord/context.hpp>
@@ -160,11 +161,11 @@ void set_spread_material(SpreadSectionData& s, const chord::Section& section,
       params.fail("section", "no material of section '" + name +
                                  "' departs from its linear law (elastic?): quartic_spread "
                                  "would never refine; use quartic");
-    s.yield_stress = material->yield_stress();
+    s.yield_stress = chord::yield_stress_of(*material);
     s.material = std::move(material);
     return;
   }
-  s.yield_stress = material->yield_stress();
+  s.yield_stress = chord::yield_stress_of(*material);
   if (!(s.yield_stress > 0.0))
     params.fail("section", "the material of section '" + name +
                                "' has no yield stress (elastic?): quartic_spread would never "
@@ -182,7 +183,7 @@ std::shared_ptr<const chord::cubic::SpreadSection> spread_section(const chord::E
   const chord::ElasticResultants r = section.elastic();
   s->area = r.A;
   s->inertia = r.Iz;
-  s->extreme_fibre = extreme_fibre(section.outline());
+  s->extreme_fibre = extreme_fibre(chord::outline_of(section));
   s->points = points_of(section, params, 2);
   set_spread_material(
       *s, section, params,
@@ -201,7 +202,7 @@ std::shared_ptr<const chord::cubic::SpreadSection3d> spread_section_3d(
   s->area = r.A;
   s->inertia_y = r.Iy;
   s->inertia_z = r.Iz;
-  s->outline = section.outline();
+  s->outline = chord::outline_of(section);
   s->points = points_of(section, params, 3);
   set_spread_material(*s, section, params,
                       !s->points.empty() && (!s->outline.empty() || section.material_count() > 1));

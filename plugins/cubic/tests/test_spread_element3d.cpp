@@ -42,7 +42,7 @@ std::shared_ptr<const SpreadSection3d> rectangle_section() {
   s->area = r.A;
   s->inertia_y = r.Iy;
   s->inertia_z = r.Iz;
-  s->outline = section.outline();
+  s->outline = chord::outline_of(section);
   s->yield_stress = kFy;
   s->points = section.monitoring_points(3, 20);
   s->material = section.material();

@@ -32,7 +32,7 @@ constexpr const char* kType = "quartic_hinge";
 std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::ElementContext& ctx,
                                                                   const chord::ParamSet& params) {
   const chord::Section& section = ctx.section(params.string("section"));
-  const chord::SectionOutline outline = section.outline();
+  const chord::SectionOutline outline = chord::outline_of(section);
   if (outline.empty())
     params.fail("section",
                 "the plastic-hinge element needs a section with a shape "
@@ -46,7 +46,7 @@ std::shared_ptr<const chord::beam::InteractionSurface> surface_of(const chord::E
     fy = params.real("yield_stress");
   } else {
     const auto material = section.material();
-    fy = material ? material->yield_stress() : 0.0;
+    fy = material ? chord::yield_stress_of(*material) : 0.0;
     if (!(fy > 0.0))
       params.fail("section", "the material of section '" + params.string("section") +
                                  "' has no yield stress (elastic?): give `yield_stress`");

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
 #include <chord_beam/interaction_surface.hpp>
@@ -206,7 +207,7 @@ TEST(RcSections, RectangularTransformedSectionExact) {
   expect_rel(r.Iz, Syy - A * yb * yb, 1e-10, "Iz");
   expect_rel(r.Iy, Szz, 1e-10, "Iy");
   expect_rel(r.J, rectangle_torsion_constant(b, h), 1e-12, "J of the gross rectangle");
-  EXPECT_TRUE(s->outline().empty());  // concrete has no yield stress
+  EXPECT_TRUE(chord::outline_of(*s).empty());  // concrete has no yield stress
 }
 
 // rc_circular: A = πD²/4 + n·N·Ab, Iz = Iy = πD⁴/64 + n·Ab·N R²/2 (N ≥ 3 bars equally
@@ -236,7 +237,7 @@ TEST(FibreSection, OutlineGivesThePlasticMomentOfMixedGrades) {
       "z: [-5, 5], divisions: [46, 1]}, {type: rectangle, material: hsteel, y: [184, 200], z: "
       "[-100, 100], divisions: [4, 20]}, {type: rectangle, material: hsteel, y: [-200, -184], z: "
       "[-100, 100], divisions: [4, 20]}]}");
-  const auto outline = s->outline();
+  const auto outline = chord::outline_of(*s);
   ASSERT_FALSE(outline.empty());
   const chord::beam::PlasticSectionShape shape{outline};
   expect_rel(chord::beam::plastic::area(shape) * kFy, kFy2 * 2 * bf * tf + kFy * tw * hw, 1e-12,
@@ -244,9 +245,8 @@ TEST(FibreSection, OutlineGivesThePlasticMomentOfMixedGrades) {
   expect_rel(chord::beam::plastic::plastic_moment_z(shape, kFy),
              kFy2 * 2 * bf * tf * (hw + tf) / 2 + kFy * tw * hw * hw / 4, 1e-9, "Mp");
   // And a section with an elastic material has no plastic outline (quartic_hinge refuses it).
-  EXPECT_TRUE(fibre("{patches: [{type: rectangle, material: conc, y: [0, 1], z: [0, 1], "
-                    "divisions: [1, 1]}]}")
-                  ->outline()
+  EXPECT_TRUE(chord::outline_of(*fibre("{patches: [{type: rectangle, material: conc, y: [0, 1], "
+                                       "z: [0, 1], divisions: [1, 1]}]}"))
                   .empty());
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chord_beam/section_shape.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
 #include <chord_beam/interaction_surface.hpp>
@@ -152,7 +153,7 @@ TEST(SteelShapes, FactoriesCheckInputAndGiveResultants) {
   EXPECT_EQ(r.E, 210000.0);
   EXPECT_EQ(r.G, 81000.0);
   expect_rel(r.A, 200 * 300 - 184 * 276, 1e-12, "A");
-  EXPECT_FALSE(s->outline().empty());
+  EXPECT_FALSE(chord::outline_of(*s).empty());
   EXPECT_THROW(build(box_schema(), make_box,
                      "{material: steel, width: 200, depth: 300, flange_thickness: 150, "
                      "web_thickness: 8}"),

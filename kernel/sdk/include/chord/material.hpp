@@ -27,8 +27,6 @@ class UniaxialMaterial {
   virtual double shear_modulus() const = 0;
   /// An independent copy in the virgin state (one per monitoring point).
   virtual std::unique_ptr<UniaxialMaterial> fresh_copy() const = 0;
-  /// Initial yield stress σy of the virgin material; 0 for laws without one (elastic).
-  virtual double yield_stress() const { return 0.0; }
   /// Checkpoints: write the committed and trial state (everything trial() or commit() may
   /// change), so that load_state() on a fresh_copy() restores it to the last bit. false (the
   /// default): this law cannot be checkpointed.

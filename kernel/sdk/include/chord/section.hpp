@@ -27,21 +27,6 @@ struct MonitoringPoint {
   int material = 0;   ///< which of the section's materials: Section::point_material(material)
 };
 
-/// The section's shape as rectangles and annuli in its centroidal (y, z) axes: what an element
-/// needs for fully plastic resultants (e.g. plastic-hinge interaction surfaces, thesis 3.2.1.1).
-struct SectionOutline {
-  struct Rectangle {
-    double y0 = 0.0, y1 = 0.0, z0 = 0.0, z1 = 0.0;
-  };
-  /// A ring centred at the centroid (inner radius 0: a solid disc).
-  struct Annulus {
-    double outer_radius = 0.0, inner_radius = 0.0;
-  };
-  std::vector<Rectangle> rectangles;
-  std::vector<Annulus> annuli;
-  bool empty() const { return rectangles.empty() && annuli.empty(); }
-};
-
 class Section {
  public:
   virtual ~Section() = default;
@@ -60,8 +45,6 @@ class Section {
   }
   /// How many materials the monitoring points refer to (1: every point is material()).
   virtual int material_count() const { return 1; }
-  /// The shape for fully plastic resultants; empty for sections without geometry.
-  virtual SectionOutline outline() const { return {}; }
 };
 
 }  // namespace chord

@@ -43,6 +43,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chord/section.hpp>
+#include <chord_beam/section_shape.hpp>
 
 #include <array>
 #include <cmath>

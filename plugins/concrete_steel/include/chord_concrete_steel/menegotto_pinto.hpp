@@ -14,6 +14,7 @@
 /// tension through fy + s_st with a3, a4 (Filippou et al. eq. 3.4, with the maximum strain
 /// taken as half the strain range eps_max - eps_min reached); a1 = a3 = 0: no isotropic shift.
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/material.hpp>
 #include <memory>
 
@@ -33,7 +34,7 @@ struct MenegottoPintoParameters {
   double G = 0.0;  ///< shear modulus
 };
 
-class MenegottoPintoSteel final : public UniaxialMaterial {
+class MenegottoPintoSteel final : public UniaxialMaterial, public YieldingMaterial {
  public:
   explicit MenegottoPintoSteel(const MenegottoPintoParameters& p) : p_(p) {}
 

@@ -50,7 +50,6 @@ class YassinConcrete final : public UniaxialMaterial {
     return std::make_unique<YassinConcrete>(envelope_, lambda_, tension_.ft, tension_.Ets, G_);
   }
   /// No yield stress: concrete is neither symmetric nor plastic (0, as for `elastic`).
-  double yield_stress() const override { return 0.0; }
 
   /// The focal point R (strain; its stress is Ec times it).
   double focal_strain() const { return focal_strain_; }

@@ -19,6 +19,7 @@
 /// true stress 0.19 fc): where a linear section stops being a fair model. A law that stays
 /// linear to the probe's limit (elastic) never yields.
 
+#include <chord_beam/section_shape.hpp>
 #include <algorithm>
 #include <array>
 #include <chord/material.hpp>

@@ -15,6 +15,7 @@
 /// eq. 2.19 in both planes, end triads reset onto the children's chords, twist shared
 /// linearly, imperfections from the parent's initial shape).
 
+#include <chord_beam/section_shape.hpp>
 #include <Eigen/Core>
 #include <algorithm>
 #include <chord/element.hpp>

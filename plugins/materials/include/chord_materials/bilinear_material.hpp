@@ -6,6 +6,7 @@
 /// direction. Class, schema and factory are header-only so unit tests can use them without
 /// loading the plugin.
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/material.hpp>
 #include <chord/params.hpp>
 #include <chord/trial_committed.hpp>
@@ -26,7 +27,7 @@ struct BilinearState {
   }
 };
 
-class BilinearMaterial final : public UniaxialMaterial {
+class BilinearMaterial final : public UniaxialMaterial, public YieldingMaterial {
   using State = BilinearState;
 
  public:

@@ -24,6 +24,7 @@
 /// de and a reversal adds the term -2 s kappa0(e). Terms whose shift passed the start of
 /// the straight lines of both curves are linear in e and fold into a0 + a1 e.
 
+#include <chord_beam/section_shape.hpp>
 #include <algorithm>
 #include <chord/errors.hpp>
 #include <chord/material.hpp>
@@ -76,7 +77,7 @@ struct MultisurfaceState {
   }
 };
 
-class MultisurfaceMaterial final : public UniaxialMaterial {
+class MultisurfaceMaterial final : public UniaxialMaterial, public YieldingMaterial {
   using Term = MultisurfaceTerm;
   using State = MultisurfaceState;
 

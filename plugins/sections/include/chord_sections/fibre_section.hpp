@@ -20,6 +20,7 @@
 /// outline is those squares, about the E-weighted centroid; a `rectangle` patch of the
 /// reference yield stress stays one exact rectangle.
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/context.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
@@ -74,7 +75,7 @@ struct FibreModel {
   }
 };
 
-class FibreSection final : public Section {
+class FibreSection final : public Section, public SectionShape {
  public:
   /// Throws std::invalid_argument for a model without fibres.
   explicit FibreSection(FibreModel model) : model_(std::move(model)) {
@@ -139,10 +140,10 @@ class FibreSection final : public Section {
   SectionOutline outline() const override {
     SectionOutline o;
     const double fref =
-        model_.materials[static_cast<std::size_t>(model_.reference)]->yield_stress();
+        yield_stress_of(*model_.materials[static_cast<std::size_t>(model_.reference)]);
     std::vector<double> ratio;
     for (const auto& m : model_.materials) {
-      const double f = m->yield_stress();
+      const double f = yield_stress_of(*m);
       if (!(f > 0.0)) return {};  // a material without a yield stress: no plastic outline
       ratio.push_back(f / fref);
     }

@@ -4,6 +4,7 @@
 /// parameter schemas and factories. Header-only so unit tests can build them from parameter
 /// sets without loading the plugin; sections_plugin.cpp only registers them.
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/context.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
@@ -38,7 +39,7 @@ class ElasticSection final : public Section {
 enum class Shape { rectangular, circular_hollow, i_section };
 
 /// A steel section of known shape: properties from geometry, E and G from its material.
-class GeometricSection final : public Section {
+class GeometricSection final : public Section, public SectionShape {
  public:
   /// `dims`: rectangular {b, d}; circular_hollow {D, t}; i_section {bf, tf, hw, tw}.
   GeometricSection(Shape shape, std::vector<double> dims,

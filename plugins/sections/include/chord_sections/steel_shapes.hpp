@@ -3,6 +3,7 @@
 /// The sections `box`, `channel`, `tee` and `angle` (shape_geometry.hpp): class, parameter
 /// schemas and factories. Header-only so unit tests build them from parameter sets.
 
+#include <chord_beam/section_shape.hpp>
 #include <chord/context.hpp>
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
@@ -20,7 +21,7 @@ namespace chord::sections {
 
 /// A steel shape of rectangles: properties, outline and monitoring points from its geometry,
 /// E and G from its material.
-class ShapeSection final : public Section {
+class ShapeSection final : public Section, public SectionShape {
  public:
   ShapeSection(ShapeGeometry geometry, std::string kind, std::unique_ptr<UniaxialMaterial> material,
                std::string entity = {}, SourceMark mark = {})

@@ -4,12 +4,14 @@
 /// so that `chord check` reports a model without any (issue 20) instead of the run stopping.
 
 #include <chord/core/model.hpp>
+#include <chord/registry.hpp>
 #include <chord/value.hpp>
 
 namespace chord {
 
 /// Throws InputError at the run file's analysis type when no element gives mass at a free
 /// freedom (the elements' inertia tangents at rest, as run_eigen_analysis assembles them).
-void require_mass_for_eigen(Model& model, const Value& root);
+/// The message names the registered elements that declare they carry mass.
+void require_mass_for_eigen(Model& model, const Value& root, const Registry& registry);
 
 }  // namespace chord
