@@ -88,7 +88,7 @@ inline Point bilinear(const std::array<Point, 4>& c, double s, double t) {
 inline void add_quadrilateral(std::vector<Fibre>& out,
                               const std::array<std::array<double, 2>, 4>& c, int n12, int n23,
                               int material) {
-  if (n12 < 1 || n23 < 1) throw std::invalid_argument("divisions must be at least 1");
+  fibre_detail::check_divisions(n12, n23);  // before any fibre is made
   for (int i = 0; i < n12; ++i)
     for (int j = 0; j < n23; ++j) {
       const double s0 = double(i) / n12, s1 = double(i + 1) / n12;
