@@ -192,6 +192,11 @@ TEST(Accidents, NoCommandReachesGnuplotThroughAResultsFolder) {
 // takes about 230 MB, so `chord check` fits in a 420 MB heap budget (RLIMIT_DATA) where it
 // ran out of memory before (std::bad_alloc, exit 4).
 TEST(Accidents, ReadingARunFileNeedsMemoryInProportionToTheModel) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's shadow memory and allocator reserve far more than any data limit:
+  // under it the limit would measure the sanitizer, not the reader (the Release suite runs it).
+  GTEST_SKIP() << "a data-size limit cannot be measured under AddressSanitizer";
+#endif
   std::string text =
       "dimension: 2\nsections:\n  bar: {type: elastic, E: 200000.0, A: 100.0, "
       "I: 1000.0}\nnodes:\n";
