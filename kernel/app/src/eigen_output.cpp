@@ -1,8 +1,9 @@
 /// \file eigen_output.cpp
-#include <chord/app/eigen_output.hpp>
-#include <chord/core/eigen_analysis.hpp>
 #include <cerrno>
+#include <chord/app/eigen_output.hpp>
+#include <chord/app/mass_check.hpp>
 #include <chord/app/output_file.hpp>
+#include <chord/core/eigen_analysis.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -61,13 +62,7 @@ void run_eigen_analysis(Model& model, const RunSettings& settings, const Registr
   if (!shapes) throw OutputError(write_failure(results.directory() / "mode_shapes.csv", errno));
   if (modes.omega.empty()) {
     summary.status = "stopped";
-    std::string names;  // the registered elements that declare they carry mass
-    for (const std::string& name : registry.names(PluginKind::element))
-      if (registry.find(PluginKind::element, name)->shape.carries_mass)
-        names += (names.empty() ? "" : " or ") + name;
-    summary.message = "no mass: add " +
-                      (names.empty() ? "elements that carry mass" : names + " elements") +
-                      " for an eigen analysis";
+    summary.message = "no mass: add " + mass_elements(registry) + " for an eigen analysis";
     results.log(summary.message);
     return;
   }

@@ -1,7 +1,15 @@
-#include <chord/core/assembler.hpp>
 #include <chord/app/mass_check.hpp>
+#include <chord/core/assembler.hpp>
 
 namespace chord {
+
+std::string mass_elements(const Registry& registry) {
+  std::string names;
+  for (const std::string& name : registry.names(PluginKind::element))
+    if (registry.find(PluginKind::element, name)->shape.carries_mass)
+      names += (names.empty() ? "" : " or ") + name;
+  return names.empty() ? "elements that carry mass" : names + " elements";
+}
 
 void require_mass_for_eigen(Model& model, const Value& root, const Registry& registry) {
   const int n = model.num_freedoms();
@@ -23,14 +31,9 @@ void require_mass_for_eigen(Model& model, const Value& root, const Registry& reg
   if (any) return;
   const Value* analysis = root.find("analysis");
   const Value* type = analysis && analysis->is_map() ? analysis->find("type") : nullptr;
-  std::string names;  // the registered elements that declare they carry mass
-  for (const std::string& name : registry.names(PluginKind::element))
-    if (registry.find(PluginKind::element, name)->shape.carries_mass)
-      names += (names.empty() ? "" : " or ") + name;
   throw InputError(type ? type->mark() : root.mark(), "eigen analysis",
                    "no element gives mass at a free freedom (K·φ = ω²·M·φ needs M): add " +
-                       (names.empty() ? std::string("elements that carry mass")
-                                      : names + " elements"));
+                       mass_elements(registry));
 }
 
 }  // namespace chord

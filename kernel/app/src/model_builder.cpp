@@ -19,15 +19,16 @@ std::string id_text(long id) { return std::to_string(id); }
 constexpr double max_coordinate = 1e12;       // |x| of a node (docs/robustness.md)
 constexpr double min_relative_length = 1e-8;  // a member's length over the model's size
 
-[[noreturn]] void unknown_type(const Value& type_value, const std::string& entity, PluginKind kind,
-                               const Registry& registry) {
+/// `kind`: a kernel kind's name ("element") or a plugin-defined kind ("joint_curve").
+[[noreturn]] void unknown_type(const Value& type_value, const std::string& entity,
+                               const std::string& kind, const Registry& registry) {
   const std::string& type = type_value.as_string(entity);
   const auto names = registry.names(kind);
   const std::string hint = nearest_name(type, names);
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   throw InputError(type_value.mark(), entity,
-                   "unknown " + to_string(kind) + " type '" + type + "'" +
+                   "unknown " + display_kind(kind) + " type '" + type + "'" +
                        (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                        "; registered: " + (list.empty() ? "none" : list));
 }
@@ -44,7 +45,7 @@ const RegistryEntry& entry_for(const Value& map, PluginKind kind, const std::str
     throw InputError(map.mark(), entity, "expected a map with a 'type', found " + map.render());
   const Value& type = require(map, "type", entity);
   const RegistryEntry* e = registry.find(kind, type.as_string(entity));
-  if (!e) unknown_type(type, entity, kind, registry);
+  if (!e) unknown_type(type, entity, to_string(kind), registry);
   return *e;
 }
 
@@ -72,16 +73,7 @@ std::shared_ptr<void> build_nested(const std::string& kind, const Value& spec,
   const Value& type_value = require(spec, "type", entity);
   const std::string& type = type_value.as_string(entity);
   const RegistryEntry* e = registry.find_kind(kind, type);
-  if (!e) {
-    const auto names = registry.names(kind);
-    const std::string hint = nearest_name(type, names);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(type_value.mark(), entity,
-                     "unknown " + what + " type '" + type + "'" +
-                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                         "; registered: " + (list.empty() ? "none" : list));
-  }
+  if (!e) unknown_type(type_value, entity, kind, registry);
   const ParamSet params =
       validate(e->schema, entity + " " + what + " '" + e->name + "'", spec, {"type"});
   std::shared_ptr<void> made;
