@@ -233,6 +233,59 @@ TEST(GeometricRefinement, DomeSplitsButKeepsItsLoadDeflectionCurve) {
   EXPECT_NEAR(refined, one, 1e-3 * one);
 }
 
+/// A fixed-ended beam (L = 1, EI = 1, EA = 1e4) of n quartics under a uniform load of
+/// `total` (global −y), in 20 load steps; `key` appended to every element.
+std::string fixed_beam_under_uniform_load(int n, double total, const std::string& key) {
+  std::string t =
+      "dimension: 2\nsections:\n  strip: {type: elastic, E: 1.0e4, A: 1.0, Iz: 1.0e-4}\n"
+      "nodes:\n";
+  for (int i = 0; i <= n; ++i)
+    t += "  " + std::to_string(i + 1) + ": [" + std::to_string(static_cast<double>(i) / n) +
+         ", 0.0]\n";
+  t += "elements:\n";
+  for (int i = 1; i <= n; ++i)
+    t += "  - {id: " + std::to_string(i) + ", type: quartic, section: strip, nodes: [" +
+         std::to_string(i) + ", " + std::to_string(i + 1) + "]" + key + "}\n";
+  t += "restraints:\n  - {nodes: [1, " + std::to_string(n + 1) + "], dofs: all}\n";
+  t += "loads:\n  reference:\n";
+  for (int i = 1; i <= n; ++i)
+    t += "    - {element: " + std::to_string(i) + ", distributed: [0, -1.0]}\n";
+  t += "analysis:\n  type: static\n  phases:\n    - {control: load, increment: " +
+       std::to_string(total / 20.0) +
+       ", steps: 20}\n  solution:\n    iterations: 30\n    tolerance: 1.0e-8\n"
+       "output:\n  track:\n    - {reaction: {node: 1, dof: ux}}\n"
+       "    - {reaction: {node: 1, dof: rz}}\n";
+  return t;
+}
+
+TEST(GeometricRefinement, AMemberUnderAUniformLoadRefinesToTheFineMeshAnswer) {
+  // Load 400 EI/L³ on a fixed beam: midspan deflection 0.118 L, membrane force 328 EI/L²
+  // (33 Euler loads of the pinned span). One quartic without refinement: end moment +29 %,
+  // membrane force +1.5 % of 32 quartics'; 16 and 32 quartics differ by 0.06 % and 0.02 %.
+  // From one quartic with the key the member splits (the halves carrying their stretch of
+  // the load) and ends within 0.2 % and 0.1 % of the 32 quartics (measured: 0.015 %, 0.002 %).
+  auto run = [](const std::string& name, int n, double total, const std::string& key) {
+    const std::string out = output_path(name);
+    const RunResult r = run_chord(
+        "run '" + write_file(name + ".yaml", fixed_beam_under_uniform_load(n, total, key)) +
+        "' --out '" + out + "' --quiet");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return out;
+  };
+  const auto fine = read_history(run("geo_udl_fine", 32, 400.0, ""));
+  const std::string adaptive = run("geo_udl_adaptive", 1, 400.0, ", geometric_refinement: true");
+  const auto h = read_history(adaptive);
+  EXPECT_EQ(summary_field(adaptive, "status"), "completed");
+  EXPECT_GT(std::stoi(summary_field(adaptive, "subdivisions")), 0);
+  const double F = fine.at("reaction.node1.ux").back(), M = fine.at("reaction.node1.rz").back();
+  EXPECT_NEAR(h.at("reaction.node1.ux").back(), F, 0.001 * std::abs(F));
+  EXPECT_NEAR(h.at("reaction.node1.rz").back(), M, 0.002 * std::abs(M));
+  // In the formulation's range (load 0.05: deflection 1.3e-4 L) the loaded quartic is the
+  // exact solution (the uniform load's deflection is the quartic) and never splits.
+  const std::string small = run("geo_udl_small", 1, 0.05, ", geometric_refinement: true");
+  EXPECT_EQ(summary_field(small, "subdivisions"), "0");
+}
+
 TEST(GeometricRefinement, BadValuesAndThreeDimensionsAreInputErrors) {
   const std::string text = R"(dimension: 2
 materials:

@@ -275,8 +275,10 @@ TEST(MemberLoads, MassFromDensityGivesTheCantileversFirstFrequency) {
   EXPECT_NE(bad.output.find("analysis.mass"), std::string::npos) << bad.output;
 }
 
-// Geometric refinement leaves members with loads alone for now (its indicator does not yet
-// include them, so it would split for the load): a loaded fixed beam stays one element.
+// Geometric refinement does not split for the load itself: its indicator's halves carry their
+// stretch of the loads, and a fixed beam's small-displacement deflection under a uniform load
+// is a quartic, which one element represents exactly (large deflections:
+// GeometricRefinement.AMemberUnderAUniformLoadRefinesToTheFineMeshAnswer).
 TEST(MemberLoads, GeometricRefinementDoesNotSplitForTheLoad) {
   const History h =
       run_text("geometric", fixed_beam(1, "quartic", ", geometric_refinement: true", -100.0,

@@ -1,5 +1,6 @@
 #include <Eigen/Cholesky>
 #include <chord/errors.hpp>
+#include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/quartic2d_geometric.hpp>
 #include <cmath>
 #include <limits>
@@ -72,13 +73,85 @@ QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const E
                              energy_floor(quartic.section().EA, L));
 }
 
+namespace {
+
+/// A part's loads along the indicator's chord: global ones turned by −angle.
+std::vector<MemberLoad> turned(std::vector<MemberLoad> loads, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (MemberLoad& m : loads) {
+    if (m.local_axes) continue;
+    const Eigen::Vector2d v = m.value.head<2>();
+    m.value.head<2>() = Eigen::Vector2d(c * v.x() + s * v.y(), -s * v.x() + c * v.y());
+  }
+  return loads;
+}
+
+/// Global forces (and tangent) of a part under its member loads at u.
+ChordResponse2d loaded_part(const Chord2d& chord, const Quartic2d& law,
+                            const std::vector<MemberLoad>& loads, const Vector& scales,
+                            const Vector6d& u, Vector6d& force, Matrix6d* tangent) {
+  BeamElement2d<Quartic2d> part({0, 1}, chord, law);
+  for (const MemberLoad& m : loads) part.add_member_load(m);
+  const Vector rate = Vector::Zero(scales.size());
+  Vector6d load_rate;
+  part.compute_loaded(u, tangent != nullptr, force, tangent, MemberLoadScales{scales, rate},
+                      load_rate);
+  ChordResponse2d r;
+  r.force = part.trial_chord_force();
+  return r;
+}
+
+}  // namespace
+
+QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
+                                               double t, const IndicatorLoads2d& loads) {
+  // No loads, or no scales yet (before the first loaded trial): the unloaded indicator.
+  if (loads.loads == nullptr || loads.loads->empty() || loads.scales.size() == 0)
+    return quartic2d_geometric_indicator(quartic, q, t);
+  // As the unloaded indicator, each half with its stretch of the loads.
+  const double L = quartic.length();
+  const Chord2d axis(Eigen::Vector2d::Zero(), Eigen::Vector2d(L, 0.0));
+  Vector6d u;
+  u << 0.0, 0.0, q(0), q(2), 0.0, q(1);
+  const Chord2dState st = axis.state(u, 0.0);
+  const Quartic2dSubdivision parent(Eigen::Vector2d::Zero(), axis, quartic, q, t, st,
+                                    Eigen::Vector2d::Zero());
+  const Eigen::Vector3d dm = parent.node_displacement(0.0);
+  const double Fp = quartic.section().EA * quartic.axial_strain({q(0), q(1), q(2), t});
+  auto half = [&](double xa, double xb, const Eigen::Vector3d& da, const Eigen::Vector3d& db,
+                  Vector6d& f, Matrix6d& k) {
+    Vector6d uc;
+    uc << da, db;
+    const std::vector<MemberLoad> own =
+        turned(loads.loads->stretch(xa / L + 0.5, xb / L + 0.5), loads.chord_angle);
+    const QuarticPart2d part =
+        quartic2d_part(parent, quartic.section(), Fp, xa, xb, uc, 0.0, &own, &loads.scales);
+    loaded_part(part.chord, part.law, own, loads.scales, uc, f, &k);
+  };
+  Vector6d fa, fb;
+  Matrix6d ka, kb;
+  try {
+    half(-0.5 * L, 0.0, u.head<3>(), dm, fa, ka);
+    half(0.0, 0.5 * L, dm, u.tail<3>(), fb, kb);
+  } catch (const SolutionError&) {
+    QuarticIndicator out;
+    out.eta = out.released_energy = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const Eigen::Vector3d R = fa.tail<3>() + fb.head<3>();
+  const Eigen::Matrix3d K = ka.bottomRightCorner<3, 3>() + kb.topLeftCorner<3, 3>();
+  return energy_indicator<3>(R, K, quartic2d_strain_energy(quartic, {q(0), q(1), q(2), t}),
+                             energy_floor(quartic.section().EA, L));
+}
+
 }  // namespace chord::beam
 
 namespace chord::beam {
 
 QuarticPart2d quartic2d_part(const Quartic2dSubdivision& parent, const BeamSection2d& section,
                              double F, double xa, double xb, const Vector6d& u,
-                             double reference_rotation) {
+                             double reference_rotation, const std::vector<MemberLoad>* loads,
+                             const Vector* scales) {
   const QuarticChild2d g = parent.child(xa, xb);
   const double Lc = g.chord.length();
   const double t0 = quartic2d_part_midside(parent, g, xa, xb);
@@ -103,7 +176,14 @@ QuarticPart2d quartic2d_part(const Quartic2dSubdivision& parent, const BeamSecti
     const Chord2d chord(pa, pb, length - Lc);
     const Chord2dState st = chord.state(u, reference_rotation);
     const ChordResponse2d r = law.evaluate(st.q, true);
-    const double residual = r.force(2) - F;
+    // Under member loads the axial force is the loaded part's (the derivative the unloaded
+    // one's: the loads hardly change the axial stiffness).
+    double axial = r.force(2);
+    if (loads != nullptr && !loads->empty()) {
+      Vector6d f;
+      axial = loaded_part(chord, law, *loads, *scales, u, f, nullptr).force(2);
+    }
+    const double residual = axial - F;
     if (std::abs(residual) <= tolerance || it == QuarticIteration::max_iterations) {
       if (!(std::abs(residual) <= 1e3 * tolerance))
         throw SolutionError("subdivision: no state of a part carrying the member's axial force");

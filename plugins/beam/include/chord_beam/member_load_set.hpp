@@ -52,6 +52,7 @@ class MemberLoadSet {
     committed_value_ = trial_value_ = value;
     committed_rate_ = trial_rate_ = rate;
   }
+  const Vector& trial_value() const { return trial_value_; }
   const Vector& committed_value() const { return committed_value_; }
   const Vector& committed_rate() const { return committed_rate_; }
   bool has_committed_scales() const { return committed_value_.size() > 0; }

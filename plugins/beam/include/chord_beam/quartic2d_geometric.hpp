@@ -14,8 +14,10 @@
 
 #include <Eigen/Core>
 #include <chord_beam/chord2d.hpp>
+#include <chord_beam/member_loads2d.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
+#include <vector>
 
 namespace chord::beam {
 
@@ -31,6 +33,21 @@ double quartic2d_strain_energy(const Quartic2d& quartic, const Quartic2d::Vector
 /// The indicator of `quartic` at chord displacements q = (θ1, θ2, Δ) and mid-side t.
 QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
                                                double t);
+
+/// The member loads of an element as the indicator sees them (member_loads2d.hpp): the
+/// element's loads, their scales at the converged trial, and the angle of its current chord
+/// (the indicator works along that chord, so loads in global axes are turned by −angle).
+struct IndicatorLoads2d {
+  const MemberLoads2d* loads = nullptr;
+  Vector scales;
+  double chord_angle = 0.0;
+};
+
+/// The indicator of a loaded element: as above, the halves carrying their stretch of the
+/// loads (their quartics with their span loads, their R with the loads' equivalent forces at
+/// the new node). Without loads, the unloaded indicator.
+QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
+                                               double t, const IndicatorLoads2d& loads);
 
 /// √(ΔU/(U + floor)) from R and K at the new node (K not positive definite: +∞).
 template <int N>
@@ -61,10 +78,13 @@ struct QuarticPart2d {
 /// remainder would load the part axially by many Euler loads. So the part's initial chord
 /// length is corrected (along the chord between the initial shape's points, by `misfit`:
 /// about L·θ⁴/8 for chord-relative rotations θ) until the part carries F at u (Newton).
-/// Throws SolutionError when no such state is found.
+/// Throws SolutionError when no such state is found. `loads` (optional, with their `scales`):
+/// the part's member loads, in the axes of u; the part then carries F under them.
 QuarticPart2d quartic2d_part(const Quartic2dSubdivision& parent, const BeamSection2d& section,
                              double F, double xa, double xb, const Vector6d& u,
-                             double reference_rotation);
+                             double reference_rotation,
+                             const std::vector<MemberLoad>* loads = nullptr,
+                             const Vector* scales = nullptr);
 
 /// The mid-side displacement t of a part [xa, xb] of `parent` (geometry `part`, from
 /// parent.child(xa, xb)) at the parent's deflected shape: the offset of the shape's point at

@@ -114,11 +114,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     }
     // Geometric refinement (docs/geometric-refinement.md): the element is the elastic quartic.
     if (!geometric_.may_split(local().length())) return {};
-    // Not yet under member loads: the indicator's out-of-balance at the new node leaves the
-    // loads out, so it would split for the load rather than for the geometry (issue 24).
-    if (!member_loads().empty()) return {};
     const double eta =
-        beam::quartic2d_geometric_indicator(local(), trial_chord_displacement(), local().trial_t())
+        beam::quartic2d_geometric_indicator(
+            local(), trial_chord_displacement(), local().trial_t(),
+            {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()})
             .eta;
     if (!(eta > geometric_.tolerance)) return {};
     return geometric_halves(ctx, eta);

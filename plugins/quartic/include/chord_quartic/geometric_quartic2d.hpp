@@ -36,25 +36,25 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
                      Eigen::Vector2d x1, beam::GeometricRefinement geometric)
       : Base(std::move(nodes), chord, std::move(quartic)), x1_(x1), geometric_(geometric) {}
 
-  /// The error indicator at the converged trial.
+  /// The error indicator at the converged trial (with the member loads at their trial scales).
   beam::QuarticIndicator indicator() const {
-    return beam::quartic2d_geometric_indicator(local(), trial_chord_displacement(),
-                                               local().trial_t());
+    return beam::quartic2d_geometric_indicator(
+        local(), trial_chord_displacement(), local().trial_t(),
+        {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()});
   }
 
   /// The base's report and "eta", the indicator at the committed state.
   ElementReport report() const override {
     ElementReport out = Base::report();
     out.emplace_back("eta", beam::quartic2d_geometric_indicator(
-                                local(), committed_chord_displacement(), local().committed_t())
+                                local(), committed_chord_displacement(), local().committed_t(),
+                                {&member_loads(), member_loads().committed_value(),
+                                 chord().angle() + committed_rotation()})
                                 .eta);
     return out;
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    // Not yet under member loads: the indicator's out-of-balance at the new node leaves the
-    // loads out, so it would split for the load rather than for the geometry (issue 24).
-    if (!member_loads().empty()) return {};
     if (!geometric_.may_split(local().length())) return {};
     const double eta = indicator().eta;
     if (!(eta > geometric_.tolerance)) return {};

@@ -95,12 +95,11 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
     }
     const auto& law = local();
     if (!geometric_.may_split(law.elastic().length()) || !elastic()) return {};
-    // Not yet under member loads: the indicator's out-of-balance at the new node leaves the
-    // loads out, so it would split for the load rather than for the geometry (issue 24).
-    if (!member_loads().empty()) return {};
-    const double eta = beam::quartic2d_geometric_indicator(
-                           law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t())
-                           .eta;
+    const double eta =
+        beam::quartic2d_geometric_indicator(
+            law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t(),
+            {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()})
+            .eta;
     if (!(eta > geometric_.tolerance)) return {};
     Refinement r = divide(ctx, 0.0, subdivide_, true);
     r.log.push_back(
