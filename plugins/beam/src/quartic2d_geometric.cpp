@@ -33,46 +33,6 @@ template QuarticIndicator energy_indicator<3>(const Eigen::Matrix<double, 3, 1>&
 
 double energy_floor(double EA, double L) { return 0.5 * EA * L * 1e-20; }
 
-QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
-                                               double t) {
-  // Along the element's own chord: end 1 at the origin, the chord on the x axis, end 2
-  // displaced by Δ along it; the end rotations are then θ1, θ2 (eq. 2.1).
-  const double L = quartic.length();
-  const Chord2d axis(Eigen::Vector2d::Zero(), Eigen::Vector2d(L, 0.0));
-  Vector6d u;
-  u << 0.0, 0.0, q(0), q(2), 0.0, q(1);
-  const Chord2dState st = axis.state(u, 0.0);
-  const Quartic2dSubdivision parent(Eigen::Vector2d::Zero(), axis, quartic, q, t, st,
-                                    Eigen::Vector2d::Zero());
-  const Eigen::Vector3d dm = parent.node_displacement(0.0);
-  const double Fp = quartic.section().EA * quartic.axial_strain({q(0), q(1), q(2), t});
-  auto half = [&](double xa, double xb, const Eigen::Vector3d& da, const Eigen::Vector3d& db,
-                  Vector6d& f, Matrix6d& k) {
-    Vector6d uc;
-    uc << da, db;
-    const QuarticPart2d part = quartic2d_part(parent, quartic.section(), Fp, xa, xb, uc, 0.0);
-    const Chord2dState sc = part.chord.state(uc, 0.0);
-    const ChordResponse2d r = part.law.evaluate(sc.q, true);
-    f = sc.global_force(r.force);
-    k = sc.global_tangent(r.force, r.tangent);
-  };
-  Vector6d fa, fb;
-  Matrix6d ka, kb;
-  try {
-    half(-0.5 * L, 0.0, u.head<3>(), dm, fa, ka);
-    half(0.0, 0.5 * L, dm, u.tail<3>(), fb, kb);
-  } catch (const SolutionError&) {
-    // The halves cannot take this state (their t does not converge): far beyond the range.
-    QuarticIndicator out;
-    out.eta = out.released_energy = std::numeric_limits<double>::infinity();
-    return out;
-  }
-  const Eigen::Vector3d R = fa.tail<3>() + fb.head<3>();
-  const Eigen::Matrix3d K = ka.bottomRightCorner<3, 3>() + kb.topLeftCorner<3, 3>();
-  return energy_indicator<3>(R, K, quartic2d_strain_energy(quartic, {q(0), q(1), q(2), t}),
-                             energy_floor(quartic.section().EA, L));
-}
-
 namespace {
 
 /// A part's loads along the indicator's chord: global ones turned by −angle.
@@ -86,8 +46,9 @@ std::vector<MemberLoad> turned(std::vector<MemberLoad> loads, double angle) {
   return loads;
 }
 
-/// Global forces (and tangent) of a part under its member loads at u.
-ChordResponse2d loaded_part(const Chord2d& chord, const Quartic2d& law,
+/// Global forces (and tangent) of a part under its member loads at u; returns its chord
+/// forces (M1, M2, F).
+Eigen::Vector3d loaded_part(const Chord2d& chord, const Quartic2d& law,
                             const std::vector<MemberLoad>& loads, const Vector& scales,
                             const Vector6d& u, Vector6d& force, Matrix6d* tangent) {
   BeamElement2d<Quartic2d> part({0, 1}, chord, law);
@@ -96,19 +57,16 @@ ChordResponse2d loaded_part(const Chord2d& chord, const Quartic2d& law,
   Vector6d load_rate;
   part.compute_loaded(u, tangent != nullptr, force, tangent, MemberLoadScales{scales, rate},
                       load_rate);
-  ChordResponse2d r;
-  r.force = part.trial_chord_force();
-  return r;
+  return part.trial_chord_force();
 }
 
-}  // namespace
-
-QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
-                                               double t, const IndicatorLoads2d& loads) {
-  // No loads, or no scales yet (before the first loaded trial): the unloaded indicator.
-  if (loads.loads == nullptr || loads.loads->empty() || loads.scales.size() == 0)
-    return quartic2d_geometric_indicator(quartic, q, t);
-  // As the unloaded indicator, each half with its stretch of the loads.
+/// The pair estimate of both indicators: the element along its own chord (end 1 at the
+/// origin, the chord on the x axis, end 2 displaced by Δ along it: the end rotations are
+/// then θ1, θ2, eq. 2.1), the new node on its deflected shape, each half's global forces f
+/// and tangent k from half(xa, xb, parent, F, u, f, k), F the parent's axial force.
+template <class Half>
+QuarticIndicator pair_estimate(const Quartic2d& quartic, const Eigen::Vector3d& q, double t,
+                               const Half& half) {
   const double L = quartic.length();
   const Chord2d axis(Eigen::Vector2d::Zero(), Eigen::Vector2d(L, 0.0));
   Vector6d u;
@@ -118,22 +76,15 @@ QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const E
                                     Eigen::Vector2d::Zero());
   const Eigen::Vector3d dm = parent.node_displacement(0.0);
   const double Fp = quartic.section().EA * quartic.axial_strain({q(0), q(1), q(2), t});
-  auto half = [&](double xa, double xb, const Eigen::Vector3d& da, const Eigen::Vector3d& db,
-                  Vector6d& f, Matrix6d& k) {
-    Vector6d uc;
-    uc << da, db;
-    const std::vector<MemberLoad> own =
-        turned(loads.loads->stretch(xa / L + 0.5, xb / L + 0.5), loads.chord_angle);
-    const QuarticPart2d part =
-        quartic2d_part(parent, quartic.section(), Fp, xa, xb, uc, 0.0, &own, &loads.scales);
-    loaded_part(part.chord, part.law, own, loads.scales, uc, f, &k);
-  };
-  Vector6d fa, fb;
+  Vector6d fa, fb, ua, ub;
   Matrix6d ka, kb;
+  ua << u.head<3>(), dm;
+  ub << dm, u.tail<3>();
   try {
-    half(-0.5 * L, 0.0, u.head<3>(), dm, fa, ka);
-    half(0.0, 0.5 * L, dm, u.tail<3>(), fb, kb);
+    half(-0.5 * L, 0.0, parent, Fp, ua, fa, ka);
+    half(0.0, 0.5 * L, parent, Fp, ub, fb, kb);
   } catch (const SolutionError&) {
+    // The halves cannot take this state (their t does not converge): far beyond the range.
     QuarticIndicator out;
     out.eta = out.released_energy = std::numeric_limits<double>::infinity();
     return out;
@@ -142,6 +93,40 @@ QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const E
   const Eigen::Matrix3d K = ka.bottomRightCorner<3, 3>() + kb.topLeftCorner<3, 3>();
   return energy_indicator<3>(R, K, quartic2d_strain_energy(quartic, {q(0), q(1), q(2), t}),
                              energy_floor(quartic.section().EA, L));
+}
+
+}  // namespace
+
+QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
+                                               double t) {
+  return pair_estimate(quartic, q, t,
+                       [&](double xa, double xb, const Quartic2dSubdivision& parent, double F,
+                           const Vector6d& uc, Vector6d& f, Matrix6d& k) {
+                         const QuarticPart2d part =
+                             quartic2d_part(parent, quartic.section(), F, xa, xb, uc, 0.0);
+                         const Chord2dState sc = part.chord.state(uc, 0.0);
+                         const ChordResponse2d r = part.law.evaluate(sc.q, true);
+                         f = sc.global_force(r.force);
+                         k = sc.global_tangent(r.force, r.tangent);
+                       });
+}
+
+QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
+                                               double t, const IndicatorLoads2d& loads) {
+  // No loads, or no scales yet (before the first loaded trial): the unloaded indicator.
+  if (loads.loads == nullptr || loads.loads->empty() || loads.scales.size() == 0)
+    return quartic2d_geometric_indicator(quartic, q, t);
+  // Each half with its stretch of the loads.
+  const double L = quartic.length();
+  return pair_estimate(quartic, q, t,
+                       [&](double xa, double xb, const Quartic2dSubdivision& parent, double F,
+                           const Vector6d& uc, Vector6d& f, Matrix6d& k) {
+                         const std::vector<MemberLoad> own = turned(
+                             loads.loads->stretch(xa / L + 0.5, xb / L + 0.5), loads.chord_angle);
+                         const QuarticPart2d part = quartic2d_part(
+                             parent, quartic.section(), F, xa, xb, uc, 0.0, &own, &loads.scales);
+                         loaded_part(part.chord, part.law, own, loads.scales, uc, f, &k);
+                       });
 }
 
 }  // namespace chord::beam
@@ -181,7 +166,7 @@ QuarticPart2d quartic2d_part(const Quartic2dSubdivision& parent, const BeamSecti
     double axial = r.force(2);
     if (loads != nullptr && !loads->empty()) {
       Vector6d f;
-      axial = loaded_part(chord, law, *loads, *scales, u, f, nullptr).force(2);
+      axial = loaded_part(chord, law, *loads, *scales, u, f, nullptr)(2);
     }
     const double residual = axial - F;
     if (std::abs(residual) <= tolerance || it == QuarticIteration::max_iterations) {
