@@ -132,4 +132,29 @@ class Quartic2dSubdivision {
   double elongation_;
 };
 
+/// The chord of a 2D two-node element (`element`: nodes(), chord(), committed_rotation()) at
+/// the last equilibrium, from its end nodes' displacements there.
+template <class Beam>
+Chord2dState committed_chord_state(RefinementContext& ctx, const Beam& element) {
+  const Vector d1 = ctx.displacements(element.nodes()[0]);
+  const Vector d2 = ctx.displacements(element.nodes()[1]);
+  Vector6d u;
+  u << d1.template head<3>(), d2.template head<3>();
+  return element.chord().state(u, element.committed_rotation());
+}
+
+/// The element at the last equilibrium as subdivision sees it (thesis 3.4.1.2, 3.4.2.2), what
+/// every 2D quartic split starts from: `st` its chord there (committed_chord_state), `x1` the
+/// initial position of end 1, `quartic` its elastic quartic with chord displacements `q` and
+/// mid-side `t` there, `elongation` a plastic elongation (hinges; else 0).
+template <class Beam>
+Quartic2dSubdivision committed_parent(RefinementContext& ctx, const Beam& element,
+                                      const Chord2dState& st, const Eigen::Vector2d& x1,
+                                      const Quartic2d& quartic, const Eigen::Vector3d& q, double t,
+                                      double elongation = 0.0) {
+  const Vector d1 = ctx.displacements(element.nodes()[0]);
+  return Quartic2dSubdivision(x1, element.chord(), quartic, q, t, st, d1.template head<2>(),
+                              elongation);
+}
+
 }  // namespace chord::beam

@@ -123,19 +123,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     return geometric_halves(ctx, eta);
   }
 
-  /// The chord at the last equilibrium, from the end nodes' displacements.
-  beam::Chord2dState committed_chord_state(RefinementContext& ctx) const {
-    const Vector d1 = ctx.displacements(nodes()[0]), d2 = ctx.displacements(nodes()[1]);
-    beam::Vector6d u;
-    u << d1.head<3>(), d2.head<3>();
-    return chord().state(u, committed_rotation());
-  }
   /// The element at the last equilibrium, as subdivision sees it (thesis 3.4.2.2).
   beam::Quartic2dSubdivision committed_parent(RefinementContext& ctx,
                                               const beam::Chord2dState& st) const {
-    const Vector d1 = ctx.displacements(nodes()[0]);
-    return beam::Quartic2dSubdivision(x1_, chord(), local(), st.q, local().committed_t(), st,
-                                      d1.head<2>());
+    return beam::committed_parent(ctx, *this, st, x1_, local(), st.q, local().committed_t());
   }
 
   /// Two quartic_spread halves from the committed state, each with the potential cubics it
@@ -145,7 +136,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     const auto& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
-    const beam::Chord2dState st = committed_chord_state(ctx);
+    const beam::Chord2dState st = beam::committed_chord_state(ctx, *this);
     const beam::Quartic2dSubdivision parent = committed_parent(ctx, st);
     const Eigen::Vector2d p0 = parent.initial_point(0.0), along(st.c, st.s);
     auto mid = [&](const Vector& a, const Vector& b) {
@@ -182,7 +173,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     const auto& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
-    const beam::Chord2dState st = committed_chord_state(ctx);
+    const beam::Chord2dState st = beam::committed_chord_state(ctx, *this);
     const beam::Quartic2dSubdivision parent = committed_parent(ctx, st);
 
     const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);

@@ -66,12 +66,9 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
     const beam::Quartic2d& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
-    const Vector d1 = ctx.displacements(n1), d2 = ctx.displacements(n2);
-    beam::Vector6d u;
-    u << d1.head<3>(), d2.head<3>();
-    const beam::Chord2dState st = chord().state(u, committed_rotation());
-    const beam::Quartic2dSubdivision parent(x1_, chord(), quartic, committed_chord_displacement(),
-                                            quartic.committed_t(), st, d1.head<2>());
+    const beam::Chord2dState st = beam::committed_chord_state(ctx, *this);
+    const beam::Quartic2dSubdivision parent = beam::committed_parent(
+        ctx, *this, st, x1_, quartic, committed_chord_displacement(), quartic.committed_t());
     const Eigen::Vector2d p0 = parent.initial_point(0.0);
     const Eigen::Vector2d along(st.c, st.s);
     auto mid = [&](const Vector& a, const Vector& b) {

@@ -129,15 +129,12 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
     const auto& quartic = law.elastic();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
-    const Vector d1 = ctx.displacements(n1), d2 = ctx.displacements(n2);
-    beam::Vector6d u;
-    u << d1.head<3>(), d2.head<3>();
-    const beam::Chord2dState st = chord().state(u, committed_rotation());
+    const beam::Chord2dState st = beam::committed_chord_state(ctx, *this);
     const Eigen::Vector3d qe = law.committed_elastic_displacement();
     const Eigen::Vector3d qp = law.committed_plastic_displacement();
     // The parent at the last equilibrium, its plastic elongation spread along the length.
-    const beam::Quartic2dSubdivision parent(x1_, chord(), quartic, qe, quartic.committed_t(), st,
-                                            d1.head<2>(), qp(2));
+    const beam::Quartic2dSubdivision parent =
+        beam::committed_parent(ctx, *this, st, x1_, quartic, qe, quartic.committed_t(), qp(2));
     const Eigen::Vector2d p0 = parent.initial_point(xd);
     const double frac = (xd + 0.5 * L) / L;
     const Vector dn = parent.node_displacement(xd);
