@@ -94,6 +94,37 @@ Vector6d forces_of(chord::Element& e, const Vector6d& u) {
   return r.force;
 }
 
+TEST(GeometricIndicator, LoadsInGlobalAxesAreTurnedIntoTheChordFrame) {
+  // The indicator works along the element's current chord: a load in global axes on a chord at
+  // angle a is there the load of components R(−a)·p. In a straight compressed state the halves
+  // lie on that chord, so a local load of those components gives the same η (bent, the halves'
+  // chords turn and a local load turns with them: another load). And the load changes η (its
+  // equivalent forces at the new node are in R).
+  const Eigen::Vector3d q(0.0, 0.0, -0.01);
+  const double t = 0.0;
+  const Quartic2d quartic(kLee, kL);
+  // A small load: a global load's stiffness (fixed direction) differs from a local one's
+  // (turning with the chord) in K by ~p·L against EI/L³; at this p by 1e-5 of η.
+  const double a = 0.7, p = -1e-7;
+  auto indicator_with = [&](const Eigen::Vector2d& value, bool local, double angle) {
+    chord::MemberLoad load;
+    load.kind = chord::MemberLoad::Kind::distributed;
+    load.local_axes = local;
+    load.value << value, 0.0;
+    chord::beam::MemberLoads2d loads;
+    loads.add({load, quartic.span_weights(load), 0.0});
+    return chord::beam::quartic2d_geometric_indicator(quartic, q, t,
+                                                      {&loads, Vector::Ones(1), angle})
+        .eta;
+  };
+  const Eigen::Vector2d global(0.0, p);
+  const Eigen::Vector2d local(std::sin(a) * p, std::cos(a) * p);  // R(−a)·(0, p)
+  const double in_global = indicator_with(global, false, a);
+  // Without the turn the transverse component would be p instead of p·cos a: 24 % off.
+  EXPECT_NEAR(in_global, indicator_with(local, true, 0.3), 1e-3 * in_global);
+  EXPECT_GT(std::abs(in_global - eta(q, t)), 1e-3 * eta(q, t));
+}
+
 TEST(GeometricSplit, HalvesCarryTheParentsStateAndSplitAgainOnlyAboveTheMinimumLength) {
   // An inclined imperfect member in severe bending, committed, then split into halves.
   const Eigen::Vector2d x1(0.0, 0.0), x2(72.0, 96.0);  // L = 120
