@@ -74,13 +74,10 @@ void MemberLoads2d::element_response(const Chord2dState& st, const MemberLoadSca
   // Generalized span loads g = Σ s·p_n·c, their rates and gradients over u.
   Eigen::Vector3d g_rate = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, 6> G = Eigen::Matrix<double, 3, 6>::Zero();
-  std::vector<LoadAt> at;
-  at.reserve(loads_.size());
-  trial_pn_.resize(loads_.size());
+  trial_pn_.resize(loads_.size());  // sized once: no allocation per trial
   for (std::size_t i = 0; i < loads_.size(); ++i) {
     const SpanLoad2d& s = loads_[i];
-    at.push_back(load_at(s, st, L));
-    const LoadAt& a = at.back();
+    const LoadAt a = load_at(s, st, L);
     const double value = scales.value[s.load.source], rate = scales.rate[s.load.source];
     trial_pn_[i] = value * a.pn;
     g_rate += rate * a.pn * s.weights;
@@ -97,7 +94,7 @@ void MemberLoads2d::element_response(const Chord2dState& st, const MemberLoadSca
   const double pt_rate = g_rate(2);
   for (std::size_t i = 0; i < loads_.size(); ++i) {
     const SpanLoad2d& s = loads_[i];
-    const LoadAt& a = at[i];
+    const LoadAt a = load_at(s, st, L);  // recomputed (a few products) rather than stored
     const double value = scales.value[s.load.source], rate = scales.rate[s.load.source];
     // Nodal shares of the resultant (eq. ML.1, first term).
     for (int node = 0; node < 2; ++node) {

@@ -64,19 +64,17 @@ void MemberLoads3d::element_response(const Chord3dState& st, const ChordFrame3d&
                                      Vector12d& load_rate) {
   force = st.global_force(f);
   Vector6d g_rate = Vector6d::Zero();
-  trial_pn_.resize(loads_.size());
-  std::vector<LoadAt3d> at;
+  trial_pn_.resize(loads_.size());  // sized once: no allocation per trial
   for (std::size_t i = 0; i < loads_.size(); ++i) {
-    at.push_back(load_at(loads_[i], frame, L));
+    const LoadAt3d a = load_at(loads_[i], frame, L);
     const double value = scales.value[loads_[i].load.source];
-    trial_pn_[i] = value * Eigen::Vector2d(at.back().py, at.back().pz);
-    g_rate +=
-        scales.rate[loads_[i].load.source] * spread(loads_[i].weights, at.back().py, at.back().pz);
+    trial_pn_[i] = value * Eigen::Vector2d(a.py, a.pz);
+    g_rate += scales.rate[loads_[i].load.source] * spread(loads_[i].weights, a.py, a.pz);
   }
   load_rate = -st.global_force(span.force_per_load * g_rate);
   for (std::size_t i = 0; i < loads_.size(); ++i) {
     const SpanLoad3d& s = loads_[i];
-    const LoadAt3d& a = at[i];
+    const LoadAt3d a = load_at(s, frame, L);  // recomputed (a few products) rather than stored
     const double value = scales.value[s.load.source], rate = scales.rate[s.load.source];
     for (int node = 0; node < 2; ++node) {
       const double share = (node == 0 ? a.share1 : a.share2) * a.measure;
