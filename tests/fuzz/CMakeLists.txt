@@ -1,7 +1,15 @@
 # Fuzz targets (docs/robustness.md, "Fuzzing"). Each target is built as a replay driver that
 # runs in ctest (the seed corpus plus deterministic mutations of each seed; part of the
 # sanitizer build too) and, with CHORD_FUZZ=ON and clang, as a libFuzzer executable.
-set(CHORD_FUZZ_MUTATIONS 200 CACHE STRING "mutations of each seed in the fuzz replay tests")
+# Under the sanitizers a mutation costs about 25 ms against 2 in Release: fewer there, so the
+# CI's sanitizer pass stays within its time (the Release pass replays all 200).
+if(CHORD_SANITIZE)
+  set(chord_fuzz_default_mutations 50)
+else()
+  set(chord_fuzz_default_mutations 200)
+endif()
+set(CHORD_FUZZ_MUTATIONS ${chord_fuzz_default_mutations} CACHE STRING
+    "mutations of each seed in the fuzz replay tests")
 file(GLOB_RECURSE CHORD_FUZZ_RUN_FILE_SEEDS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/configs/*.yaml")
 # The plastic-hinge models take ~60 ms each to build (Release): fewer mutations of those
 # (configs/steel/ holds a plastic-hinge portal too).
