@@ -152,3 +152,15 @@ def test_numpy_values_in_a_python_model_are_the_same_numbers():
     b = chord.model(LEE_FRAME).run(progress=False)
     for c in b.columns:
         assert np.array_equal(a.history[c], b.history[c], equal_nan=True), c
+
+
+def test_summary_counts_geometric_splits_as_summary_json(work):
+    elastica = os.path.join(ROOT, "configs", "geometric", "elastica_adaptive.yaml")
+    assert cli_run(elastica, work / "cli") == 0
+    with open(work / "cli" / "summary.json") as f:
+        summary = json.load(f)
+    r = chord.load(elastica).run(progress=False)
+    # the elastica from one quartic splits twice, both geometric (docs/geometric-refinement.md)
+    assert summary["subdivisions_by_reason"] == {"geometric": summary["subdivisions"]}
+    assert r.summary["subdivisions_by_reason"] == summary["subdivisions_by_reason"]
+    assert r.summary["subdivisions"] == summary["subdivisions"] >= 1

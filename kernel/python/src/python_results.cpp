@@ -66,6 +66,9 @@ py::dict summary_dict(const RunSummary& s) {
   d["iterations"] = s.iterations;
   d["step_reductions"] = s.step_reductions;
   d["subdivisions"] = s.subdivisions;
+  py::dict by_reason;  // summary.json's subdivisions_by_reason (geometric splits apart)
+  for (const auto& [reason, count] : s.subdivisions_by_reason) by_reason[py::str(reason)] = count;
+  d["subdivisions_by_reason"] = by_reason;
   d["nodes"] = s.nodes;
   d["wall_seconds"] = s.wall_seconds;
   return d;
