@@ -189,9 +189,11 @@ output:
     EXPECT_NEAR(tops[k], tops[0], 2e-4 * std::abs(lowest));
 }
 
-TEST(GeometricRefinement, ThreeDimensionalElasticaIsTheTwoDimensionalOne) {
-  // configs/geometric/elastica_adaptive.yaml as a 3D model (bending about local z only): the
-  // 3D indicator and split give the 2D splits and tip to 1e-9.
+TEST(GeometricRefinement, ThreeDimensionalElasticaFromOneElement) {
+  // configs/geometric/elastica_adaptive.yaml as a 3D model (bending about local z only), the
+  // 3D indicator (end response, docs/geometric-refinement.md "3D"): 3 splits (4 elements) and
+  // the tip within 0.1 % of the elastica (measured −0.011 %, −0.004 %; one element −3.3 %,
+  // 4 uniform elements −0.05 %).
   std::string text = read_text(source_path("configs/geometric/elastica_adaptive.yaml"));
   text.replace(text.find("dimension: 2"), 12, "dimension: 3");
   text.replace(text.find("Iz: 1.0e-6}"), 11, "Iz: 1.0e-6, Iy: 1.0e-6, J: 2.0e-6, G: 4.0e5}");
@@ -202,35 +204,66 @@ TEST(GeometricRefinement, ThreeDimensionalElasticaIsTheTwoDimensionalOne) {
                                 out + "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto h = read_history(out);
-  EXPECT_EQ(summary_field(out, "subdivisions"), "2");
-  EXPECT_NEAR(h.at("node2.ux").back(), -0.55472, 1e-5);
-  EXPECT_NEAR(h.at("node2.uy").back(), -0.81025, 1e-5);
+  EXPECT_EQ(summary_field(out, "subdivisions"), "3");
+  EXPECT_NEAR(h.at("load_factor").back(), 10.0, 1e-12);
+  EXPECT_NEAR(h.at("node2.ux").back(), -0.55500, 0.001 * 0.55500);
+  EXPECT_NEAR(h.at("node2.uy").back(), -0.81061, 0.001 * 0.81061);
 }
 
-TEST(GeometricRefinement, DomeSplitsButKeepsItsLoadDeflectionCurve) {
-  // configs/dome_static.yaml with the key on its 18 quartics: the members' η passes 0.015 at
-  // 0.4 m of the 2.5 m crown travel (the axial-force part of the estimate) and 12 split, but
-  // the crown load at 2.5 m moves by only 0.03 % (docs/geometric-refinement.md, 3D).
-  std::string text = read_text(source_path("configs/dome_static.yaml"));
+/// A catalogue run with `geometric_refinement: true` on every quartic.
+std::string with_the_key(const std::string& config) {
+  std::string text = read_text(source_path(config));
   int keys = 0;
   const std::string key = "type: quartic, geometric_refinement: true,";
   for (std::size_t at = 0; (at = text.find("type: quartic,", at)) != std::string::npos;
        at += key.size(), ++keys)
     text.replace(at, 14, key);
-  ASSERT_GT(keys, 0);
+  EXPECT_GT(keys, 0) << config;
+  return text;
+}
+
+TEST(GeometricRefinement, DomeWithTheKeyNeverRefines) {
+  // configs/dome_static.yaml with the key on its 18 quartics: the end-response indicator
+  // stays at or below 0.0051 over the 2.5 m crown travel (the field estimate reaches 0.039,
+  // docs/geometric-refinement.md "3D"), so nothing splits and history.csv is the plain run's
+  // to the last digit.
   const std::string out = output_path("geo_dome");
   const RunResult r =
-      run_chord("run '" + write_file("geo_dome.yaml", text) + "' --out '" + out + "' --quiet");
+      run_chord("run '" + write_file("geo_dome.yaml", with_the_key("configs/dome_static.yaml")) +
+                "' --out '" + out + "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string plain = output_path("geo_dome_plain");
   ASSERT_EQ(run_chord("run '" + source_path("configs/dome_static.yaml") + "' --out '" + plain +
                       "' --quiet")
                 .exit_code,
             0);
-  EXPECT_EQ(summary_field(out, "subdivisions"), "12");
-  const double refined = read_history(out).at("load_factor").back();
-  const double one = read_history(plain).at("load_factor").back();
-  EXPECT_NEAR(refined, one, 1e-3 * one);
+  EXPECT_EQ(summary_field(out, "subdivisions"), "0");
+  EXPECT_EQ(read_text(out + "/history.csv"), read_text(plain + "/history.csv"));
+}
+
+TEST(GeometricRefinement, BendRefinesForTheFlexureTorsionCouplingAndConverges) {
+  // configs/bend_45.yaml (2 imperfect quartics, 1.86 % of |u| from the converged tip) with
+  // the key: the halves' 3D states see the coupling of bending and torsion that the curved
+  // chord-system quartic leaves out (η 0.045 and 0.106 from the first increment); 13 splits
+  // (15 elements) and the tip at 600 lb within 0.1 % of |u| of 64 straight quartics
+  // (−24.2744, −13.9998, 53.8459; 32 give 0.008 % from it; measured 0.035 %, 16 uniform curved
+  // quartics 0.045 %).
+  const std::string out = output_path("geo_bend");
+  const RunResult r =
+      run_chord("run '" + write_file("geo_bend.yaml", with_the_key("configs/bend_45.yaml")) +
+                "' --out '" + out + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(summary_field(out, "subdivisions"), "13");
+  const auto h = read_history(out);
+  EXPECT_NEAR(h.at("load_factor").back(), 600.0, 1e-9);
+  const double ref[3] = {-24.2744, -13.9998, 53.8459};
+  const char* names[3] = {"node3.ux", "node3.uy", "node3.uz"};
+  double err = 0.0, norm = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    err += std::pow(h.at(names[i]).back() - ref[i], 2);
+    norm += ref[i] * ref[i];
+  }
+  EXPECT_LT(std::sqrt(err / norm), 0.001);
 }
 
 TEST(GeometricRefinement, BadValuesAndThreeDimensionsAreInputErrors) {

@@ -10,14 +10,14 @@
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/chord2d.hpp>
 #include <chord_beam/chord3d.hpp>
+#include <chord_beam/cubic3d.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic3d.hpp>
-#include <memory>
-#include <vector>
-
 #include <chord_cubic/cubic_plastic.hpp>
 #include <chord_materials/bilinear_material.hpp>
 #include <chord_sections/section_types.hpp>
+#include <memory>
+#include <vector>
 
 namespace {
 
@@ -68,6 +68,31 @@ void BM_Quartic3d(benchmark::State& state) {
   run(state, element, displacements(3));
 }
 
+/// The elastic 3D cubic (cubic3d.hpp): the 3D chord transformation around the cheapest law.
+void BM_ElasticCubic3d(benchmark::State& state) {
+  chord::beam::BeamElement3d<chord::beam::Cubic3d> element(
+      {0, 1}, chord::beam::Chord3d(kA3, kB3, kUp),
+      chord::beam::Cubic3d({E * 8.0e3, E * 2.0e7, E * 2.0e8, G * 5.0e5}, L));
+  run(state, element, displacements(3));
+}
+
+/// The 3D chord transformation alone (Chord3d::evaluate with second derivatives, and the
+/// global forces and tangent of fixed chord forces and tangent).
+void BM_Chord3d(benchmark::State& state) {
+  chord::beam::Chord3d chord(kA3, kB3, kUp);
+  const chord::beam::Vector12d u = displacements(3);
+  chord::beam::Vector6d f;
+  f << 1.0e6, -2.0e6, 3.0e5, 4.0e6, -1.0e4, 2.0e5;
+  const chord::beam::Matrix6d k = chord::beam::Matrix6d::Identity() * 1.0e7;
+  for (auto _ : state) {
+    const chord::beam::Chord3dState& st = chord.trial(u, true);
+    chord::beam::Matrix12d K = st.global_tangent(f, k);
+    benchmark::DoNotOptimize(K.data());
+  }
+  state.counters["per_second"] =
+      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 /// Argument: monitoring points per Gauss section.
 void BM_Cubic2d(benchmark::State& state) {
   const auto section = i_beam();
@@ -93,6 +118,8 @@ void BM_Cubic3d(benchmark::State& state) {
 
 BENCHMARK(BM_Quartic2d);
 BENCHMARK(BM_Quartic3d);
+BENCHMARK(BM_ElasticCubic3d);
+BENCHMARK(BM_Chord3d);
 BENCHMARK(BM_Cubic2d)->Arg(10)->Arg(20)->Arg(50);
 BENCHMARK(BM_Cubic3d)->Arg(10)->Arg(20)->Arg(50);
 

@@ -10,6 +10,7 @@
 /// reset onto the child's chord as in eq. 2.12.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <chord/element.hpp>
 #include <chord_beam/chord3d.hpp>
@@ -200,6 +201,21 @@ class Quartic3dSubdivision {
     s.q(4) = s.chord.norm() - lc;
     s.q(5) = twist;
     return s;
+  }
+
+  /// The first (ty, tz) of a child over [xa, xb] (geometry `part`, from child(xa, xb)): the
+  /// offset of the parent's deflected shape at the child's middle from the straight line
+  /// between its ends, in the parent's chord planes, less the child's imperfection there (the
+  /// child's own solution for (ty, tz) starts from it, Quartic3d::start_from).
+  Eigen::Vector2d part_midside(const QuarticChild3d& part, double xa, double xb) const {
+    const QuarticShape2d* v0[2] = {&v0_.y, &v0_.z};
+    auto shape = [&](int p, double x) {
+      return quartic2d_shape(L_, v_[static_cast<std::size_t>(p)], x) +
+             quartic2d_shape(L_, *v0[p], x);
+    };
+    const double xm = 0.5 * (xa + xb);
+    return {shape(0, xm) - 0.5 * (shape(0, xa) + shape(0, xb)) - part.imperfection.y.t,
+            shape(1, xm) - 0.5 * (shape(1, xa) + shape(1, xb)) - part.imperfection.z.t};
   }
 
   /// The parent's twist φ (committed).

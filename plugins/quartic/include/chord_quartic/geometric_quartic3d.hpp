@@ -36,12 +36,14 @@ class GeometricQuartic3d final : public beam::BeamElement3d<beam::Quartic3d> {
         y0_(y_initial),
         geometric_(geometric) {}
 
-  /// The base's report and "eta", the indicator at the committed state.
+  /// The base's report, "eta", the indicator at the committed state, and "eta_field", the
+  /// field estimate beside it (quartic3d_geometric.hpp).
   ElementReport report() const override {
     ElementReport out = Base::report();
-    out.emplace_back("eta", beam::quartic3d_geometric_indicator(
-                                local(), committed_chord_displacement(), local().committed_t())
-                                .eta);
+    const auto ind = beam::quartic3d_geometric_indicator(local(), committed_chord_displacement(),
+                                                         local().committed_t());
+    out.emplace_back("eta", ind.eta);
+    out.emplace_back("eta_field", ind.field_eta);
     return out;
   }
 
@@ -70,21 +72,13 @@ class GeometricQuartic3d final : public beam::BeamElement3d<beam::Quartic3d> {
     const Vector acc = 0.5 * (ctx.accelerations(n1) + ctx.accelerations(n2));
     const int nn = ctx.add_node(parent.initial_point(0.0), parent.node_displacement(0.0), vel, acc);
     const Eigen::Vector3d pc = parent.current_point(0.0);
-    // The parent's shape in its two planes, for the halves' first (ty, tz).
-    const beam::QuarticShape2d v[2] = {{qe(0), qe(2), t(0)}, {qe(1), qe(3), t(1)}};
-    const beam::QuarticShape2d* v0[2] = {&quartic.imperfection().y, &quartic.imperfection().z};
-    auto shape = [&](int p, double x) {
-      return beam::quartic2d_shape(L, v[p], x) + beam::quartic2d_shape(L, *v0[p], x);
-    };
     auto child = [&](int a, int b, double xa, double xb, const beam::Triad3d& tri_a,
                      const beam::Triad3d& tri_b, const Eigen::Vector3d& ca,
                      const Eigen::Vector3d& cb, double twist) {
       const beam::QuarticChild3d g = parent.child(xa, xb);
       const double lc = g.chord.initial_length();
       beam::Quartic3d law(quartic.section(), lc, g.imperfection);
-      const double xm = 0.5 * (xa + xb);
-      law.start_from({shape(0, xm) - 0.5 * (shape(0, xa) + shape(0, xb)) - g.imperfection.y.t,
-                      shape(1, xm) - 0.5 * (shape(1, xa) + shape(1, xb)) - g.imperfection.z.t});
+      law.start_from(parent.part_midside(g, xa, xb));
       auto e = std::make_unique<GeometricQuartic3d>(std::vector<int>{a, b}, g.chord, std::move(law),
                                                     g.start, parent.initial_y(), geometric_);
       const beam::ChildChordState3d st =
