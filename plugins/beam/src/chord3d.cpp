@@ -1,11 +1,9 @@
 // 3D chord system with incremental large rotations (thesis 2.2.2, Appendix A.1).
 // Derivation, signs and checks: docs/derivations/chord3d.md.
 
+#include <Eigen/Geometry>
 #include <chord/errors.hpp>
 #include <chord_beam/chord3d.hpp>
-
-#include <Eigen/Geometry>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -15,7 +13,6 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Matrix3x12d = Eigen::Matrix<double, 3, 12>;
 
 Matrix3d skew(const Vector3d& w) {
   Matrix3d s;
@@ -45,9 +42,18 @@ Coefficients coefficients(double s) {
       double a = 1.0 / factorial[m];  // a_n = (−1)ⁿ/(2n + m)!
       double f = 0.0, f1 = 0.0, f2 = 0.0;
       for (int n = 0; n < kTerms; ++n) {
-        f += a * pw[n];
-        if (n >= 1) f1 += n * a * pw[n - 1];
-        if (n >= 2) f2 += n * (n - 1) * a * pw[n - 2];
+        const double t0 = a * pw[n];
+        const double t1 = n >= 1 ? n * a * pw[n - 1] : 0.0;
+        const double t2 = n >= 2 ? n * (n - 1) * a * pw[n - 2] : 0.0;
+        // The terms decrease (s < 1): once each is below 2⁻⁶⁰ of its sum, adding it and all
+        // that follow leaves the sums unchanged to the last bit.
+        constexpr double negligible = 0x1p-60;
+        if (n >= 3 && std::abs(t0) <= negligible * std::abs(f) &&
+            std::abs(t1) <= negligible * std::abs(f1) && std::abs(t2) <= negligible * std::abs(f2))
+          break;
+        f += t0;
+        f1 += t1;
+        f2 += t2;
         a = -a / ((2.0 * n + m + 1.0) * (2.0 * n + m + 2.0));
       }
       k.c[m] = f;
@@ -72,11 +78,20 @@ Coefficients coefficients(double s) {
   return k;
 }
 
-// A scalar function of the 12 increments with its gradient and Hessian.
+// Every chord displacement depends on two groups of three variables only (eq. 2.10): θ of
+// end e on the chord c = c0 + u2 − u1 and on ω_e, φ on ω1 and ω2, Δ on c. So the derivatives
+// are formed in those six local variables (a, b) and scattered into the 12 increments once,
+// contracted with the chord forces (geometric_stiffness, global_tangent).
+
+using Vector6l = Eigen::Matrix<double, 6, 1>;
+using Matrix6l = Eigen::Matrix<double, 6, 6>;
+using Matrix9d = Eigen::Matrix<double, 9, 9>;
+
+// A scalar of two groups of three variables with its gradient and Hessian.
 struct Scalar {
   double v = 0.0;
-  Vector12d g = Vector12d::Zero();
-  Matrix12d h = Matrix12d::Zero();
+  Vector6l g = Vector6l::Zero();
+  Matrix6l h = Matrix6l::Zero();
 };
 
 Scalar operator-(const Scalar& a) { return {-a.v, -a.g, -a.h}; }
@@ -101,74 +116,126 @@ Scalar atan2(const Scalar& a, const Scalar& b, bool second) {
   return out;
 }
 
-// A 3-vector depending on three local variables w = S·u (S a signed selection).
-struct Field {
-  Vector3d v = Vector3d::Zero();
-  Matrix3x12d j = Matrix3x12d::Zero();  // ∂v/∂u = J_w·S
-  Matrix3x12d s = Matrix3x12d::Zero();
-  std::array<Matrix3d, 3> hw{Matrix3d::Zero(), Matrix3d::Zero(), Matrix3d::Zero()};
-
-  // Σ_a b_a ∂²v_a/∂u∂u.
-  Matrix12d contract(const Vector3d& b) const {
-    const Matrix3d m = b(0) * hw[0] + b(1) * hw[1] + b(2) * hw[2];
-    return s.transpose() * m * s;
+// A 3-vector of three variables: value, Jacobian, and Σ_a b_a ∂²v_a/∂w∂w for any b.
+struct ChordField {  // x = c/L' of the chord c (cf. eq. A.3, A.7)
+  Vector3d v;
+  Matrix3d j;  // P/L', P = I − xxᵀ
+  Matrix3d p;
+  double length;
+  // ∂²x_a/∂c_b∂c_d = −(x_b P_ad + x_d P_ab + x_a P_bd)/L'², contracted with b.
+  Matrix3d contract(const Vector3d& b) const {
+    const Vector3d pb = p * b;
+    return -(v * pb.transpose() + pb * v.transpose() + v.dot(b) * p) / (length * length);
   }
 };
 
-// The selection of the end-i rotation increment ω_i = u(6i+3 .. 6i+5).
-Matrix3x12d rotation_selection(int end) {
-  Matrix3x12d s = Matrix3x12d::Zero();
-  s.block<3, 3>(0, 6 * end + 3).setIdentity();
-  return s;
-}
-
-// The selection of the chord increment u2 − u1 (eq. 2.9.b).
-Matrix3x12d chord_selection() {
-  Matrix3x12d s = Matrix3x12d::Zero();
-  s.block<3, 3>(0, 0) = -Matrix3d::Identity();
-  s.block<3, 3>(0, 6) = Matrix3d::Identity();
-  return s;
-}
-
-// v0 rotated by the increment of end `end` (eq. 2.9.a with the exact rotation).
-Field rotated_field(const Vector12d& u, int end, const Vector3d& v0, bool second) {
-  const RotatedVector r = rotate_vector(u.segment<3>(6 * end + 3), v0, second);
-  Field f;
-  f.s = rotation_selection(end);
-  f.v = r.value;
-  f.j = r.jacobian * f.s;
-  f.hw = r.hessian;
+ChordField chord_field(const Vector3d& c, double length) {
+  ChordField f;
+  f.v = c / length;
+  f.p = Matrix3d::Identity() - f.v * f.v.transpose();
+  f.j = f.p / length;
+  f.length = length;
   return f;
 }
 
-// Unit chord x = c/L': ∂x/∂c = P/L', ∂²x_a/∂c_b∂c_d = −(x_b P_ad + x_d P_ab + x_a P_bd)/L'²,
-// P = I − xxᵀ (cf. eq. A.3, A.7).
-Field chord_field(const Vector3d& c, double length, bool second) {
-  Field f;
-  f.s = chord_selection();
-  f.v = c / length;
-  const Matrix3d p = Matrix3d::Identity() - f.v * f.v.transpose();
-  f.j = (p / length) * f.s;
+// The rotation of one end: ω, its coefficient functions and ωωᵀ, shared by its vectors.
+struct EndRotation {
+  Vector3d w;
+  Coefficients k;
+};
+
+// v0 rotated by ω (eq. 2.9.a with the exact rotation), as rotate_vector, keeping the terms of
+// its Hessian: ∂²v_a/∂ω∂ω = 2 g_a I + 4 h_a ωωᵀ + 2(ω m_aᵀ + m_a ωᵀ) + c2 (v0 e_aᵀ + e_a v0ᵀ).
+struct RotatedField {
+  Vector3d v, v0, g, h;
+  Matrix3d j, m;
+  const EndRotation* r = nullptr;
+  // Σ_a b_a ∂²v_a/∂ω∂ω = 2(b·g) I + 4(b·h) ωωᵀ + 2(ω (mᵀb)ᵀ + (mᵀb) ωᵀ) + c2 (b v0ᵀ + v0 bᵀ).
+  Matrix3d contract(const Vector3d& b) const {
+    const Vector3d& w = r->w;
+    const Vector3d mb = m.transpose() * b;
+    Matrix3d out = (4.0 * b.dot(h)) * (w * w.transpose()) +
+                   2.0 * (w * mb.transpose() + mb * w.transpose()) +
+                   r->k.c[2] * (b * v0.transpose() + v0 * b.transpose());
+    out.diagonal().array() += 2.0 * b.dot(g);
+    return out;
+  }
+};
+
+RotatedField rotated_field(const EndRotation& r, const Vector3d& v0, bool second) {
+  const Coefficients& k = r.k;
+  const Vector3d& w = r.w;
+  const double wv = w.dot(v0);
+  const Vector3d wxv = w.cross(v0);
+  const Matrix3d sv = skew(v0);
+  RotatedField f;
+  f.r = &r;
+  f.v0 = v0;
+  f.v = k.c[0] * v0 + k.c[1] * wxv + k.c[2] * wv * w;
+  f.g = k.d1[0] * v0 + k.d1[1] * wxv + k.d1[2] * wv * w;
+  Matrix3d a = -k.c[1] * sv + k.c[2] * (w * v0.transpose());
+  a.diagonal().array() += k.c[2] * wv;
+  f.j = 2.0 * f.g * w.transpose() + a;
   if (second) {
-    const double l2 = length * length;
-    for (int a = 0; a < 3; ++a) {
-      const Vector3d pa = p.col(a);
-      f.hw[a] = -(f.v * pa.transpose() + pa * f.v.transpose() + f.v(a) * p) / l2;
-    }
+    f.h = k.d2[0] * v0 + k.d2[1] * wxv + k.d2[2] * wv * w;
+    f.m = -k.d1[1] * sv + k.d1[2] * (w * v0.transpose());
+    f.m.diagonal().array() += k.d1[2] * wv;
   }
   return f;
 }
 
-// A·B with derivatives.
-Scalar dot(const Field& a, const Field& b, bool second) {
+// x·r over (c, ω).
+Scalar dot(const ChordField& x, const RotatedField& r, bool second) {
   Scalar out;
-  out.v = a.v.dot(b.v);
-  out.g = a.j.transpose() * b.v + b.j.transpose() * a.v;
+  out.v = x.v.dot(r.v);
+  out.g << x.j.transpose() * r.v, r.j.transpose() * x.v;
   if (second) {
-    const Matrix12d cross = a.j.transpose() * b.j;
-    out.h = a.contract(b.v) + b.contract(a.v) + cross + cross.transpose();
+    const Matrix3d cross = x.j.transpose() * r.j;
+    out.h << x.contract(r.v), cross, cross.transpose(), r.contract(x.v);
   }
   return out;
+}
+
+// a·b over (ω1, ω2), a carried by end 1, b by end 2.
+Scalar dot(const RotatedField& a, const RotatedField& b, bool second) {
+  Scalar out;
+  out.v = a.v.dot(b.v);
+  out.g << a.j.transpose() * b.v, b.j.transpose() * a.v;
+  if (second) {
+    const Matrix3d cross = a.j.transpose() * b.j;
+    out.h << a.contract(b.v), cross, cross.transpose(), b.contract(a.v);
+  }
+  return out;
+}
+
+// Σ_k f_k ∂²q_k/∂r∂r over the reduced variables r = (c, ω1, ω2).
+Matrix9d reduced_geometric_stiffness(const Chord3dState& st, const Vector6d& f) {
+  Matrix9d m = Matrix9d::Zero();
+  for (int e = 0; e < 2; ++e) {
+    const Matrix6l h =
+        f(2 * e) * st.theta_hessian[2 * e] + f(2 * e + 1) * st.theta_hessian[2 * e + 1];
+    const int w = 3 + 3 * e;
+    m.topLeftCorner<3, 3>() += h.topLeftCorner<3, 3>();
+    m.block<3, 3>(0, w) += h.topRightCorner<3, 3>();
+    m.block<3, 3>(w, 0) += h.bottomLeftCorner<3, 3>();
+    m.block<3, 3>(w, w) += h.bottomRightCorner<3, 3>();
+  }
+  m.topLeftCorner<3, 3>() += f(Chord3dIndex::delta) * st.delta_hessian;
+  m.bottomRightCorner<6, 6>() += f(Chord3dIndex::twist) * st.twist_hessian;
+  return m;
+}
+
+// ∂r/∂u: c = c0 + u2 − u1, ω1 = u(3..5), ω2 = u(9..11). K = Sᵀ M S.
+Matrix12d scatter(const Matrix9d& m) {
+  // Rows and columns of u: u1 (−c), ω1, u2 (+c), ω2.
+  constexpr int at[4] = {0, 3, 6, 9};
+  constexpr int from[4] = {0, 3, 0, 6};
+  constexpr double sign[4] = {-1.0, 1.0, 1.0, 1.0};
+  Matrix12d k;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      k.block<3, 3>(at[i], at[j]) = (sign[i] * sign[j]) * m.block<3, 3>(from[i], from[j]);
+  return k;
 }
 
 }  // namespace
@@ -218,16 +285,32 @@ RotatedVector rotate_vector(const Eigen::Vector3d& omega, const Eigen::Vector3d&
 
 Vector12d Chord3dState::global_force(const Vector6d& f) const { return T * f; }
 
+Matrix12d Chord3dState::second_derivative(int k) const {
+  if (!has_second_derivatives)
+    throw std::logic_error("3D chord: the second derivatives G were not computed");
+  Vector6d f = Vector6d::Zero();
+  f(k) = 1.0;
+  return scatter(reduced_geometric_stiffness(*this, f));
+}
+
 Matrix12d Chord3dState::geometric_stiffness(const Vector6d& f) const {
   if (!has_second_derivatives)
     throw std::logic_error("3D chord: geometric stiffness needs the second derivatives G");
-  Matrix12d k = Matrix12d::Zero();
-  for (int i = 0; i < 6; ++i) k += f(i) * G[i];
-  return k;
+  return scatter(reduced_geometric_stiffness(*this, f));
 }
 
 Matrix12d Chord3dState::global_tangent(const Vector6d& f, const Matrix6d& k) const {
-  return T * k * T.transpose() + geometric_stiffness(f);  // eq. 2.14
+  // eq. 2.14 in the reduced variables (c, ω1, ω2): A = ∂q/∂r (the rows of T at u2, ω1, ω2),
+  // A k Aᵀ + Σ f_k ∂²q_k/∂r², then K = Sᵀ (…) S.
+  if (!has_second_derivatives)
+    throw std::logic_error("3D chord: geometric stiffness needs the second derivatives G");
+  Eigen::Matrix<double, 9, 6> a;
+  a << T.middleRows<3>(6), T.middleRows<3>(3), T.middleRows<3>(9);
+  // (Coefficient-based products: at these sizes Eigen would otherwise take its blocked GEMM.)
+  const Eigen::Matrix<double, 6, 9> ka = k.lazyProduct(a.transpose());
+  Matrix9d m = reduced_geometric_stiffness(*this, f);
+  m.noalias() += a.lazyProduct(ka);
+  return scatter(m);
 }
 
 Chord3d::Chord3d(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
@@ -247,69 +330,82 @@ Chord3d::Chord3d(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
 }
 
 Chord3dState Chord3d::evaluate(const Vector12d& u, bool second) const {
-  if (!u.allFinite()) throw SolutionError("3D chord: displacement increments are not finite");
   Chord3dState st;
+  evaluate(u, second, st);
+  return st;
+}
+
+void Chord3d::evaluate(const Vector12d& u, bool second, Chord3dState& st) const {
+  if (!u.allFinite()) throw SolutionError("3D chord: displacement increments are not finite");
   st.has_second_derivatives = second;
   const Vector3d du = u.segment<3>(6) - u.segment<3>(0);
   st.chord = c0_ + du;  // eq. 2.9.b
   st.length = st.chord.norm();
   if (!(st.length > 1e-12 * initial_length_))
     throw SolutionError("3D chord: the element chord has collapsed to zero length");
-  const Field x = chord_field(st.chord, st.length, second);
+  const ChordField x = chord_field(st.chord, st.length);
   st.x = x.v;
+  st.T.setZero();
 
-  Scalar dq[6];
-  std::array<Field, 2> y, z;
+  const EndRotation rot[2] = {{u.segment<3>(3), coefficients(u.segment<3>(3).squaredNorm())},
+                              {u.segment<3>(9), coefficients(u.segment<3>(9).squaredNorm())}};
+  std::array<RotatedField, 2> y, z;
   for (int e = 0; e < 2; ++e) {
     // End vectors rotated by the end's increment (eq. 2.9.a).
-    const Field t = rotated_field(u, e, x0_, second);
-    y[e] = rotated_field(u, e, y0_[e], second);
-    z[e] = rotated_field(u, e, z0_[e], second);
+    const RotatedField t = rotated_field(rot[e], x0_, second);
+    y[e] = rotated_field(rot[e], y0_[e], second);
+    z[e] = rotated_field(rot[e], z0_[e], second);
     st.t[e] = t.v;
     st.y[e] = y[e].v;
     st.z[e] = z[e].v;
     // δθy = atan2(−x·y_i, x·t_i), δθz = atan2(−x·z_i, x·t_i): eq. 2.10.a (δθ ≈ −x·y_i,
-    // −x·z_i) made exact for a rotation in one local plane.
+    // −x·z_i) made exact for a rotation in one local plane. Variables (c, ω_e).
     const Scalar xt = dot(x, t, second);
-    dq[2 * e] = atan2(-dot(x, y[e], second), xt, second);
-    dq[2 * e + 1] = atan2(-dot(x, z[e], second), xt, second);
+    const Scalar th[2] = {atan2(-dot(x, y[e], second), xt, second),
+                          atan2(-dot(x, z[e], second), xt, second)};
+    for (int i = 0; i < 2; ++i) {
+      const int k = 2 * e + i;
+      st.dq(k) = th[i].v;
+      st.T.col(k).segment<3>(0) = -th[i].g.head<3>();
+      st.T.col(k).segment<3>(6) = th[i].g.head<3>();
+      st.T.col(k).segment<3>(3 + 6 * e) = th[i].g.tail<3>();
+      if (second) st.theta_hessian[static_cast<std::size_t>(k)] = th[i].h;
+    }
   }
   // Twist (eq. 2.10.c): the fictitious vectors e = R2·y10, f = R2·z10 (end 1's committed
   // y, z carried by end 2's increment) against end 1's own y1 = R1·y10, z1 = R1·z10:
   // δφ = atan2(z1·e − y1·f, y1·e + z1·f), the angle of R1ᵀR2 about x0 (exact for twist).
+  // Variables (ω1, ω2).
   {
-    const Field e = rotated_field(u, 1, y0_[0], second);
-    const Field f = rotated_field(u, 1, z0_[0], second);
-    dq[Chord3dIndex::twist] = atan2(dot(z[0], e, second) - dot(y[0], f, second),
-                                    dot(y[0], e, second) + dot(z[0], f, second), second);
+    const RotatedField e = rotated_field(rot[1], y0_[0], second);
+    const RotatedField f = rotated_field(rot[1], z0_[0], second);
+    const Scalar phi = atan2(dot(z[0], e, second) - dot(y[0], f, second),
+                             dot(y[0], e, second) + dot(z[0], f, second), second);
+    st.dq(Chord3dIndex::twist) = phi.v;
+    st.T.col(Chord3dIndex::twist).segment<3>(3) = phi.g.head<3>();
+    st.T.col(Chord3dIndex::twist).segment<3>(9) = phi.g.tail<3>();
+    if (second) st.twist_hessian = phi.h;
   }
-  // δΔ = L' − L0 = (2 c0·du + du·du)/(L' + L0) without cancellation (eq. 2.10.a).
-  {
-    Scalar d;
-    d.v = du.dot(2.0 * c0_ + du) / (st.length + l0_);
-    d.g = x.s.transpose() * x.v;
-    if (second) {
-      const Matrix3d p = (Matrix3d::Identity() - x.v * x.v.transpose()) / st.length;
-      d.h = x.s.transpose() * p * x.s;
-    }
-    dq[Chord3dIndex::delta] = d;
-  }
-  for (int k = 0; k < 6; ++k) {
-    st.dq(k) = dq[k].v;
-    st.T.col(k) = dq[k].g;
-    if (second)
-      st.G[k] = dq[k].h;
-    else
-      st.G[k].setZero();
+  // δΔ = L' − L0 = (2 c0·du + du·du)/(L' + L0) without cancellation (eq. 2.10.a); over c:
+  // gradient x, Hessian P/L'.
+  st.dq(Chord3dIndex::delta) = du.dot(2.0 * c0_ + du) / (st.length + l0_);
+  st.T.col(Chord3dIndex::delta).segment<3>(0) = -x.v;
+  st.T.col(Chord3dIndex::delta).segment<3>(6) = x.v;
+  if (second) {
+    st.delta_hessian = x.j;
+  } else {
+    for (auto& h : st.theta_hessian) h.setZero();
+    st.twist_hessian.setZero();
+    st.delta_hessian.setZero();
   }
   st.q = q0_ + st.dq;  // eq. 2.11
   if (!st.q.allFinite() || !st.T.allFinite())
     throw SolutionError("3D chord: chord displacements are not finite");
-  return st;
 }
 
 const Chord3dState& Chord3d::trial(const Vector12d& u, bool second) {
-  trial_ = evaluate(u, second);
+  has_trial_ = false;
+  evaluate(u, second, trial_);
   has_trial_ = true;
   return trial_;
 }

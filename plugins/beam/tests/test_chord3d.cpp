@@ -3,15 +3,13 @@
 // invariance, T and G against finite differences of the full incremental update,
 // commit/reset (eq. 2.12), planar reduction to the 2D chord.
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <chord/errors.hpp>
 #include <chord_beam/chord2d.hpp>
 #include <chord_beam/chord3d.hpp>
-
-#include <Eigen/Geometry>
-
-#include <gtest/gtest.h>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -124,9 +122,10 @@ DerivativeErrors derivative_errors(const Chord3d& c, const Vector12d& u) {
     }
   err.T = rel_err(st.T, t_fd);
   for (int k = 0; k < 6; ++k) {
-    err.G_from_T = std::max(err.G_from_T, rel_err(st.G[k], g_fd_t[k]));
-    err.G_from_q = std::max(err.G_from_q, rel_err(st.G[k], g_fd_q[k]));
-    EXPECT_LT(rel_err(st.G[k], st.G[k].transpose()), 1e-14) << "G_" << k << " not symmetric";
+    err.G_from_T = std::max(err.G_from_T, rel_err(st.second_derivative(k), g_fd_t[k]));
+    err.G_from_q = std::max(err.G_from_q, rel_err(st.second_derivative(k), g_fd_q[k]));
+    EXPECT_LT(rel_err(st.second_derivative(k), st.second_derivative(k).transpose()), 1e-14)
+        << "G_" << k << " not symmetric";
   }
   return err;
 }

@@ -73,17 +73,24 @@ struct Chord3dState {
   /// y and z (the committed x0, y_i0, z_i0 rotated by R(ω_i)).
   std::array<Eigen::Vector3d, 2> t{}, y{}, z{};
   Matrix12x6d T = Matrix12x6d::Zero();  ///< ∂q/∂u (eq. 2.13.c, A.2)
-  /// G[k] = ∂²q_k/∂u∂u (eq. 2.14, A.6); only filled when `has_second_derivatives`.
-  std::array<Matrix12d, 6> G{};
+  /// Second derivatives (eq. 2.14, A.6), only filled when `has_second_derivatives`, in the
+  /// few variables each q_k depends on (the chord c = c0 + u2 − u1 and the end rotation
+  /// increments ω1, ω2): θ1y, θ1z over (c, ω1), θ2y, θ2z over (c, ω2) (6 × 6 each), φ over
+  /// (ω1, ω2), Δ over c. second_derivative(k) gives the full G_k = ∂²q_k/∂u∂u.
+  std::array<Matrix6d, 4> theta_hessian{};
+  Matrix6d twist_hessian = Matrix6d::Zero();
+  Eigen::Matrix3d delta_hessian = Eigen::Matrix3d::Zero();
   bool has_second_derivatives = false;
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
     ar(self.q, self.dq, self.length, self.chord, self.x, self.t, self.y, self.z, self.T,
        self.has_second_derivatives);
-    if (self.has_second_derivatives) ar(self.G);
+    if (self.has_second_derivatives) ar(self.theta_hessian, self.twist_hessian, self.delta_hessian);
   }
 
+  /// G_k = ∂²q_k/∂u∂u over the 12 increments (eq. 2.14, A.6). Needs the second derivatives.
+  Matrix12d second_derivative(int k) const;
   /// Global forces T·f of chord forces f = (M1y, M1z, M2y, M2z, F, T) (eq. 2.13.c).
   Vector12d global_force(const Vector6d& f) const;
   /// Geometric stiffness Σ_k f_k·G_k (eq. 2.14, second term). Needs G.
@@ -105,6 +112,8 @@ class Chord3d {
   /// only when `want_second_derivatives`. Does not change the object. Throws
   /// SolutionError for non-finite u or a collapsed chord.
   Chord3dState evaluate(const Vector12d& u, bool want_second_derivatives = true) const;
+  /// evaluate() into `st` (no copy of the state).
+  void evaluate(const Vector12d& u, bool want_second_derivatives, Chord3dState& st) const;
   /// evaluate() and keep the result as the trial that commit() accepts.
   const Chord3dState& trial(const Vector12d& u, bool want_second_derivatives = true);
   /// True when a trial is held (since the last commit()/revert()).
