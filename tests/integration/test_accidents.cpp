@@ -164,11 +164,12 @@ TEST(Accidents, NoCommandReachesGnuplotThroughTheOutputFolder) {
   // On the command line (not a run file's value): the plots are drawn, nothing is run.
   const std::string plain =
       config_copy("configs/linear/cantilever_2d.yaml", "accident_inject2.yaml",
-                  "output:\n  track:\n    - {node: 2, dof: uy}");
+                  "output:\n  plot_formats: [svg, png]\n  track:\n    - {node: 2, dof: uy}");
   const RunResult cli = run_chord_args({"run", plain, "--quiet", "--out", injected}, 0, cwd);
   EXPECT_EQ(cli.exit_code, 0) << cli.output;
   EXPECT_FALSE(fs::exists(cwd + "/X"));
   EXPECT_TRUE(fs::exists(cwd + "/" + injected + "/plots/node2.uy.png"));
+  EXPECT_TRUE(fs::exists(cwd + "/" + injected + "/plots/node2.uy.svg"));
 }
 
 // A results folder is data too: a history.csv column named with backquotes (gnuplot runs
@@ -260,7 +261,7 @@ TEST(Accidents, ResumeRefusesWhenARecordChanged) {
 TEST(Accidents, BatchRefusesToMixRunsOfAChangedBaseFile) {
   const std::string base =
       config_copy("configs/linear/cantilever_2d.yaml", "accident_batch_base.yaml",
-                  "output:\n  track:\n    - {node: 2, dof: uy}");
+                  "output:\n  plot_formats: [svg, png]\n  track:\n    - {node: 2, dof: uy}");
   const std::string base_text = read_text(base);
   const std::string plan = write_file(
       "accident_batch_plan.yaml",

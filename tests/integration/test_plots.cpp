@@ -1,6 +1,7 @@
-// Plots (gnuplot, `chord plot DIR` and at the end of `chord run`): valid PNG and SVG of the
-// expected size that are not blank, one per tracked quantity; skipped quietly without
-// gnuplot. Also the run report that shows them.
+// Plots (`chord plot DIR` and at the end of `chord run`): SVG written by chord (the default)
+// and PNG drawn by gnuplot when asked, valid and of the expected size and not blank, one per
+// tracked quantity; the PNGs skipped with a note without gnuplot. Also the run report that
+// shows them.
 
 #include <gtest/gtest.h>
 
@@ -56,31 +57,79 @@ void expect_svg_plot(const std::string& path) {
 
 }  // namespace
 
+/// `config` with extra output keys (the catalogue's runs end with their `output:` map).
+std::string with_output(const std::string& config, const std::string& name,
+                        const std::string& keys) {
+  return write_file(name, read_text(source_path(config)) + keys);
+}
+
 TEST(Plots, StaticRunDrawsLoadFactorAgainstEachTrackedQuantity) {
-  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian gnuplot-nox)";
-  const std::string dir = run_config(source_path("configs/lee_frame_5.yaml"), "plots_lee");
+  // SVG by default, written by chord: no gnuplot needed.
+  const std::string dir =
+      run_config(source_path("configs/lee_frame_5.yaml"), "plots_lee", "PATH=/nonexistent");
   for (const char* name : {"node3.uy", "node3.ux", "node2.ux", "reaction.node1.uy", "deformed"}) {
-    expect_png_plot(dir + "/plots/" + name + ".png");
     expect_svg_plot(dir + "/plots/" + name + ".svg");
+    EXPECT_FALSE(std::filesystem::exists(dir + "/plots/" + name + ".png")) << name;
   }
-  // node3.uy is history.csv column 8, drawn against the load factor (column 4).
+  // The curve goes through every row of history.csv (a move to the first, lines to the rest).
+  const std::string svg = read_text(dir + "/plots/node3.uy.svg");
+  const std::string curve = svg.substr(svg.rfind("<path d=\"M"));
+  const std::string history = read_text(dir + "/history.csv");
+  EXPECT_EQ(std::count(curve.begin(), curve.begin() + curve.find('"', 9), 'L'),
+            std::count(history.begin(), history.end(), '\n') - 2);
+  // The script of the PNGs is there to redraw them: node3.uy is history.csv column 8, drawn
+  // against the load factor (column 4).
   EXPECT_NE(read_text(dir + "/plots/plots.gp").find("using 8:4"), std::string::npos);
   // The deformed shape is drawn from the last state's lines: 5 elements of 9 points each.
   const std::string shape = read_text(dir + "/plots/deformed.csv");
   EXPECT_EQ(std::count(shape.begin(), shape.end(), '\n'), 5 * (9 + 2));
   const std::string report = read_text(dir + "/report.md");
-  EXPECT_NE(report.find("![node3.uy](plots/node3.uy.png)"), std::string::npos) << report;
+  EXPECT_NE(report.find("![node3.uy](plots/node3.uy.svg)"), std::string::npos) << report;
+  EXPECT_NE(report.find("![deformed](plots/deformed.svg)"), std::string::npos) << report;
   EXPECT_NE(report.find("steps.pvd"), std::string::npos);
   EXPECT_NE(report.find("| quartic | 5 | 5 |"), std::string::npos);
   EXPECT_NE(report.find("```yaml\ntitle: Lee's frame"), std::string::npos);
 }
 
-TEST(Plots, DynamicRunDrawsTrackedQuantitiesAgainstTime) {
+TEST(Plots, PngWhenAskedDrawnByGnuplot) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian gnuplot-nox)";
+  const std::string run =
+      with_output("configs/lee_frame_5.yaml", "plots_png.yaml", "  plot_formats: [svg, png]\n");
+  const std::string dir = run_config(run, "plots_png");
+  for (const char* name : {"node3.uy", "node3.ux", "node2.ux", "reaction.node1.uy", "deformed"}) {
+    expect_png_plot(dir + "/plots/" + name + ".png");
+    expect_svg_plot(dir + "/plots/" + name + ".svg");
+  }
+  // Each picture once in the report, as its SVG.
+  const std::string report = read_text(dir + "/report.md");
+  EXPECT_NE(report.find("![node3.uy](plots/node3.uy.svg)"), std::string::npos) << report;
+  EXPECT_EQ(report.find("node3.uy.png"), std::string::npos) << report;
+
+  const std::string png_only =
+      with_output("configs/lee_frame_5.yaml", "plots_png_only.yaml", "  plot_formats: png\n");
+  const std::string dir2 = run_config(png_only, "plots_png_only");
+  expect_png_plot(dir2 + "/plots/node3.uy.png");
+  EXPECT_FALSE(std::filesystem::exists(dir2 + "/plots/node3.uy.svg"));
+  EXPECT_NE(read_text(dir2 + "/report.md").find("![node3.uy](plots/node3.uy.png)"),
+            std::string::npos);
+}
+
+TEST(Plots, UnknownPlotFormatIsBadInput) {
+  const std::string run =
+      with_output("configs/lee_frame_5.yaml", "plots_bad_format.yaml", "  plot_formats: [jpg]\n");
+  const RunResult r = run_chord("check '" + run + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("plots_bad_format.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown plot format 'jpg' (expected svg or png)"), std::string::npos)
+      << r.output;
+}
+
+TEST(Plots, DynamicRunDrawsTrackedQuantitiesAgainstTime) {
   const std::string dir =
       run_config(source_path("configs/dynamic/cantilever_tip_mass.yaml"), "plots_dynamic");
-  expect_png_plot(dir + "/plots/velocity.node2.uy.png");
   expect_svg_plot(dir + "/plots/velocity.node2.uy.svg");
+  EXPECT_NE(read_text(dir + "/plots/velocity.node2.uy.svg").find(">time</text>"),
+            std::string::npos);
   EXPECT_NE(read_text(dir + "/plots/plots.gp").find("set xlabel 'time'"), std::string::npos);
 }
 
@@ -107,16 +156,21 @@ TEST(Plots, PlotCommandRejectsAMissingFolder) {
   EXPECT_NE(r.output.find("not a results folder"), std::string::npos) << r.output;
 }
 
-TEST(Plots, WithoutGnuplotTheRunSkipsThePlotsWithANote) {
+TEST(Plots, WithoutGnuplotThePngsAreSkippedWithANote) {
   // The chord executable is run by its full path; PATH without gnuplot hides the tool.
-  const std::string dir =
-      run_config(source_path("configs/lee_frame_5.yaml"), "plots_no_gnuplot", "PATH=/nonexistent");
-  EXPECT_FALSE(std::filesystem::exists(dir + "/plots"));
-  EXPECT_NE(read_text(dir + "/progress.log").find("plots skipped: gnuplot is not installed"),
+  const std::string run = with_output("configs/lee_frame_5.yaml", "plots_no_gnuplot.yaml",
+                                      "  plot_formats: [svg, png]\n");
+  const std::string dir = run_config(run, "plots_no_gnuplot", "PATH=/nonexistent");
+  expect_svg_plot(dir + "/plots/node3.uy.svg");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plots/node3.uy.png"));
+  EXPECT_NE(read_text(dir + "/progress.log").find("PNG plots skipped: gnuplot is not installed"),
             std::string::npos);
   EXPECT_NE(read_text(dir + "/report.md").find("gnuplot is not installed"), std::string::npos);
+  std::filesystem::remove_all(dir + "/plots");
   const RunResult plot = run_chord("plot '" + dir + "'", "PATH=/nonexistent");
   EXPECT_EQ(plot.exit_code, 1);
+  EXPECT_NE(plot.output.find("gnuplot is not installed"), std::string::npos) << plot.output;
+  expect_svg_plot(dir + "/plots/node3.uy.svg");  // the SVGs are drawn all the same
 }
 
 TEST(Plots, SwitchedOffInTheRunFile) {

@@ -5,14 +5,14 @@
 #include <chord/app/batch.hpp>
 #include <chord/app/checkpoint.hpp>
 #include <chord/app/describe.hpp>
+#include <chord/app/mass_check.hpp>
 #include <chord/app/model_builder.hpp>
 #include <chord/app/plots.hpp>
 #include <chord/app/plugin_loader.hpp>
+#include <chord/app/results_lock.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_settings.hpp>
 #include <chord/app/yaml_reader.hpp>
-#include <chord/app/mass_check.hpp>
-#include <chord/app/results_lock.hpp>
 #include <chord/version.hpp>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +39,7 @@ void usage(std::ostream& out) {
          "                                              read and validate only (the run "
          "file's\n"
          "                                              plugins: loaded only when allowed)\n"
-         "  chord plot RESULTS_DIR                      PNG and SVG plots (gnuplot) in "
+         "  chord plot RESULTS_DIR                      SVG and PNG (gnuplot) plots in "
          "RESULTS_DIR/plots\n"
          "  chord batch PLAN.yaml [--out DIR] [--jobs N] run a batch plan (docs/batch.md;\n"
          "                                              mpirun: runs spread over the ranks)\n"
@@ -91,25 +91,21 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
                                  checkpoint.header.solver, true});
 }
 
-/// `chord plot DIR`: exit 0 when drawn, 1 when nothing was drawn (gnuplot missing or
-/// failed, nothing to plot), 2 when DIR is not a folder.
+/// `chord plot DIR`: SVG and PNG (gnuplot). Exit 0 when every picture was drawn, 1 when
+/// some were not (gnuplot missing or failed: the SVGs are there; nothing to plot), 2 when
+/// DIR is not a folder.
 int plot(const std::string& directory) {
   std::error_code ec;
   if (!std::filesystem::is_directory(directory, ec)) {
     std::cerr << "chord plot: '" << directory << "' is not a results folder\n";
     return exit_bad_input;
   }
-  const std::filesystem::path gnuplot = find_gnuplot();
-  if (gnuplot.empty()) {
-    std::cerr << "chord plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox)\n";
-    return exit_stopped;
-  }
-  const PlotOutcome outcome = write_plots(directory, gnuplot);
-  if (!outcome.drawn) {
+  const PlotOutcome outcome = write_plots(directory, PlotFormats{true, true}, find_gnuplot());
+  for (const auto& f : outcome.files) std::cout << f.string() << "\n";
+  if (!outcome.message.empty()) {
     std::cerr << "chord plot: " << outcome.message << "\n";
     return exit_stopped;
   }
-  for (const auto& f : outcome.files) std::cout << f.string() << "\n";
   return exit_success;
 }
 

@@ -9,6 +9,7 @@
 #include <chord/app/output_file.hpp>
 #include <chord/app/plot_thinning.hpp>
 #include <chord/app/plots.hpp>
+#include <chord/app/svg_chart.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -64,20 +65,19 @@ std::string file_part(const std::string& name) {
   return out;
 }
 
-/// Emit the commands that write `body` (set labels, plot) as PNG and SVG: `stem`.png and
-/// `stem`.svg in the plots folder (gnuplot's working directory), `stem` made by file_part.
-void both_formats(std::ostream& gp, const std::filesystem::path& folder, const std::string& stem,
-                  const std::string& body, std::vector<std::filesystem::path>& files) {
-  const std::string png = stem + ".png", svg = stem + ".svg";
+/// Emit the commands that draw `body` (set labels, plot) as `stem`.png in the plots folder
+/// (gnuplot's working directory), `stem` made by file_part.
+void png_commands(std::ostream& gp, const std::string& stem, const std::string& body) {
   gp << "set terminal @PNG size " << kPlotWidth << "," << kPlotHeight << " noenhanced\n"
-     << "set output " << quoted(png) << "\n"
-     << body << "set terminal svg size " << kPlotWidth << "," << kPlotHeight
-     << " noenhanced background rgb 'white'\n"
-     << "set output " << quoted(svg) << "\n"
+     << "set output " << quoted(stem + ".png") << "\n"
      << body << "unset output\n\n";
-  files.push_back(folder / png);
-  files.push_back(folder / svg);
 }
+
+/// One picture: the gnuplot commands of its PNG and the panels of its SVG.
+struct Picture {
+  std::string stem, gnuplot_body;
+  std::vector<SvgPanel> panels;
+};
 
 /// Run gnuplot in `folder` on its plots.gp, its output to `log`; true on exit status 0.
 bool run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& folder,
@@ -250,11 +250,34 @@ std::string blocks(const std::vector<std::vector<std::array<double, 3>>>& lines)
   return os.str();
 }
 
-/// The initial (grey, dashed) and the moved shape of a .vtu, as PNG and SVG.
-void shape_plot(std::ostream& gp, const std::filesystem::path& folder, const std::string& stem,
-                const DrawnLines& lines, const std::string& title,
-                std::map<std::filesystem::path, std::string>& data,
-                std::vector<std::filesystem::path>& files) {
+/// A shape's lines as SVG curves: in its plane, or projected as gnuplot's default 3D view
+/// (`set view 60,30`: turned 30° about z, then tilted 60° about the screen's x axis).
+std::vector<SvgCurve> svg_lines(const std::vector<std::vector<std::array<double, 3>>>& lines,
+                                bool planar, const SvgCurve& style) {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  const double cz = std::cos(30 * kDegree), sz = std::sin(30 * kDegree);
+  const double cx = std::cos(60 * kDegree), sx = std::sin(60 * kDegree);
+  std::vector<SvgCurve> out;
+  for (const auto& line : lines) {
+    SvgCurve c = style;
+    for (const auto& p : line) {
+      if (planar) {
+        c.points.push_back({p[0], p[1]});
+        continue;
+      }
+      const double u = p[0] * cz - p[1] * sz, depth = p[0] * sz + p[1] * cz;
+      c.points.push_back({u, p[2] * sx + depth * cx});
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+/// The initial (grey, dashed) and the moved shape of a .vtu.
+void shape_picture(const std::filesystem::path& folder, const std::string& stem,
+                   const DrawnLines& lines, const std::string& title,
+                   std::map<std::filesystem::path, std::string>& data,
+                   std::vector<Picture>& pictures) {
   if (lines.moved.empty()) return;
   const std::string before = stem + "_initial.csv", after = stem + ".csv";
   data[folder / before] = blocks(lines.initial);
@@ -269,7 +292,144 @@ void shape_plot(std::ostream& gp, const std::filesystem::path& folder, const std
     body << "set view equal xyz\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nsplot "
          << quoted(before) << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, "
          << quoted(after) << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
-  both_formats(gp, folder, stem, body.str(), files);
+  SvgPanel panel;
+  panel.title = title;
+  panel.equal_scale = true;
+  if (lines.planar) {
+    panel.x_label = "x";
+    panel.y_label = "y";
+  } else {
+    panel.numbered = false;  // a projection: the numbers of no axis
+    panel.title += " (3D view)";
+  }
+  SvgCurve initial;
+  initial.colour = "#a0a0a0";
+  initial.width = 1.0;
+  initial.dashed = true;
+  panel.curves = svg_lines(lines.initial, lines.planar, initial);
+  for (SvgCurve& c : svg_lines(lines.moved, lines.planar, SvgCurve{}))
+    panel.curves.push_back(std::move(c));
+  pictures.push_back(Picture{stem, body.str(), {std::move(panel)}});
+}
+
+/// The numbers of a CSV line (empty or unreadable cells: NaN).
+std::vector<double> csv_numbers(const std::string& line) {
+  std::vector<double> out;
+  for (const std::string& cell : split_csv(line))
+    out.push_back(cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr));
+  return out;
+}
+
+/// Load factor against each tracked column (static), each tracked column against time
+/// (time histories and dynamics), from history.csv.
+void history_pictures(const std::filesystem::path& history, const std::filesystem::path& folder,
+                      std::map<std::filesystem::path, std::string>& data,
+                      std::vector<Picture>& pictures) {
+  std::ifstream in(history);
+  if (!in) return;
+  std::string header_line, line;
+  std::getline(in, header_line);
+  const std::vector<std::string> header = split_csv(header_line);
+  std::vector<std::string> first;
+  long rows = 0;
+  while (std::getline(in, line))
+    if (!line.empty() && rows++ == 0) first = split_csv(line);
+  if (rows == 0 || header.size() < 7) return;
+  const bool static_run = first.size() > 3 && !first[3].empty();
+  struct Curve {
+    std::string stem, title, x_label, y_label;
+    std::size_t x, y;  // 0-based columns
+  };
+  std::vector<Curve> curves;
+  if (static_run && header.size() == 7)
+    curves.push_back({"load_factor", "load factor against step", "step", "load factor", 0, 3});
+  for (std::size_t c = 7; c < header.size(); ++c) {
+    if (static_run)
+      curves.push_back({file_part(header[c]), "load factor against " + header[c], header[c],
+                        "load factor", c, 3});
+    else
+      curves.push_back(
+          {file_part(header[c]), header[c] + " against time", "time", header[c], 2, c});
+  }
+  // A long run is drawn from thinned copies of its curves (plot_thinning.hpp); a short one
+  // keeps every point (the thinner keeps all when there are few).
+  std::vector<CurveThinner> thinned(curves.size(), CurveThinner(rows, kMaxPlotPoints));
+  in.clear();
+  in.seekg(0);
+  std::getline(in, line);
+  long row = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<double> cells = csv_numbers(line);
+    auto cell = [&](std::size_t i) { return i < cells.size() ? cells[i] : std::nan(""); };
+    for (std::size_t k = 0; k < curves.size(); ++k)
+      thinned[k].add(row, cell(curves[k].x), cell(curves[k].y));
+    ++row;
+  }
+  const bool thin = rows > kMaxPlotPoints;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const Curve& c = curves[k];
+    const std::vector<std::pair<double, double>> points = thinned[k].points();
+    if (thin) {
+      std::ostringstream text;
+      text << std::setprecision(12);
+      for (const auto& [x, y] : points) text << x << ',' << y << '\n';
+      data[folder / (c.stem + "_points.csv")] = text.str();
+    }
+    std::ostringstream body;
+    body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label) << "\nset ylabel "
+         << label(c.y_label) << "\nplot ";
+    if (thin)
+      body << quoted(c.stem + "_points.csv") << " using 1:2";
+    else
+      body << quoted("../history.csv") << " skip 1 using " << c.x + 1 << ":" << c.y + 1;
+    body << (static_run ? " with linespoints linestyle 1\n" : " with lines linestyle 1\n");
+    SvgPanel panel;
+    panel.title = c.title;
+    panel.x_label = c.x_label;
+    panel.y_label = c.y_label;
+    SvgCurve curve;
+    curve.dots = static_run;
+    for (const auto& [x, y] : points) curve.points.push_back({x, y});
+    panel.curves.push_back(std::move(curve));
+    pictures.push_back(Picture{c.stem, body.str(), {std::move(panel)}});
+  }
+}
+
+/// The periods and the frequencies of the modes (modes.csv) as two bar charts.
+void modes_picture(const std::filesystem::path& modes, std::vector<Picture>& pictures) {
+  std::ifstream in(modes);
+  if (!in) return;
+  std::string line;
+  std::getline(in, line);  // mode,omega,frequency,period
+  SvgPanel periods, frequencies;
+  periods.title = "periods";
+  periods.x_label = frequencies.x_label = "mode";
+  periods.y_label = "period";
+  frequencies.title = "frequencies";
+  frequencies.y_label = "frequency";
+  long rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    ++rows;
+    const std::vector<double> v = csv_numbers(line);
+    if (v.size() < 4) continue;
+    periods.bars.emplace_back(v[0], v[3]);
+    frequencies.bars.emplace_back(v[0], v[2]);
+  }
+  if (rows == 0) return;
+  const std::string modes_data = quoted("../modes.csv");
+  std::ostringstream body;
+  body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
+          "set xtics 1\nset xrange [0.4:"
+       << rows + 0.6
+       << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
+          "set title 'periods'\nset ylabel 'period'\nplot "
+       << modes_data << " skip 1 using 1:4 with boxes linestyle 1\n"
+       << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << modes_data
+       << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
+          "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
+  pictures.push_back(Picture{"modes", body.str(), {std::move(periods), std::move(frequencies)}});
 }
 
 }  // namespace
@@ -287,102 +447,15 @@ std::filesystem::path find_gnuplot() {
   return {};
 }
 
-PlotOutcome write_plots(const std::filesystem::path& results_in,
+PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotFormats& formats,
                         const std::filesystem::path& gnuplot) {
   PlotOutcome outcome;
   const std::filesystem::path results = std::filesystem::absolute(results_in);
   const std::filesystem::path folder = results / "plots";
-  const std::filesystem::path history = results / "history.csv", modes = results / "modes.csv";
-  std::ostringstream gp;
-  gp << "# gnuplot script written by chord; run it again in this folder: gnuplot plots.gp\n"
-     << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { PNG = 'pngcairo' } else { PNG = 'png' }\n"
-     << "set datafile separator ','\nset grid\nset key off\n"
-     << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
-
   std::map<std::filesystem::path, std::string> data;  // data files gnuplot reads, by path
-  if (std::ifstream in(history); in) {
-    std::string header_line, line;
-    std::getline(in, header_line);
-    const std::vector<std::string> header = split_csv(header_line);
-    std::vector<std::string> first;
-    long rows = 0;
-    while (std::getline(in, line))
-      if (!line.empty() && rows++ == 0) first = split_csv(line);
-    if (rows > 0 && header.size() >= 7) {
-      const bool static_run = first.size() > 3 && !first[3].empty();
-      struct Curve {
-        std::string stem, title, x_label, y_label;
-        std::size_t x, y;  // 0-based columns
-      };
-      std::vector<Curve> curves;
-      if (static_run && header.size() == 7)
-        curves.push_back({"load_factor", "load factor against step", "step", "load factor", 0, 3});
-      for (std::size_t c = 7; c < header.size(); ++c) {
-        if (static_run)
-          curves.push_back({file_part(header[c]), "load factor against " + header[c], header[c],
-                            "load factor", c, 3});
-        else
-          curves.push_back(
-              {file_part(header[c]), header[c] + " against time", "time", header[c], 2, c});
-      }
-      // A long run is drawn from thinned copies of its curves (plot_thinning.hpp).
-      const bool thin = rows > kMaxPlotPoints;
-      if (thin) {
-        std::vector<CurveThinner> thinned(curves.size(), CurveThinner(rows, kMaxPlotPoints));
-        std::ifstream again(history);
-        std::getline(again, line);
-        long row = 0;
-        while (std::getline(again, line)) {
-          if (line.empty()) continue;
-          const std::vector<std::string> cells = split_csv(line);
-          auto cell = [&](std::size_t i) {
-            return i < cells.size() && !cells[i].empty() ? std::strtod(cells[i].c_str(), nullptr)
-                                                         : std::nan("");
-          };
-          for (std::size_t k = 0; k < curves.size(); ++k)
-            thinned[k].add(row, cell(curves[k].x), cell(curves[k].y));
-          ++row;
-        }
-        for (std::size_t k = 0; k < curves.size(); ++k) {
-          std::ostringstream text;
-          text << std::setprecision(12);
-          for (const auto& [x, y] : thinned[k].points()) text << x << ',' << y << '\n';
-          data[folder / (curves[k].stem + "_points.csv")] = text.str();
-        }
-      }
-      for (const Curve& c : curves) {
-        std::ostringstream body;
-        body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label)
-             << "\nset ylabel " << label(c.y_label) << "\nplot ";
-        if (thin)
-          body << quoted(c.stem + "_points.csv") << " using 1:2";
-        else
-          body << quoted("../history.csv") << " skip 1 using " << c.x + 1 << ":" << c.y + 1;
-        body << (static_run ? " with linespoints linestyle 1\n" : " with lines linestyle 1\n");
-        both_formats(gp, folder, c.stem, body.str(), outcome.files);
-      }
-    }
-  }
-  if (std::ifstream in(modes); in) {
-    std::string line;
-    long rows = -1;
-    while (std::getline(in, line))
-      if (!line.empty()) ++rows;
-    if (rows > 0) {
-      const std::string modes_data = quoted("../modes.csv");
-      std::ostringstream body;
-      body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
-              "set xtics 1\nset xrange [0.4:"
-           << rows + 0.6
-           << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
-              "set title 'periods'\nset ylabel 'period'\nplot "
-           << modes_data << " skip 1 using 1:4 with boxes linestyle 1\n"
-           << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << modes_data
-           << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
-              "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
-      both_formats(gp, folder, "modes", body.str(), outcome.files);
-    }
-  }
+  std::vector<Picture> pictures;
+  history_pictures(results / "history.csv", folder, data, pictures);
+  modes_picture(results / "modes.csv", pictures);
   // Shapes: the last written state of steps.pvd over the initial one; the first mode.
   if (const auto files = collection_files(results / "steps.pvd"); !files.empty()) {
     const DrawnLines lines = read_drawn_lines(results / files.back(), 0.0);
@@ -393,16 +466,16 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
       title << ", load factor " << lines.globals.at("load_factor");
     else if (lines.globals.count("time"))
       title << ", time " << lines.globals.at("time");
-    shape_plot(gp, folder, "deformed", lines, title.str(), data, outcome.files);
+    shape_picture(folder, "deformed", lines, title.str(), data, pictures);
   }
   if (const auto files = collection_files(results / "modes.pvd"); !files.empty()) {
     const DrawnLines lines = read_drawn_lines(results / files.front(), 0.1);
     std::ostringstream title;
     title << std::setprecision(6) << "mode 1";
     if (lines.globals.count("period")) title << ", period " << lines.globals.at("period");
-    shape_plot(gp, folder, "mode1", lines, title.str(), data, outcome.files);
+    shape_picture(folder, "mode1", lines, title.str(), data, pictures);
   }
-  if (outcome.files.empty()) {
+  if (pictures.empty()) {
     outcome.message =
         "nothing to plot in " + results.string() + " (no history.csv rows or modes.csv)";
     return outcome;
@@ -413,16 +486,40 @@ PlotOutcome write_plots(const std::filesystem::path& results_in,
     outcome.message = "cannot create " + folder.string() + ": " + ec.message();
     return outcome;
   }
+
+  // The SVGs, written here; the gnuplot script of the PNGs, always (to adjust and redraw).
+  if (formats.svg)
+    for (const Picture& p : pictures) {
+      const std::filesystem::path svg = folder / (p.stem + ".svg");
+      write_file_atomically(svg, svg_document(p.panels, kPlotWidth, kPlotHeight));
+      outcome.files.push_back(svg);
+    }
+  std::ostringstream gp;
+  gp << "# gnuplot script written by chord (the PNG plots); run it again in this folder: "
+        "gnuplot plots.gp\n"
+     << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { PNG = 'pngcairo' } else { PNG = 'png' }\n"
+     << "set datafile separator ','\nset grid\nset key off\n"
+     << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
+  for (const Picture& p : pictures) png_commands(gp, p.stem, p.gnuplot_body);
   for (const auto& [path, text] : data) write_file_atomically(path, text);
-  const std::filesystem::path script = folder / "plots.gp";
-  write_file_atomically(script, gp.str());
-  for (const auto& f : outcome.files) std::filesystem::remove(f, ec);
+  write_file_atomically(folder / "plots.gp", gp.str());
+  outcome.drawn = !outcome.files.empty();
+  if (!formats.png) return outcome;
+
+  if (gnuplot.empty()) {
+    outcome.message = "PNG plots skipped: gnuplot is not installed (Debian: gnuplot-nox)";
+    return outcome;
+  }
+  std::vector<std::filesystem::path> pngs;
+  for (const Picture& p : pictures) pngs.push_back(folder / (p.stem + ".png"));
+  for (const auto& f : pngs) std::filesystem::remove(f, ec);
   if (!run_gnuplot(gnuplot, folder, folder / "gnuplot.log", outcome.message)) return outcome;
-  for (const auto& f : outcome.files)
+  for (const auto& f : pngs)
     if (!std::filesystem::is_regular_file(f, ec) || std::filesystem::file_size(f, ec) == 0) {
       outcome.message = "gnuplot did not write " + f.string() + " (see plots/gnuplot.log)";
       return outcome;
     }
+  outcome.files.insert(outcome.files.end(), pngs.begin(), pngs.end());
   outcome.drawn = true;
   return outcome;
 }

@@ -1,16 +1,16 @@
 #include <algorithm>
+#include <chord/app/crash_guard.hpp>
 #include <chord/app/eigen_output.hpp>
+#include <chord/app/mass_check.hpp>
 #include <chord/app/model_builder.hpp>
 #include <chord/app/plots.hpp>
+#include <chord/app/results_lock.hpp>
 #include <chord/app/results_observer.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_report.hpp>
 #include <chord/app/run_settings.hpp>
 #include <chord/core/static_analysis.hpp>
 #include <chord/core/time_history.hpp>
-#include <chord/app/crash_guard.hpp>
-#include <chord/app/mass_check.hpp>
-#include <chord/app/results_lock.hpp>
 #include <chord/version.hpp>
 #include <chrono>
 #include <fstream>
@@ -42,7 +42,7 @@ void write_plots_and_report(const std::string& file, const RunSettings& settings
                             ResultsWriter& results, const RunSummary& summary,
                             const std::map<std::string, int>& at_start);
 
-/// After a run: plots (when gnuplot is installed), the run report, and where to look.
+/// After a run: plots, the run report, and where to look.
 void look_at_results(const std::string& file, const RunSettings& settings, ResultsWriter& results,
                      const RunSummary& summary, const std::map<std::string, int>& at_start) {
   try {
@@ -60,20 +60,16 @@ void write_plots_and_report(const std::string& file, const RunSettings& settings
   ReportInputs report{file, settings.type, at_start, ""};
   const std::filesystem::path& directory = results.directory();
   if (settings.output.plots) {
-    const std::filesystem::path gnuplot = find_gnuplot();
-    if (gnuplot.empty()) {
-      report.plots_note = "Plots skipped: gnuplot is not installed.";
-      results.log_file_only("plots skipped: gnuplot is not installed (Debian: gnuplot-nox)");
-    } else {
-      const PlotOutcome outcome = write_plots(directory, gnuplot);
-      if (outcome.drawn) {
-        results.log("plots: " + std::to_string(outcome.files.size() / 2) +
-                    " PNG and SVG pairs in " + (directory / "plots").string() + ", e.g. " +
-                    (directory / "plots" / outcome.files.front().filename()).string());
-      } else {
-        report.plots_note = "No plots: " + outcome.message + ".";
-        results.log_file_only("plots: " + outcome.message);
-      }
+    const PlotFormats formats{settings.output.plot_svg, settings.output.plot_png};
+    const PlotOutcome outcome =
+        write_plots(directory, formats, formats.png ? find_gnuplot() : std::filesystem::path());
+    if (outcome.drawn)
+      results.log("plots: " + std::to_string(outcome.files.size()) + " in " +
+                  (directory / "plots").string() + ", e.g. " +
+                  (directory / "plots" / outcome.files.front().filename()).string());
+    if (!outcome.message.empty()) {
+      report.plots_note = (outcome.drawn ? "" : "No plots: ") + outcome.message + ".";
+      results.log_file_only("plots: " + outcome.message);
     }
   }
   std::error_code ec;

@@ -1,8 +1,9 @@
 #include <algorithm>
-#include <chord/app/run_report.hpp>
 #include <chord/app/output_file.hpp>
+#include <chord/app/run_report.hpp>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -53,15 +54,18 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   md << "\n";
 
   md << "## Plots\n\n";
-  std::vector<std::filesystem::path> pngs;
+  // Each picture once: its SVG (chord's own, any browser shows it), else its PNG.
+  std::map<std::string, std::filesystem::path> pictures;
   std::error_code ec;
   if (std::filesystem::is_directory(directory / "plots", ec))
-    for (const auto& e : std::filesystem::directory_iterator(directory / "plots", ec))
-      if (e.path().extension() == ".png") pngs.push_back(e.path());
-  std::sort(pngs.begin(), pngs.end());
+    for (const auto& e : std::filesystem::directory_iterator(directory / "plots", ec)) {
+      const std::string extension = e.path().extension().string();
+      if (extension == ".svg" || (extension == ".png" && !pictures.count(e.path().stem().string())))
+        pictures[e.path().stem().string()] = e.path();
+    }
   if (!in.plots_note.empty()) md << in.plots_note << "\n\n";
-  for (const auto& p : pngs)
-    md << "![" << p.stem().string() << "](plots/" << p.filename().string() << ")\n\n";
+  for (const auto& [stem, p] : pictures)
+    md << "![" << stem << "](plots/" << p.filename().string() << ")\n\n";
 
   md << "## ParaView\n\n";
   bool any_vtk = false;

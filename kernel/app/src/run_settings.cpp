@@ -113,8 +113,12 @@ const ParamSchema& output_schema() {
                "segments of the polyline drawing each beam along its deflected shape")
         .range(1, 100);
     s.optional("plots", ParamType::boolean, "true",
-               "PNG and SVG plots of the tracked quantities (and modes) in plots/ at the end "
-               "of the run, when gnuplot is installed (as `chord plot`)");
+               "plots of the tracked quantities (and modes, shapes) in plots/ at the end of "
+               "the run, in plot_formats");
+    s.optional_no_default("plot_formats", ParamType::any,
+                          "formats of the plots, a list of svg (written by chord) and png "
+                          "(drawn by gnuplot, when installed; 8-25 ms a picture) (default "
+                          "[svg])");
     s.optional("report", ParamType::boolean, "true",
                "report.md at the end of the run: run file, summary, plots, warnings");
     return s;
@@ -320,6 +324,25 @@ SolutionSettings read_solution(const Value& v) {
   return s;
 }
 
+/// output.plot_formats: svg, png or a list of them.
+void read_plot_formats(const Value& v, OutputSettings& out) {
+  const std::vector<Value> one{v};
+  const std::vector<Value>& items = v.is_sequence() ? v.items() : one;
+  if (items.empty() || (!v.is_sequence() && !v.is_scalar()))
+    throw InputError(v.mark(), "output.plot_formats", "expected svg, png or a list of them");
+  out.plot_svg = out.plot_png = false;
+  for (const Value& item : items) {
+    const std::string format = item.is_scalar() ? item.text() : std::string();
+    if (format == "svg")
+      out.plot_svg = true;
+    else if (format == "png")
+      out.plot_png = true;
+    else
+      throw InputError(item.mark(), "output.plot_formats",
+                       "unknown plot format " + item.render() + " (expected svg or png)");
+  }
+}
+
 OutputSettings read_output(const Value* v, const Model& model, const std::string& type) {
   OutputSettings out;
   if (!v || v->is_null()) return out;
@@ -333,6 +356,7 @@ OutputSettings read_output(const Value* v, const Model& model, const std::string
   out.vtk_every = p.has("vtk_every") ? static_cast<int>(p.integer("vtk_every")) : 0;
   out.vtk_segments = static_cast<int>(p.integer("vtk_segments"));
   out.plots = p.boolean("plots");
+  if (p.has("plot_formats")) read_plot_formats(p.value("plot_formats"), out);
   out.report = p.boolean("report");
   if (p.has("track")) {
     const Value& list = p.value("track");

@@ -19,11 +19,13 @@ struct OutputSettings {
   std::string directory;  ///< empty: results/<run file stem>
   int every = 1;
   std::vector<Track> track;
-  bool vtk = true;       ///< ParaView files: steps.pvd (modes.pvd) and vtk/*.vtu
-  int vtk_every = 0;     ///< write every n-th converged step to VTK; 0: as `every`
-  int vtk_segments = 8;  ///< polyline segments per element drawn along its deflected shape
-  bool plots = true;     ///< PNG/SVG plots (gnuplot, when installed) at the end of the run
-  bool report = true;    ///< report.md at the end of the run
+  bool vtk = true;        ///< ParaView files: steps.pvd (modes.pvd) and vtk/*.vtu
+  int vtk_every = 0;      ///< write every n-th converged step to VTK; 0: as `every`
+  int vtk_segments = 8;   ///< polyline segments per element drawn along its deflected shape
+  bool plots = true;      ///< plots at the end of the run (plots.hpp)
+  bool plot_svg = true;   ///< output.plot_formats: SVG, written by chord
+  bool plot_png = false;  ///< PNG, drawn by gnuplot when installed
+  bool report = true;     ///< report.md at the end of the run
 };
 
 /// Size limits, checked when the run file is read (docs/robustness.md): a run file asking for
