@@ -28,6 +28,18 @@ endforeach()
 target_compile_definitions(chord_integration_tests PRIVATE
   CHORD_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad_plugins")
 
+# A user's plugin in two versions, for the plugin index (test_plugin_index.cpp).
+foreach(version 1 2)
+  add_library(chord_index_plugin_${version} MODULE index_plugins.cpp)
+  target_link_libraries(chord_index_plugin_${version} PRIVATE chord_sdk)
+  target_compile_definitions(chord_index_plugin_${version} PRIVATE INDEX_PLUGIN_VERSION=${version})
+  set_target_properties(chord_index_plugin_${version} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                        "${CMAKE_CURRENT_BINARY_DIR}/index_plugins" CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(chord_integration_tests chord_index_plugin_${version})
+endforeach()
+target_compile_definitions(chord_integration_tests PRIVATE
+  CHORD_INDEX_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/index_plugins")
+
 # Integrators swapped by name in a run file on the INSTALLED chord (no rebuild).
 add_test(NAME integration.integrator_swap_installed
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integrator_swap_test.sh ${PROJECT_BINARY_DIR}

@@ -43,6 +43,12 @@ void Registry::add(RegistryEntry entry) {
     throw PluginError("the " + entry.kind_name() + " name '" + entry.name +
                       "' is registered twice: by " + it->second.library + " and by " +
                       (entry.library.empty() ? "<built in>" : entry.library));
+  if (source_)
+    if (const std::string other = source_->provider(entry.kind, entry.object_kind, entry.name);
+        !other.empty() && other != entry.library)
+      throw PluginError("the " + entry.kind_name() + " name '" + entry.name +
+                        "' is registered twice: by " + other + " and by " +
+                        (entry.library.empty() ? "<built in>" : entry.library));
   entries_.emplace(key, std::move(entry));
 }
 
@@ -117,8 +123,11 @@ void Registry::declare_default(PluginKind kind, const std::string& name) {
 }
 
 const RegistryEntry* Registry::default_of(PluginKind kind) const {
-  for (const auto& [key, e] : entries_)
-    if (e.kind == kind && e.is_default) return &e;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    for (const auto& [key, e] : entries_)
+      if (e.kind == kind && e.is_default) return &e;
+    if (attempt == 0 && !(source_ && source_->provide_default(kind))) break;
+  }
   return nullptr;
 }
 
@@ -129,12 +138,17 @@ void Registry::add_solver(std::string name, std::string description, ParamSchema
 }
 
 const RegistryEntry* Registry::find(PluginKind kind, const std::string& name) const {
-  auto it = entries_.find(std::make_tuple(static_cast<int>(kind), std::string(), name));
+  const auto key = std::make_tuple(static_cast<int>(kind), std::string(), name);
+  auto it = entries_.find(key);
+  if (it == entries_.end() && source_ && source_->provide(kind, {}, name)) it = entries_.find(key);
   return it == entries_.end() ? nullptr : &it->second;
 }
 
 const RegistryEntry* Registry::find_object(const std::string& kind, const std::string& name) const {
-  auto it = entries_.find(std::make_tuple(static_cast<int>(PluginKind::object), kind, name));
+  const auto key = std::make_tuple(static_cast<int>(PluginKind::object), kind, name);
+  auto it = entries_.find(key);
+  if (it == entries_.end() && source_ && source_->provide(PluginKind::object, kind, name))
+    it = entries_.find(key);
   return it == entries_.end() ? nullptr : &it->second;
 }
 
@@ -159,6 +173,7 @@ const RegistryEntry* Registry::find_kind(const std::string& kind, const std::str
 std::vector<std::string> Registry::names(const std::string& kind) const {
   PluginKind k{};
   if (kernel_kind(kind, k)) return names(k);
+  provide_all();
   std::vector<std::string> out;
   for (const auto& [key, e] : entries_)
     if (e.kind == PluginKind::object && e.object_kind == kind) out.push_back(e.name);
@@ -166,6 +181,7 @@ std::vector<std::string> Registry::names(const std::string& kind) const {
 }
 
 std::vector<std::string> Registry::object_kinds() const {
+  provide_all();
   std::vector<std::string> out;
   for (const auto& [key, e] : entries_)
     if (e.kind == PluginKind::object &&
@@ -175,19 +191,28 @@ std::vector<std::string> Registry::object_kinds() const {
 }
 
 std::vector<const RegistryEntry*> Registry::find_all(const std::string& name) const {
+  provide_all();
   std::vector<const RegistryEntry*> out;
   for (const auto& [key, e] : entries_)
     if (e.name == name) out.push_back(&e);
   return out;
 }
 
+std::vector<const RegistryEntry*> Registry::registered() const {
+  std::vector<const RegistryEntry*> out;
+  for (const auto& [key, e] : entries_) out.push_back(&e);
+  return out;
+}
+
 std::vector<const RegistryEntry*> Registry::entries() const {
+  provide_all();
   std::vector<const RegistryEntry*> out;
   for (const auto& [key, e] : entries_) out.push_back(&e);
   return out;
 }
 
 std::vector<std::string> Registry::names(PluginKind kind) const {
+  provide_all();
   std::vector<std::string> out;
   for (const auto& [key, e] : entries_)
     if (e.kind == kind) out.push_back(e.name);

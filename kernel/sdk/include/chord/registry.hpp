@@ -63,6 +63,26 @@ struct RegistryEntry {
   std::string kind_name() const;
 };
 
+class Registry;
+
+/// Where names not registered yet come from: a loader's index of the plugin libraries it
+/// has not loaded (the app's plugin index). The registry asks it when a lookup misses and
+/// before it lists names; it loads the library, which registers its names as usual.
+class RegistrySource {
+ public:
+  virtual ~RegistrySource() = default;
+  /// Load the library that provides the name; false when none does.
+  virtual bool provide(PluginKind kind, const std::string& object_kind,
+                       const std::string& name) = 0;
+  /// Load the library that declared the default of `kind`; false when none did.
+  virtual bool provide_default(PluginKind kind) = 0;
+  /// Load every library not loaded yet.
+  virtual void provide_all() = 0;
+  /// The library not loaded yet that provides the name; empty when none.
+  virtual std::string provider(PluginKind kind, const std::string& object_kind,
+                               const std::string& name) const = 0;
+};
+
 class Registry {
  public:
   void add_element(std::string name, std::string description, ElementShape shape,
@@ -113,12 +133,22 @@ class Registry {
 
   /// Set by the loader while a library registers; stamped on the entries it adds.
   void set_current_library(std::string path) { current_library_ = std::move(path); }
+  /// Names not registered yet are asked of `source` (nullptr: none); it outlives the registry.
+  /// The lookups above then load libraries: a registry with a source is not to be used by
+  /// two threads at once.
+  void set_source(RegistrySource* source) { source_ = source; }
+  /// The entries registered so far, without asking the source.
+  std::vector<const RegistryEntry*> registered() const;
 
  private:
   void add(RegistryEntry entry);
+  void provide_all() const {
+    if (source_) source_->provide_all();
+  }
   /// (kind, object kind, name)
   std::map<std::tuple<int, std::string, std::string>, RegistryEntry> entries_;
   std::string current_library_;
+  RegistrySource* source_ = nullptr;
 };
 
 }  // namespace chord

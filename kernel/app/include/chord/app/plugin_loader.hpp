@@ -4,6 +4,7 @@
 /// The PluginLibraries object must outlive the Registry and every object created through
 /// it (their code lives in the libraries).
 
+#include <chord/app/plugin_index.hpp>
 #include <chord/registry.hpp>
 #include <filesystem>
 #include <memory>
@@ -23,7 +24,9 @@ class PluginLibraries {
   /// missing, is not a chord plugin, was built for another ABI version, or registers a
   /// name already taken. Loading the same file twice is a no-op.
   void load_file(const std::filesystem::path& path, Registry& registry);
-  /// Load every shared library (*.so) in a folder, in name order.
+  /// Every shared library (*.so) in a folder, in name order. With a valid index of the
+  /// folder (plugin_index.hpp) a library is loaded only when the registry is asked for one of
+  /// its names (or to list them all); without one the folder is loaded whole and indexed.
   void load_folder(const std::filesystem::path& folder, Registry& registry);
   /// A file or a folder.
   void load(const std::filesystem::path& path, Registry& registry);
@@ -34,6 +37,9 @@ class PluginLibraries {
   static std::filesystem::path builtin_folder();
 
  private:
+  void index_folder(const std::filesystem::path& folder, const std::vector<IndexedLibrary>& now,
+                    const Registry& registry);
+  void defer_folder(const PluginIndex& index, Registry& registry);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
