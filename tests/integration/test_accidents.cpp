@@ -288,7 +288,8 @@ TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
   std::string text = read_text(source_path("configs/dynamic/cantilever_tip_mass.yaml"));
   text = replaced(text, "- {end: 9.0, steps: 1000}", "- {end: 9.0, steps: 40000}");
   text = text.substr(0, text.find("\noutput:") + 1) +
-         "output:\n  vtk: false\n  report: false\n  track:\n    - {node: 2, dof: uy}\n";
+         "output:\n  vtk: false\n  report: false\n  plot_formats: [svg, png]\n  track:\n"
+         "    - {node: 2, dof: uy}\n";
   const std::string file = write_file("accident_thin.yaml", text);
   const std::string out = output_path("accident_thin");
   fs::remove_all(out);
@@ -313,6 +314,10 @@ TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
   }
   EXPECT_DOUBLE_EQ(thin_lo, lo);
   EXPECT_DOUBLE_EQ(thin_hi, hi);
+  // chord's SVG is drawn from the same thinned points (a move and a line to each).
+  const std::string svg = read_text(out + "/plots/node2.uy.svg");
+  const std::string curve = svg.substr(svg.rfind("<path d=\"M"));
+  EXPECT_EQ(std::count(curve.begin(), curve.begin() + curve.find('"', 9), 'L'), kept - 1);
   EXPECT_LT(fs::file_size(out + "/plots/node2.uy.svg"), 1'000'000u);
 }
 

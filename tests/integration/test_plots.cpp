@@ -77,12 +77,10 @@ TEST(Plots, StaticRunDrawsLoadFactorAgainstEachTrackedQuantity) {
   const std::string history = read_text(dir + "/history.csv");
   EXPECT_EQ(std::count(curve.begin(), curve.begin() + curve.find('"', 9), 'L'),
             std::count(history.begin(), history.end(), '\n') - 2);
-  // The script of the PNGs is there to redraw them: node3.uy is history.csv column 8, drawn
-  // against the load factor (column 4).
-  EXPECT_NE(read_text(dir + "/plots/plots.gp").find("using 8:4"), std::string::npos);
   // The deformed shape is drawn from the last state's lines: 5 elements of 9 points each.
-  const std::string shape = read_text(dir + "/plots/deformed.csv");
-  EXPECT_EQ(std::count(shape.begin(), shape.end(), '\n'), 5 * (9 + 2));
+  const std::string deformed = read_text(dir + "/plots/deformed.svg");
+  EXPECT_EQ(std::count(deformed.begin(), deformed.end(), 'L'), 2 * 5 * 8) << deformed;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plots/plots.gp"));  // the PNGs' script
   const std::string report = read_text(dir + "/report.md");
   EXPECT_NE(report.find("![node3.uy](plots/node3.uy.svg)"), std::string::npos) << report;
   EXPECT_NE(report.find("![deformed](plots/deformed.svg)"), std::string::npos) << report;
@@ -100,6 +98,12 @@ TEST(Plots, PngWhenAskedDrawnByGnuplot) {
     expect_png_plot(dir + "/plots/" + name + ".png");
     expect_svg_plot(dir + "/plots/" + name + ".svg");
   }
+  // The script of the PNGs is kept to redraw them: node3.uy is history.csv column 8, drawn
+  // against the load factor (column 4).
+  EXPECT_NE(read_text(dir + "/plots/plots.gp").find("using 8:4"), std::string::npos);
+  // The deformed shape is drawn from the last state's lines: 5 elements of 9 points each.
+  const std::string shape = read_text(dir + "/plots/deformed.csv");
+  EXPECT_EQ(std::count(shape.begin(), shape.end(), '\n'), 5 * (9 + 2));
   // Each picture once in the report, as its SVG.
   const std::string report = read_text(dir + "/report.md");
   EXPECT_NE(report.find("![node3.uy](plots/node3.uy.svg)"), std::string::npos) << report;
@@ -130,7 +134,6 @@ TEST(Plots, DynamicRunDrawsTrackedQuantitiesAgainstTime) {
   expect_svg_plot(dir + "/plots/velocity.node2.uy.svg");
   EXPECT_NE(read_text(dir + "/plots/velocity.node2.uy.svg").find(">time</text>"),
             std::string::npos);
-  EXPECT_NE(read_text(dir + "/plots/plots.gp").find("set xlabel 'time'"), std::string::npos);
 }
 
 TEST(Plots, PlotCommandDrawsTheModesOfAnEigenRun) {

@@ -1,4 +1,5 @@
 #include <fcntl.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -6,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <utility>
+#include <vector>
 
 namespace chord {
 
@@ -46,21 +48,42 @@ void OutputFile::write(const std::string& bytes) {
   }
 }
 
-void OutputFile::close() {
+void OutputFile::write(std::initializer_list<std::string_view> parts) {
+  if (fd_ < 0) throw OutputError(write_failure(path_, EBADF));
+  std::vector<iovec> pieces;
+  for (std::string_view p : parts)
+    if (!p.empty()) pieces.push_back(iovec{const_cast<char*>(p.data()), p.size()});
+  std::size_t first = 0;
+  while (first < pieces.size()) {
+    const ssize_t n = ::writev(fd_, pieces.data() + first, static_cast<int>(pieces.size() - first));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw OutputError(write_failure(path_, n < 0 ? errno : ENOSPC));
+    // A short write: drop what went, go on from the rest.
+    auto done = static_cast<std::size_t>(n);
+    while (first < pieces.size() && done >= pieces[first].iov_len) done -= pieces[first++].iov_len;
+    if (first < pieces.size()) {
+      pieces[first].iov_base = static_cast<char*>(pieces[first].iov_base) + done;
+      pieces[first].iov_len -= done;
+    }
+  }
+}
+
+void OutputFile::close(bool sync) {
   if (fd_ < 0) return;
   const int fd = std::exchange(fd_, -1);
-  const bool synced = ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: no fsync (a pipe)
+  const bool synced = !sync || ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: a pipe
   const int err = errno;
   if (::close(fd) != 0 && synced) throw OutputError(write_failure(path_, errno));
   if (!synced) throw OutputError(write_failure(path_, err));
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+void write_file_atomically(const std::filesystem::path& path, const std::string& text,
+                           Durability durability) {
   const std::filesystem::path tmp = path.string() + ".tmp";
   try {
     OutputFile out(tmp, OutputFile::Mode::truncate);
     out.write(text);
-    out.close();
+    out.close(durability == Durability::synced);
   } catch (const OutputError&) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);  // no half-written temporary left behind

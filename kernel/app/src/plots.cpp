@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <chord/app/output_file.hpp>
 #include <chord/app/plot_thinning.hpp>
 #include <chord/app/plots.hpp>
@@ -276,12 +277,14 @@ std::vector<SvgCurve> svg_lines(const std::vector<std::vector<std::array<double,
 /// The initial (grey, dashed) and the moved shape of a .vtu.
 void shape_picture(const std::filesystem::path& folder, const std::string& stem,
                    const DrawnLines& lines, const std::string& title,
-                   std::map<std::filesystem::path, std::string>& data,
+                   std::map<std::filesystem::path, std::string>* data,
                    std::vector<Picture>& pictures) {
   if (lines.moved.empty()) return;
   const std::string before = stem + "_initial.csv", after = stem + ".csv";
-  data[folder / before] = blocks(lines.initial);
-  data[folder / after] = blocks(lines.moved);
+  if (data) {  // gnuplot's data (PNG)
+    (*data)[folder / before] = blocks(lines.initial);
+    (*data)[folder / after] = blocks(lines.moved);
+  }
   std::ostringstream body;
   body << "set title " << label(title) << "\n";
   if (lines.planar)
@@ -312,18 +315,25 @@ void shape_picture(const std::filesystem::path& folder, const std::string& stem,
   pictures.push_back(Picture{stem, body.str(), {std::move(panel)}});
 }
 
-/// The numbers of a CSV line (empty or unreadable cells: NaN).
-std::vector<double> csv_numbers(const std::string& line) {
-  std::vector<double> out;
-  for (const std::string& cell : split_csv(line))
-    out.push_back(cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr));
-  return out;
+/// The numbers of a CSV line into `out` (empty or unreadable cells: NaN).
+void csv_numbers(const std::string& line, std::vector<double>& out) {
+  out.clear();
+  const char* at = line.data();
+  const char* const end = at + line.size();
+  while (true) {
+    const char* comma = std::find(at, end, ',');
+    double v = std::nan("");
+    if (comma > at && std::from_chars(at, comma, v).ec != std::errc()) v = std::nan("");
+    out.push_back(v);
+    if (comma == end) break;
+    at = comma + 1;
+  }
 }
 
 /// Load factor against each tracked column (static), each tracked column against time
 /// (time histories and dynamics), from history.csv.
 void history_pictures(const std::filesystem::path& history, const std::filesystem::path& folder,
-                      std::map<std::filesystem::path, std::string>& data,
+                      std::map<std::filesystem::path, std::string>* data,
                       std::vector<Picture>& pictures) {
   std::ifstream in(history);
   if (!in) return;
@@ -358,9 +368,10 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
   in.seekg(0);
   std::getline(in, line);
   long row = 0;
+  std::vector<double> cells;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<double> cells = csv_numbers(line);
+    csv_numbers(line, cells);
     auto cell = [&](std::size_t i) { return i < cells.size() ? cells[i] : std::nan(""); };
     for (std::size_t k = 0; k < curves.size(); ++k)
       thinned[k].add(row, cell(curves[k].x), cell(curves[k].y));
@@ -370,11 +381,11 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const Curve& c = curves[k];
     const std::vector<std::pair<double, double>> points = thinned[k].points();
-    if (thin) {
+    if (thin && data) {
       std::ostringstream text;
       text << std::setprecision(12);
       for (const auto& [x, y] : points) text << x << ',' << y << '\n';
-      data[folder / (c.stem + "_points.csv")] = text.str();
+      (*data)[folder / (c.stem + "_points.csv")] = text.str();
     }
     std::ostringstream body;
     body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label) << "\nset ylabel "
@@ -412,7 +423,8 @@ void modes_picture(const std::filesystem::path& modes, std::vector<Picture>& pic
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     ++rows;
-    const std::vector<double> v = csv_numbers(line);
+    std::vector<double> v;
+    csv_numbers(line, v);
     if (v.size() < 4) continue;
     periods.bars.emplace_back(v[0], v[3]);
     frequencies.bars.emplace_back(v[0], v[2]);
@@ -452,7 +464,8 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
   PlotOutcome outcome;
   const std::filesystem::path results = std::filesystem::absolute(results_in);
   const std::filesystem::path folder = results / "plots";
-  std::map<std::filesystem::path, std::string> data;  // data files gnuplot reads, by path
+  std::map<std::filesystem::path, std::string> gnuplot_data;  // files gnuplot reads, by path
+  std::map<std::filesystem::path, std::string>* data = formats.png ? &gnuplot_data : nullptr;
   std::vector<Picture> pictures;
   history_pictures(results / "history.csv", folder, data, pictures);
   modes_picture(results / "modes.csv", pictures);
@@ -487,13 +500,18 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
     return outcome;
   }
 
-  // The SVGs, written here; the gnuplot script of the PNGs, always (to adjust and redraw).
+  // Pictures are drawn again from the results (`chord plot`): no fsync.
   if (formats.svg)
     for (const Picture& p : pictures) {
       const std::filesystem::path svg = folder / (p.stem + ".svg");
-      write_file_atomically(svg, svg_document(p.panels, kPlotWidth, kPlotHeight));
+      write_file_atomically(svg, svg_document(p.panels, kPlotWidth, kPlotHeight),
+                            Durability::unsynced);
       outcome.files.push_back(svg);
     }
+  outcome.drawn = !outcome.files.empty();
+  if (!formats.png) return outcome;
+
+  // The PNGs: gnuplot's script and its data, kept to adjust and redraw by hand.
   std::ostringstream gp;
   gp << "# gnuplot script written by chord (the PNG plots); run it again in this folder: "
         "gnuplot plots.gp\n"
@@ -501,11 +519,9 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
      << "set datafile separator ','\nset grid\nset key off\n"
      << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
   for (const Picture& p : pictures) png_commands(gp, p.stem, p.gnuplot_body);
-  for (const auto& [path, text] : data) write_file_atomically(path, text);
-  write_file_atomically(folder / "plots.gp", gp.str());
-  outcome.drawn = !outcome.files.empty();
-  if (!formats.png) return outcome;
-
+  for (const auto& [path, text] : gnuplot_data)
+    write_file_atomically(path, text, Durability::unsynced);
+  write_file_atomically(folder / "plots.gp", gp.str(), Durability::unsynced);
   if (gnuplot.empty()) {
     outcome.message = "PNG plots skipped: gnuplot is not installed (Debian: gnuplot-nox)";
     return outcome;

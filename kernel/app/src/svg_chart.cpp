@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <chord/app/svg_chart.hpp>
 #include <cmath>
 #include <cstdio>
@@ -33,11 +34,20 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
-/// A pixel coordinate with two decimals (enough at 800 pixels).
+/// A pixel coordinate with one decimal (enough at 800 pixels), formatted by hand: a chart
+/// has thousands of them, and snprintf costs more than the rest of the chart.
 void coordinate(std::string& out, double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", v);
-  out += text;
+  if (!(std::abs(v) < 1e9)) v = 0.0;  // off any picture (or NaN): never reached by the data
+  long tenths = std::lround(v * 10.0);
+  if (tenths < 0) {
+    out += '-';
+    tenths = -tenths;
+  }
+  char text[24];
+  auto [end, ec] = std::to_chars(text, text + sizeof text, tenths / 10);
+  *end++ = '.';
+  *end++ = static_cast<char>('0' + tenths % 10);
+  out.append(text, end);
 }
 
 /// A tick's number: as many decimals as the step needs, no "-0".

@@ -1,5 +1,6 @@
 #include <bit>
 #include <cerrno>
+#include <charconv>
 #include <chord/app/output_file.hpp>
 #include <chord/app/vtk_output.hpp>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace chord {
 namespace {
@@ -22,10 +24,35 @@ constexpr int kPolyLine = 4;  // VTK_POLY_LINE
 std::string number(double x) {
   if (std::isnan(x)) return "nan";
   if (!std::isfinite(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);  // = ostream setprecision(12)
-  return buffer;
+  char buffer[32];  // = printf %.12g = ostream setprecision(12), by the standard
+  return std::string(
+      buffer, std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 12).ptr);
 }
+
+/// Text written like an ostream, without one: an ostringstream per file and its locale-aware
+/// insertions cost more than the file's own numbers.
+struct Text {
+  std::string s;
+  Text& operator<<(const char* t) {
+    s += t;
+    return *this;
+  }
+  Text& operator<<(const std::string& t) {
+    s += t;
+    return *this;
+  }
+  Text& operator<<(char c) {
+    s += c;
+    return *this;
+  }
+  template <class I>
+  requires std::is_integral_v<I> Text& operator<<(I v) {
+    char b[24];
+    const char* end = std::to_chars(b, b + sizeof b, v).ptr;
+    s.append(b, static_cast<std::size_t>(end - b));
+    return *this;
+  }
+};
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -99,7 +126,7 @@ class AppendedData {
 };
 
 /// A DataArray element pointing into the appended data.
-void write_array(std::ostream& os, const char* type, const std::string& name, int components,
+void write_array(Text& os, const char* type, const std::string& name, int components,
                  std::size_t offset) {
   os << "        <DataArray type=\"" << type << "\"";
   if (!name.empty()) os << " Name=\"" << xml_escape(name) << "\"";
@@ -107,7 +134,7 @@ void write_array(std::ostream& os, const char* type, const std::string& name, in
   os << " format=\"appended\" offset=\"" << offset << "\"/>\n";
 }
 
-void write_vectors(std::ostream& os, AppendedData& data, const char* name,
+void write_vectors(Text& os, AppendedData& data, const char* name,
                    const std::vector<DrawnPoint>& points, Eigen::Vector3d DrawnPoint::*field) {
   std::vector<double> values;
   values.reserve(3 * points.size());
@@ -119,16 +146,22 @@ void write_vectors(std::ostream& os, AppendedData& data, const char* name,
 }
 
 /// A VTK XML String array: each string as its character codes followed by 0.
-void write_strings(std::ostream& os, const std::string& indent, const char* name,
+void write_strings(Text& os, const std::string& indent, const char* name,
                    const std::vector<std::string>& values) {
   os << indent << "<DataArray type=\"String\" Name=\"" << name << "\" NumberOfTuples=\""
      << values.size() << "\" format=\"ascii\">\n"
      << indent << "  ";
+  std::string codes;  // formatted here: an ostream insertion per character costs more
+  codes.reserve(values.size() * 40);
   for (const std::string& s : values) {
-    for (unsigned char c : s) os << static_cast<int>(c) << ' ';
-    os << "0 ";
+    for (unsigned char c : s) {
+      char text[4];
+      codes.append(text, std::to_chars(text, text + sizeof text, static_cast<int>(c)).ptr);
+      codes += ' ';
+    }
+    codes += "0 ";
   }
-  os << '\n' << indent << "</DataArray>\n";
+  os << codes << '\n' << indent << "</DataArray>\n";
 }
 
 }  // namespace
@@ -268,7 +301,8 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
   {
     // Binary (appended raw) arrays: no number formatting, a third of the ASCII size.
     // The field data (a few globals) and the element type strings stay ASCII.
-    std::ostringstream os;
+    Text os;
+    os.s.reserve(4096);
     AppendedData data(appended_);
     os << "<?xml version=\"1.0\"?>\n"
        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
@@ -324,9 +358,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
     os << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
        << "  <AppendedData encoding=\"raw\">\n   _";
     OutputFile out(path, OutputFile::Mode::truncate);
-    out.write(os.str());
-    out.write(data.bytes());
-    out.write("\n  </AppendedData>\n</VTKFile>\n");
+    out.write({os.s, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
   }
   // The new entry goes over the closing tags, which follow it again: the collection is a
   // complete file after every state.

@@ -5,8 +5,10 @@
 /// reason, never a truncated file under status "completed".
 
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace chord {
 
@@ -49,16 +51,25 @@ class OutputFile {
   const std::filesystem::path& path() const { return path_; }
   /// All of `bytes`, or OutputError naming the file and the reason.
   void write(const std::string& bytes);
-  /// Flush to the disk (fsync) and close; OutputError when that fails.
-  void close();
+  /// The parts one after the other, in one system call when it can.
+  void write(std::initializer_list<std::string_view> parts);
+  /// Flush to the disk (fsync; not when `sync` is false) and close; OutputError when that
+  /// fails.
+  void close(bool sync = true);
 
  private:
   std::filesystem::path path_;
   int fd_ = -1;
 };
 
+/// Whether a file is flushed to the disk before it replaces the old one: the results are
+/// (summary.json, checkpoints); what can be drawn again from them is not (plots, report.md:
+/// an fsync costs about 0.2 ms of CPU here, more than writing such a file).
+enum class Durability { synced, unsynced };
+
 /// Write `text` to `path` atomically: a temporary file beside it, every write checked,
 /// then renamed over `path` (OutputError naming the file on any failure).
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+void write_file_atomically(const std::filesystem::path& path, const std::string& text,
+                           Durability durability = Durability::synced);
 
 }  // namespace chord
