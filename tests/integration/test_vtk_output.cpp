@@ -96,12 +96,12 @@ TEST(VtkOutput, VtkReaderReadsTheFilesBackEqualToTheHistory) {
 TEST(VtkOutput, DynamicFilesCarryVelocitiesAndAccelerations) {
   const std::string dir =
       run_config(source_path("configs/dynamic/cantilever_tip_mass.yaml"), "vtk_dynamic");
-  // 1000 steps of known length: without vtk_every every 2nd step is written (at most about
-  // 500 files), plus the initial state. node2.uy and velocity.node2.uy are tracked: both
+  // 1000 steps of known length: without vtk_every every 10th step is written (at most about
+  // 100 files), plus the initial state. node2.uy and velocity.node2.uy are tracked: both
   // compared in each written state.
   EXPECT_EQ(read_history(dir).at("step").size(), 1000u);
-  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 501u);
-  EXPECT_EQ(compare_with_history(dir, 2), 2 * 500);
+  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 101u);
+  EXPECT_EQ(compare_with_history(dir, 2), 2 * 100);
   const VtuFile f = read_vtu(read_pvd(dir + "/steps.pvd").back().second);
   EXPECT_TRUE(f.point_data.count("velocity"));
   EXPECT_TRUE(f.point_data.count("acceleration"));

@@ -24,8 +24,10 @@ namespace chord {
 namespace {
 
 /// Without `vtk_every`: every `every`-th step, thinned (by a multiple of `every`) so that a
-/// run of known length writes at most about kMaxVtkStates ParaView files.
-constexpr long kMaxVtkStates = 500;
+/// run of known length writes at most about kMaxVtkStates ParaView files. A file costs about
+/// 40 µs of CPU whatever its size (creating it, mostly in the kernel), more than a step of a
+/// small model: 100 keep the series under about a fifth of such a run (issue 23).
+constexpr long kMaxVtkStates = 100;
 int default_vtk_every(const RunSettings& settings) {
   long planned = 0;
   for (const Phase& phase : settings.phases) {

@@ -106,7 +106,7 @@ const ParamSchema& output_schema() {
                "vtk/*.vtu per written state with displacements and element forces");
     s.optional_no_default("vtk_every", ParamType::integer,
                           "write every n-th converged step to the ParaView files (default: "
-                          "'every', thinned by a multiple of it to at most about 500 "
+                          "'every', thinned by a multiple of it to at most about 100 "
                           "files when the number of steps is known)")
         .range(1, max_steps);
     s.optional("vtk_segments", ParamType::integer, "8",
