@@ -104,13 +104,20 @@ bool plugin_index_enabled() {
 std::vector<IndexedLibrary> folder_libraries(const std::filesystem::path& folder) {
   std::vector<IndexedLibrary> out;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+  // The folder made canonical once: a library that is no symbolic link is then the folder
+  // and its name (canonical() of each would read every link of the path again).
+  const std::filesystem::path base = std::filesystem::canonical(folder, ec);
+  if (ec) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(base, ec)) {
     if (entry.path().extension() != ".so") continue;
     struct stat st {};
     if (::stat(entry.path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
     IndexedLibrary l;
-    l.path = std::filesystem::canonical(entry.path(), ec).string();
-    if (ec) continue;
+    std::error_code link_ec;
+    l.path = entry.is_symlink(link_ec) || link_ec
+                 ? std::filesystem::canonical(entry.path(), link_ec).string()
+                 : (base / entry.path().filename()).string();
+    if (link_ec) continue;
     l.size = static_cast<std::uintmax_t>(st.st_size);
     l.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
     l.inode = static_cast<std::uint64_t>(st.st_ino);
