@@ -164,11 +164,12 @@ TEST(Accidents, NoCommandReachesGnuplotThroughTheOutputFolder) {
   // On the command line (not a run file's value): the plots are drawn, nothing is run.
   const std::string plain =
       config_copy("configs/linear/cantilever_2d.yaml", "accident_inject2.yaml",
-                  "output:\n  track:\n    - {node: 2, dof: uy}");
+                  "output:\n  plot_formats: [svg, png]\n  track:\n    - {node: 2, dof: uy}");
   const RunResult cli = run_chord_args({"run", plain, "--quiet", "--out", injected}, 0, cwd);
   EXPECT_EQ(cli.exit_code, 0) << cli.output;
   EXPECT_FALSE(fs::exists(cwd + "/X"));
   EXPECT_TRUE(fs::exists(cwd + "/" + injected + "/plots/node2.uy.png"));
+  EXPECT_TRUE(fs::exists(cwd + "/" + injected + "/plots/node2.uy.svg"));
 }
 
 // A results folder is data too: a history.csv column named with backquotes (gnuplot runs
@@ -260,7 +261,7 @@ TEST(Accidents, ResumeRefusesWhenARecordChanged) {
 TEST(Accidents, BatchRefusesToMixRunsOfAChangedBaseFile) {
   const std::string base =
       config_copy("configs/linear/cantilever_2d.yaml", "accident_batch_base.yaml",
-                  "output:\n  track:\n    - {node: 2, dof: uy}");
+                  "output:\n  plot_formats: [svg, png]\n  track:\n    - {node: 2, dof: uy}");
   const std::string base_text = read_text(base);
   const std::string plan = write_file(
       "accident_batch_plan.yaml",
@@ -287,7 +288,8 @@ TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
   std::string text = read_text(source_path("configs/dynamic/cantilever_tip_mass.yaml"));
   text = replaced(text, "- {end: 9.0, steps: 1000}", "- {end: 9.0, steps: 40000}");
   text = text.substr(0, text.find("\noutput:") + 1) +
-         "output:\n  vtk: false\n  report: false\n  track:\n    - {node: 2, dof: uy}\n";
+         "output:\n  vtk: false\n  report: false\n  plot_formats: [svg, png]\n  track:\n"
+         "    - {node: 2, dof: uy}\n";
   const std::string file = write_file("accident_thin.yaml", text);
   const std::string out = output_path("accident_thin");
   fs::remove_all(out);
@@ -312,6 +314,10 @@ TEST(Accidents, LongRunsArePlottedFromThinnedCurves) {
   }
   EXPECT_DOUBLE_EQ(thin_lo, lo);
   EXPECT_DOUBLE_EQ(thin_hi, hi);
+  // chord's SVG is drawn from the same thinned points (a move and a line to each).
+  const std::string svg = read_text(out + "/plots/node2.uy.svg");
+  const std::string curve = svg.substr(svg.rfind("<path d=\"M"));
+  EXPECT_EQ(std::count(curve.begin(), curve.begin() + curve.find('"', 9), 'L'), kept - 1);
   EXPECT_LT(fs::file_size(out + "/plots/node2.uy.svg"), 1'000'000u);
 }
 
