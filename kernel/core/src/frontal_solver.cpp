@@ -48,7 +48,8 @@
 /// depends on the topology only and is computed once by set_topology().
 ///
 /// Stored per block for solve(): LU of the block (d x d, with interchanges), F_Ap (front
-/// rows x d: forward reduction), W = B^-1 F_fA (free freedoms x front: back substitution),
+/// rows x d: forward reduction), W = B^-1 F_fA (free freedoms x front, row by row: back
+/// substitution),
 /// the block's freedom order and the nodes in the front at that moment. All blocks live in
 /// two pools (doubles, ints) sized exactly from the elimination schedule and reused by later
 /// factorizations; the front is allocated once at its widest (known from the topology).
@@ -219,14 +220,78 @@ void solve_block_columns(const double* lu, int d, const int* perm, int first, do
   b.triangularView<Eigen::Upper>().solveInPlace(xm);
 }
 
-/// F(0:a, 0:a) -= C W for C (a x M, leading dimension ldc) and W (M x a, leading dimension
-/// ldw), column by column; M known at compile time.
+/// W = B^-1 F_fA for a single node's elimination: the M trailing rows of a factor_block()
+/// result (first = D - M) applied to W, M rows of `a` columns stored row by row (row stride
+/// a), in place. Column by column the operations of solve_block_fixed() with the pivots
+/// inverted (the same bits); the columns run in the inner loop, so they go in vector
+/// registers side by side.
+template <int D, int M>
+[[gnu::always_inline]] inline void solve_rows_fixed(const double* lu, const int* perm, double* w,
+                                                    Index a) {
+  if constexpr (M == 0) {
+    return;
+  } else {
+    constexpr int first = D - M;
+    const auto at = [lu](int row, int col) { return lu[col * D + row]; };
+    for (int k = 0; k < M; ++k) {  // the row interchanges (rare), whole rows
+      const int p = perm[first + k] - first;
+      if (p != k) std::swap_ranges(w + k * a, w + (k + 1) * a, w + p * a);
+    }
+    double l[M > 0 ? M : 1][M > 0 ? M : 1];
+    double inverse[M > 0 ? M : 1];
+    for (int k = 0; k < M; ++k) {
+      inverse[k] = 1.0 / at(first + k, first + k);
+      for (int i = 0; i < M; ++i) l[i][k] = at(first + i, first + k);
+    }
+    for (Index c = 0; c < a; ++c) {
+      double v[M > 0 ? M : 1];
+      for (int k = 0; k < M; ++k) v[k] = w[k * a + c];
+      for (int k = 0; k < M; ++k)
+        for (int i = k + 1; i < M; ++i) v[i] -= l[i][k] * v[k];
+      for (int k = M - 1; k >= 0; --k) {
+        v[k] *= inverse[k];
+        for (int i = 0; i < k; ++i) v[i] -= l[i][k] * v[k];
+      }
+      for (int k = 0; k < M; ++k) w[k * a + c] = v[k];
+    }
+  }
+}
+
+template <int D, int... M>
+void solve_rows_dispatch(const double* lu, const int* perm, int first, double* w, Index a,
+                         std::integer_sequence<int, M...> /*unused*/) {
+  (void)((D - M == first ? (solve_rows_fixed<D, M>(lu, perm, w, a), true) : false) || ...);
+}
+
+/// solve_rows_fixed() for a node of d freedoms of which the trailing d - first are free.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void solve_rows(const double* lu, int d, const int* perm, int first, double* w, Index a) {
+  if (d == 3) {
+    solve_rows_dispatch<3>(lu, perm, first, w, a, std::make_integer_sequence<int, 4>{});
+  } else if (d == 6) {
+    solve_rows_dispatch<6>(lu, perm, first, w, a, std::make_integer_sequence<int, 7>{});
+  } else {  // other node sizes: a column at a time (rows -> a column and back)
+    const int m = d - first;
+    std::vector<double> column(static_cast<std::size_t>(m));
+    for (Index c = 0; c < a; ++c) {
+      for (int k = 0; k < m; ++k) column[static_cast<std::size_t>(k)] = w[k * a + c];
+      solve_block(lu, d, perm, first, column.data(), m, 1);
+      for (int k = 0; k < m; ++k) w[k * a + c] = column[static_cast<std::size_t>(k)];
+    }
+  }
+}
+
+/// F(0:a, 0:a) -= C W for C (a x M, leading dimension ldc) and W (M x a, stored row by row
+/// with row stride ldw), column by column; M known at compile time.
 template <int M>
-void rank_update_fixed(double* f, Index ldf, const double* c, Index ldc, const double* w, Index ldw,
-                       Index a) {
+[[gnu::always_inline]] inline void rank_update_fixed(double* f, Index ldf, const double* c,
+                                                     Index ldc, const double* w, Index ldw,
+                                                     Index a) {
   for (Index j = 0; j < a; ++j) {
     double wj[M];
-    for (int k = 0; k < M; ++k) wj[k] = w[j * ldw + k];
+    for (int k = 0; k < M; ++k) wj[k] = w[k * ldw + j];
     double* fj = f + j * ldf;
     for (Index i = 0; i < a; ++i) {
       double sum = c[i] * wj[0];
@@ -237,6 +302,11 @@ void rank_update_fixed(double* f, Index ldf, const double* c, Index ldc, const d
 }
 
 /// The rank-m update of a front of a freedoms by one node (m its free freedoms, 1..6).
+/// Compiled twice, with and without AVX2 (wider vectors, no FMA: the same bits), chosen when
+/// the library loads.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void rank_update(double* f, Index ldf, const double* c, Index ldc, const double* w, Index ldw,
                  Index a, int m) {
   switch (m) {
@@ -255,11 +325,11 @@ void rank_update(double* f, Index ldf, const double* c, Index ldc, const double*
     default:
       break;
   }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> front(f, a, a, Eigen::OuterStride<>(ldf));
   const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> cm(c, a, m,
                                                                       Eigen::OuterStride<>(ldc));
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> wm(w, m, a,
-                                                                      Eigen::OuterStride<>(ldw));
+  const Eigen::Map<const RowMajor, 0, Eigen::OuterStride<>> wm(w, m, a, Eigen::OuterStride<>(ldw));
   front.noalias() -= cm * wm;
 }
 
@@ -360,7 +430,7 @@ SingularPivot::SingularPivot(int node, int freedom, double pivot)
       freedom_(freedom) {}
 
 /// One eliminated node. Offsets into the solver's pools:
-///   factor_values_[values ...]: LU (d x d), F_Ap (a x d), W (m x a), column-major,
+///   factor_values_[values ...]: LU (d x d), F_Ap (a x d) column-major, W (m x a) row-major,
 ///   factor_indices_[indices ...]: block order of the local freedoms (d), row interchanges
 ///   of the LU (d), the nodes in the front at elimination (front_nodes);
 /// with a = front_nodes x d and m = d - num_fixed.
@@ -551,6 +621,70 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     slot_of_[static_cast<std::size_t>(v2)] = s1;
   };
 
+  // A panel of one node in a narrow front (the node already in the last slot, after the a
+  // freedoms that stay): its factors taken straight from the front into the pools - F_Ap
+  // (the columns), W = B^-1 F_fA (the rows, solved in place) - and F_AA -= F_Af W by
+  // rank_update(). The same operations as the general panel below, without its workspaces.
+  const auto eliminate_last = [&](Index a) {
+    const int v = ready_.front();
+    const int na = active - 1;
+    EliminatedBlock block;
+    block.node = v;
+    block.indices = indices_used;
+    block.values = values_used;
+    int nc = 0;
+    for (int j = 0; j < d; ++j) nc += is_fixed(v, j) ? 1 : 0;
+    block.num_fixed = nc;
+    const int m = d - nc;
+    int* index = factor_indices_.data() + indices_used;
+    int* perm = index + d;
+    int* kept = index + 2 * d;
+    {
+      int n = 0;  // block order: fixed freedoms first
+      for (int pass = 0; pass < 2; ++pass)
+        for (int j = 0; j < d; ++j)
+          if (is_fixed(v, j) == (pass == 0)) index[n++] = j;
+    }
+    // Every other node in the front entered by this step: the front of the order.
+    if (elimination_others_[blocks_.size()] != na)
+      throw std::logic_error("frontal solver: schedule mismatch");
+    for (int s = 0; s < na; ++s) kept[s] = node_at_[static_cast<std::size_t>(s)];
+    block.front_nodes = na;
+    indices_used += 2 * ud + static_cast<std::size_t>(na);
+    values_used += ud * ud + static_cast<std::size_t>(a) * ud +
+                   static_cast<std::size_t>(m) * static_cast<std::size_t>(a);
+
+    double* lu = factor_values_.data() + block.values;
+    double* f_ap = lu + d * d;  // a x d, column-major, columns in block order
+    double* w = f_ap + a * d;   // m x a, row by row
+    const double* f = front.data();
+    const Index ld = front.outerStride();
+    for (int c = 0; c < d; ++c) {
+      const double* col = f + (a + index[c]) * ld;
+      for (int r = 0; r < d; ++r) lu[c * d + r] = col[a + index[r]];
+      std::copy(col, col + a, f_ap + c * a);
+    }
+    if (m > 0) statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
+    double pivot = 0.0;
+    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * ready_scale_.front(), &pivot);
+    if (bad >= 0) throw SingularPivot(v, index[bad], pivot);
+    if (m > 0 && a > 0) {
+      for (int r = 0; r < m; ++r) {  // the free rows of the node over the front
+        const double* row = f + a + index[nc + r];
+        double* wr = w + r * a;
+        for (Index j = 0; j < a; ++j) wr[j] = row[j * ld];
+      }
+      solve_rows(lu, d, perm, nc, w, a);
+      rank_update(front.data(), ld, f_ap + nc * a, a, w, a, a, m);
+    }
+    blocks_.push_back(block);
+    slot_of_[static_cast<std::size_t>(v)] = -1;
+    is_ready_[static_cast<std::size_t>(v)] = 0;
+    active = na;
+    ready_.clear();
+    ready_scale_.clear();
+  };
+
   // Eliminate the ready nodes, in the order they became ready (a panel).
   const auto eliminate_panel = [&]() {
     const int q = static_cast<int>(ready_.size());
@@ -562,6 +696,10 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     }
     const Index a = static_cast<Index>(na) * d;
     const Index k = static_cast<Index>(q) * d;
+    if (q == 1 && a <= kDirectUpdate) {
+      eliminate_last(a);
+      return;
+    }
 
     // Block order of each panel node's freedoms (fixed first), kept in factor_indices_ per
     // block; the panel's rows and columns in that order go to the workspaces.
@@ -651,7 +789,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       }
       // Stored factors: F_Ap (all d columns) and W over the front of the order.
       Eigen::Map<Eigen::MatrixXd> f_ap(lu + d * d, a_kept, d);
-      Eigen::Map<Eigen::MatrixXd> w_kept(lu + d * d + a_kept * d, m, a_kept);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> w_kept(
+          lu + d * d + a_kept * d, m, a_kept);
       for (int n = 0; n < block.front_nodes; ++n) {
         const int s = kept[n];
         const Index row = static_cast<Index>(n) * d;
@@ -680,13 +819,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
             panel_rows_.block(o + d, 0, r, a).noalias() -= f_r * w.leftCols(a);
           }
         }
-        if (a > 0 && q == 1 && a <= kDirectUpdate) {
-          // A panel of one node in a narrow front: its rank-m update coefficient by coefficient
-          // (a general product's packing costs more than its flops here).
-          rank_update(front.data(), front.outerStride(),
-                      panel_cols_.data() + (o + nc) * panel_cols_.outerStride(),
-                      panel_cols_.outerStride(), pivot_rows_.data(), d, a, m);
-        } else if (a > 0 && q == 1) {  // a panel of one node: its update directly
+        if (a > 0 && q == 1) {  // a panel of one node: its update directly
           front.topLeftCorner(a, a).noalias() -= panel_cols_.block(0, o + nc, a, m) * w.leftCols(a);
         } else if (a > 0) {
           update_left_.block(0, gathered, a, m) = panel_cols_.block(0, o + nc, a, m);
@@ -769,14 +902,19 @@ void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
     solve_front_rows_.resize(std::max<Index>(statistics_.max_front_freedoms, 1), k);
   Eigen::MatrixXd& pivot_rows = solve_pivot_rows_;
   Eigen::MatrixXd& front_rows = solve_front_rows_;
-  if (k <= 4) {  // a few columns: one after the other, each straight on its vector
-    for (Index c = 0; c < k; ++c) {
+  if (k <= 4) {  // a few columns: two at a time, each straight on its vector
+    for (Index c = 0; c < k; c += 2) {
+      double* columns[2] = {rhs.col(c).data(), c + 1 < k ? rhs.col(c + 1).data() : nullptr};
+      const bool two = c + 1 < k;
       if (d == 3)
-        solve_one<3>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<3, 2>(columns, pivot_rows.data())
+            : solve_columns<3, 1>(columns, pivot_rows.data());
       else if (d == 6)
-        solve_one<6>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<6, 2>(columns, pivot_rows.data())
+            : solve_columns<6, 1>(columns, pivot_rows.data());
       else
-        solve_one<0>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<0, 2>(columns, pivot_rows.data())
+            : solve_columns<0, 1>(columns, pivot_rows.data());
     }
   } else {
     solve_many(rhs, pivot_rows, front_rows);
@@ -791,11 +929,13 @@ void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
   }
 }
 
-template <int D>
-void FrontalSolver::solve_one(double* b, double* y) const {
-  // One right-hand side (the usual Newton solve and its refinements): the same reduction
-  // and back substitution as solve_many(), straight on the vector (no gathered copies).
-  // D: the freedoms per node when known at compile time (3 in 2D, 6 in 3D), else 0.
+template <int D, int K>
+void FrontalSolver::solve_columns(double* const* b, double* y) const {
+  // One or two right-hand sides (the usual Newton solve and its refinements): the same
+  // reduction and back substitution as solve_many(), straight on the vectors (no gathered
+  // copies), the K columns together in one pass over the factors (each with the operations
+  // of a single column: the same bits). D: the freedoms per node when known at compile time
+  // (3 in 2D, 6 in 3D), else 0. y: K x d doubles.
   const int d = D > 0 ? D : topology_.dofs_per_node;
   for (const EliminatedBlock& block : blocks_) {
     const double* lu = factor_values_.data() + block.values;
@@ -803,18 +943,24 @@ void FrontalSolver::solve_one(double* b, double* y) const {
     const int* perm = local + d;
     const int* nodes = local + 2 * d;
     const Index base = static_cast<Index>(block.node) * d;
-    for (int r = 0; r < d; ++r) y[r] = b[base + local[r]];
-    solve_block(lu, d, perm, 0, y, d, 1);
-    for (int r = 0; r < d; ++r) b[base + local[r]] = y[r];
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < d; ++r) y[q * d + r] = b[q][base + local[r]];
+    solve_block(lu, d, perm, 0, y, d, K);
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < d; ++r) b[q][base + local[r]] = y[q * d + r];
     const Index a = static_cast<Index>(block.front_nodes) * d;
     const double* f_ap = lu + d * d;  // a x d, column-major
     for (int i = 0; i < block.front_nodes; ++i) {
       const Index g = static_cast<Index>(nodes[i]) * d;
       const Index row = static_cast<Index>(i) * d;
       for (int j = 0; j < d; ++j) {
-        double sum = 0.0;
-        for (int c = 0; c < d; ++c) sum += f_ap[c * a + row + j] * y[c];
-        b[g + j] -= sum;
+        double sum[K];
+        for (int q = 0; q < K; ++q) sum[q] = 0.0;
+        for (int c = 0; c < d; ++c) {
+          const double f = f_ap[c * a + row + j];
+          for (int q = 0; q < K; ++q) sum[q] += f * y[q * d + c];
+        }
+        for (int q = 0; q < K; ++q) b[q][g + j] -= sum[q];
       }
     }
   }
@@ -826,18 +972,23 @@ void FrontalSolver::solve_one(double* b, double* y) const {
     const double* lu = factor_values_.data() + block.values;
     const int* local = factor_indices_.data() + block.indices;
     const int* nodes = local + 2 * d;
-    const double* w = lu + d * d + a * d;  // m x a, column-major
-    for (int r = 0; r < m; ++r) y[r] = 0.0;
+    const double* w = lu + d * d + a * d;  // m x a, row by row
+    for (int r = 0; r < K * m; ++r) y[r] = 0.0;
     for (int i = 0; i < block.front_nodes; ++i) {
       const Index g = static_cast<Index>(nodes[i]) * d;
+      const Index col = static_cast<Index>(i) * d;
       for (int j = 0; j < d; ++j) {
-        const double x = b[g + j];
-        const double* wc = w + (static_cast<Index>(i) * d + j) * m;
-        for (int r = 0; r < m; ++r) y[r] += wc[r] * x;
+        double x[K];
+        for (int q = 0; q < K; ++q) x[q] = b[q][g + j];
+        for (int r = 0; r < m; ++r) {
+          const double wr = w[r * a + col + j];
+          for (int q = 0; q < K; ++q) y[q * m + r] += wr * x[q];
+        }
       }
     }
     const Index base = static_cast<Index>(block.node) * d;
-    for (int r = 0; r < m; ++r) b[base + local[block.num_fixed + r]] -= y[r];
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < m; ++r) b[q][base + local[block.num_fixed + r]] -= y[q * m + r];
   }
 }
 
@@ -887,7 +1038,8 @@ void FrontalSolver::solve_many(Eigen::Ref<Eigen::MatrixXd> rhs, Eigen::MatrixXd&
     const double* lu = factor_values_.data() + block.values;
     const int* local = factor_indices_.data() + block.indices;
     const int* nodes = local + 2 * d;
-    const Eigen::Map<const Eigen::MatrixXd> w(lu + d * d + a * d, m, a);
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+        w(lu + d * d + a * d, m, a);
     gather(nodes, block.front_nodes);
     pivot_rows.topRows(m).noalias() = w * front_rows.topRows(a);
     const Index base = static_cast<Index>(block.node) * d;

@@ -47,9 +47,10 @@ class FrontalSolver final : public LinearSolver {
 
  private:
   struct EliminatedBlock;  // one node's pivot block with its rows/columns over the front
-  /// solve() of one right-hand side b in place (y: d doubles of workspace), of several.
-  template <int D>
-  void solve_one(double* b, double* y) const;
+  /// solve() of K (1 or 2) right-hand sides b[0..K) in place (y: K x d doubles of
+  /// workspace), of several.
+  template <int D, int K>
+  void solve_columns(double* const* b, double* y) const;
   void solve_many(Eigen::Ref<Eigen::MatrixXd> rhs, Eigen::MatrixXd& pivot_rows,
                   Eigen::MatrixXd& front_rows) const;
   FrontalTopology topology_;
