@@ -70,6 +70,7 @@ using Eigen::Index;
 constexpr double kZeroPivot = 1e-13;  // relative to the largest free diagonal seen
 constexpr int kPanelFreedoms = 64;    // largest panel eliminated together (unless one step
                                       // readies more)
+constexpr Index kLanes = 4;           // doubles in a vector register (AVX2), for the padding
 constexpr Index kDirectUpdate = 96;   // fronts up to this many freedoms: coefficient-wise update
 
 /// A panel is eliminated when its ready freedoms reach this, for a front of `front` freedoms.
@@ -283,54 +284,110 @@ void solve_rows(const double* lu, int d, const int* perm, int first, double* w, 
   }
 }
 
-/// F(0:a, 0:a) -= C W for C (a x M, leading dimension ldc) and W (M x a, stored row by row
-/// with row stride ldw), column by column; M known at compile time.
-template <int M>
-[[gnu::always_inline]] inline void rank_update_fixed(double* f, Index ldf, const double* c,
-                                                     Index ldc, const double* w, Index ldw,
-                                                     Index a) {
-  for (Index j = 0; j < a; ++j) {
-    double wj[M];
-    for (int k = 0; k < M; ++k) wj[k] = w[k * ldw + j];
-    double* fj = f + j * ldf;
-    for (Index i = 0; i < a; ++i) {
-      double sum = c[i] * wj[0];
-      for (int k = 1; k < M; ++k) sum += c[k * ldc + i] * wj[k];
-      fj[i] -= sum;
+/// Columns j0..j0+J-1 of F -= C W from row `first` to `rows` (a multiple of kLanes): the
+/// entries of C loaded once for the J columns. Each entry: sum_k C(i,k) W(k,j) in order k,
+/// subtracted once (the same bits column by column or blocked).
+template <int M, int J>
+[[gnu::always_inline]] inline void update_columns(double* __restrict f, Index ldf,
+                                                  const double* __restrict c, Index ldc,
+                                                  const double* __restrict w, Index ldw, Index j0,
+                                                  Index first, Index rows) {
+  double wj[J][M];
+  for (int q = 0; q < J; ++q)
+    for (int k = 0; k < M; ++k) wj[q][k] = w[k * ldw + j0 + q];
+  double* __restrict fj = f + j0 * ldf;
+#pragma GCC ivdep
+  for (Index i = first; i < rows; ++i) {
+    double ck[M];
+    for (int k = 0; k < M; ++k) ck[k] = c[k * ldc + i];
+    for (int q = 0; q < J; ++q) {
+      double sum = ck[0] * wj[q][0];
+      for (int k = 1; k < M; ++k) sum += ck[k] * wj[q][k];
+      fj[q * ldf + i] -= sum;
     }
   }
 }
 
-/// The rank-m update of a front of a freedoms by one node (m its free freedoms, 1..6).
-/// Compiled twice, with and without AVX2 (wider vectors, no FMA: the same bits), chosen when
-/// the library loads.
+/// F(0:a, 0:a) -= C W for C (rows x M, leading dimension ldc) and W (M x a, stored row by
+/// row with row stride ldw), four columns at a time; M known at compile time. The rows run
+/// to a multiple of kLanes past a (F and C padded there, C with zeros): whole vectors, no
+/// remainder. `fixed` (symmetric fronts, else null): only the lower triangle is updated
+/// (from the vector holding the diagonal of the block's first column down; the entries
+/// above the diagonal are stale in a symmetric front anyway), except the whole columns of
+/// fixed freedoms (their rows are unit rows, their columns not symmetric to them).
+template <int M>
+[[gnu::always_inline]] inline void rank_update_fixed(double* f, Index ldf, const double* c,
+                                                     Index ldc, const double* w, Index ldw, Index a,
+                                                     const char* fixed) {
+  constexpr int J = 4;
+  const Index rows = (a + kLanes - 1) / kLanes * kLanes;
+  const auto first = [&](Index j, Index count) -> Index {
+    if (!fixed) return 0;
+    for (Index q = 0; q < count; ++q)
+      if (fixed[j + q]) return 0;
+    return j / kLanes * kLanes;
+  };
+  Index j = 0;
+  for (; j + J <= a; j += J) update_columns<M, J>(f, ldf, c, ldc, w, ldw, j, first(j, J), rows);
+  for (; j < a; ++j) update_columns<M, 1>(f, ldf, c, ldc, w, ldw, j, first(j, 1), rows);
+}
+
+/// The rank-m update of a front of a freedoms by one node (m its free freedoms, 1..6);
+/// `fixed`: see rank_update_fixed(). Compiled twice, with and without AVX2 (wider vectors,
+/// no FMA: the same bits), chosen when the library loads.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void rank_update(double* f, Index ldf, const double* c, Index ldc, const double* w, Index ldw,
-                 Index a, int m) {
+                 Index a, int m, const char* fixed) {
   switch (m) {
     case 1:
-      return rank_update_fixed<1>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<1>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 2:
-      return rank_update_fixed<2>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<2>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 3:
-      return rank_update_fixed<3>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<3>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 4:
-      return rank_update_fixed<4>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<4>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 5:
-      return rank_update_fixed<5>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<5>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 6:
-      return rank_update_fixed<6>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<6>(f, ldf, c, ldc, w, ldw, a, fixed);
     default:
       break;
   }
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> front(f, a, a, Eigen::OuterStride<>(ldf));
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> cm(c, a, m,
-                                                                      Eigen::OuterStride<>(ldc));
-  const Eigen::Map<const RowMajor, 0, Eigen::OuterStride<>> wm(w, m, a, Eigen::OuterStride<>(ldw));
-  front.noalias() -= cm * wm;
+  for (Index j = 0; j < a; ++j)  // more freedoms a node: the same, m at run time
+    for (Index i = fixed && !fixed[j] ? j : 0; i < a; ++i) {
+      double sum = c[i] * w[j];
+      for (int k = 1; k < m; ++k) sum += c[k * ldc + i] * w[k * ldw + j];
+      f[j * ldf + i] -= sum;
+    }
+}
+
+/// True when every element matrix is symmetric where both freedoms are free, to 1e-14 of its
+/// largest entry (the products forming a tangent leave it symmetric to about 1e-17).
+bool free_part_symmetric(const LinearSolver::ElementMatrix& element_matrix,
+                         const std::vector<std::vector<int>>& element_nodes, int d,
+                         const std::vector<bool>& fixed) {
+  std::vector<Index> free;  // the element's free local freedoms
+  for (std::size_t e = 0; e < element_nodes.size(); ++e) {
+    const Eigen::MatrixXd& ke = element_matrix(e);
+    const Index n = ke.rows();
+    if (n != ke.cols() || n != static_cast<Index>(element_nodes[e].size()) * d) return false;
+    free.clear();
+    for (std::size_t k = 0; k < element_nodes[e].size(); ++k)
+      for (int j = 0; j < d; ++j)
+        if (!fixed[static_cast<std::size_t>(element_nodes[e][k] * d + j)])
+          free.push_back(static_cast<Index>(k) * d + j);
+    double largest = 0.0, asymmetry = 0.0;
+    const double* k = ke.data();
+    for (Index j = 0; j < n * n; ++j) largest = std::max(largest, std::abs(k[j]));
+    for (std::size_t q = 0; q < free.size(); ++q)
+      for (std::size_t p = q + 1; p < free.size(); ++p)
+        asymmetry = std::max(asymmetry, std::abs(ke(free[p], free[q]) - ke(free[q], free[p])));
+    if (!(asymmetry <= 1e-14 * largest)) return false;
+  }
+  return true;
 }
 
 /// Negative eigenvalues of a symmetric m x m matrix (column-major, overwritten) by
@@ -543,6 +600,10 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
                                 " entries, the system " + std::to_string(nn * ud) + " freedoms");
   }
   fixed_ = fixed;
+  // A symmetric free-free tangent in a narrow front, every node its own panel: the front is
+  // kept by its lower triangle (eliminate_last), half the update flops.
+  const bool narrow = (front_nodes_bound_ - 1) * d <= kDirectUpdate;
+  symmetric_ = narrow && free_part_symmetric(element_matrix, topo.element_nodes, d, fixed);
   blocks_.clear();
   statistics_ = FrontalStatistics{};
 
@@ -571,7 +632,14 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   const auto ensure = [](Eigen::MatrixXd& m, Index rows, Index cols) {
     if (m.rows() < rows || m.cols() < cols) m.resize(rows, cols);
   };
-  ensure(front_, capacity, capacity);
+  // Rows padded to a multiple of kLanes: the narrow updates run whole vectors down a column.
+  const Index padded = (capacity + kLanes - 1) / kLanes * kLanes;
+  if (front_.rows() < padded || front_.cols() < capacity) front_.setZero(padded, capacity);
+  front_fixed_.resize(static_cast<std::size_t>(capacity));
+  if (narrow) {
+    elimination_cols_.resize(static_cast<std::size_t>(padded) * ud);
+    elimination_rows_.resize(static_cast<std::size_t>(capacity) * ud);
+  }
   ensure(panel_, panel_capacity, panel_capacity);
   ensure(panel_cols_, capacity, panel_capacity);
   ensure(panel_rows_, panel_capacity, capacity);
@@ -591,16 +659,26 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     return fixed[static_cast<std::size_t>(node) * ud + static_cast<std::size_t>(local)];
   };
 
+  // Narrow fronts: nodes stay in their slots; an eliminated node leaves a hole, which the
+  // next node to enter takes (the lowest free slot), so slots up to `extent` are in use.
+  int extent = 0;
   const auto enter = [&](int v) {
-    const int s = active++;
+    int s = active++;
+    if (narrow) {
+      s = 0;
+      while (node_at_[static_cast<std::size_t>(s)] >= 0) ++s;
+      extent = std::max(extent, s + 1);
+    }
     slot_of_[static_cast<std::size_t>(v)] = s;
     node_at_[static_cast<std::size_t>(s)] = v;
     const Index r0 = static_cast<Index>(s) * d;
-    const Index size = static_cast<Index>(active) * d;
+    const Index size = static_cast<Index>(narrow ? extent : active) * d;
     front.block(r0, 0, d, size).setZero();
     front.block(0, r0, size, d).setZero();
     for (int j = 0; j < d; ++j) {
-      if (is_fixed(v, j)) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
+      const bool f = is_fixed(v, j);
+      if (f) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
+      front_fixed_[static_cast<std::size_t>(r0 + j)] = f ? 1 : 0;
     }
   };
 
@@ -612,6 +690,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       const Index r2 = static_cast<Index>(s2) * d + j;
       front.row(r1).head(size).swap(front.row(r2).head(size));
       front.col(r1).head(size).swap(front.col(r2).head(size));
+      std::swap(front_fixed_[static_cast<std::size_t>(r1)],
+                front_fixed_[static_cast<std::size_t>(r2)]);
     }
     const int v1 = node_at_[static_cast<std::size_t>(s1)];
     const int v2 = node_at_[static_cast<std::size_t>(s2)];
@@ -621,13 +701,19 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     slot_of_[static_cast<std::size_t>(v2)] = s1;
   };
 
-  // A panel of one node in a narrow front (the node already in the last slot, after the a
-  // freedoms that stay): its factors taken straight from the front into the pools - F_Ap
-  // (the columns), W = B^-1 F_fA (the rows, solved in place) - and F_AA -= F_Af W by
-  // rank_update(). The same operations as the general panel below, without its workspaces.
-  const auto eliminate_last = [&](Index a) {
-    const int v = ready_.front();
-    const int na = active - 1;
+  // One node of a narrow front eliminated where it is (slot s; the front rows and columns
+  // 0..n-1 held, holes included). Its columns C = F_Ap and free rows F_fA gathered into
+  // workspaces in front order (zero at its own and at free slots), W = B^-1 F_fA solved in
+  // place, F_AA -= C_f W over the front; the stored factors are the workspaces without
+  // those zeros (the nodes in slot order). A symmetric front keeps its free-free part by the
+  // lower triangle: an entry above it is read from its mirror, and the update is only of
+  // the lower triangle (and the whole columns of fixed freedoms, not symmetric to their
+  // unit rows).
+  const auto eliminate_in_place = [&](int v, double pivot_scale) {
+    const int s = slot_of_[static_cast<std::size_t>(v)];
+    const Index n = static_cast<Index>(extent) * d;
+    const Index n4 = (n + kLanes - 1) / kLanes * kLanes;  // rows updated (padding: zero C)
+    const Index ps = static_cast<Index>(s) * d;
     EliminatedBlock block;
     block.node = v;
     block.indices = indices_used;
@@ -640,54 +726,112 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     int* perm = index + d;
     int* kept = index + 2 * d;
     {
-      int n = 0;  // block order: fixed freedoms first
+      int c = 0;  // block order: fixed freedoms first
       for (int pass = 0; pass < 2; ++pass)
         for (int j = 0; j < d; ++j)
-          if (is_fixed(v, j) == (pass == 0)) index[n++] = j;
+          if (is_fixed(v, j) == (pass == 0)) index[c++] = j;
     }
     // Every other node in the front entered by this step: the front of the order.
+    int na = 0;
+    for (int t = 0; t < extent; ++t) {
+      const int u = node_at_[static_cast<std::size_t>(t)];
+      if (t != s && u >= 0) kept[na++] = u;
+    }
     if (elimination_others_[blocks_.size()] != na)
       throw std::logic_error("frontal solver: schedule mismatch");
-    for (int s = 0; s < na; ++s) kept[s] = node_at_[static_cast<std::size_t>(s)];
+    const Index a = static_cast<Index>(na) * d;
     block.front_nodes = na;
     indices_used += 2 * ud + static_cast<std::size_t>(na);
     values_used += ud * ud + static_cast<std::size_t>(a) * ud +
                    static_cast<std::size_t>(m) * static_cast<std::size_t>(a);
 
-    double* lu = factor_values_.data() + block.values;
-    double* f_ap = lu + d * d;  // a x d, column-major, columns in block order
-    double* w = f_ap + a * d;   // m x a, row by row
     const double* f = front.data();
     const Index ld = front.outerStride();
+    const auto at = [f, ld](Index r, Index c) { return f[c * ld + r]; };
+    const char* fixed_at = front_fixed_.data();
+    double* cw = elimination_cols_.data();  // n4 x d, column-major, columns in block order
+    double* rw = elimination_rows_.data();  // m x n, row by row
     for (int c = 0; c < d; ++c) {
-      const double* col = f + (a + index[c]) * ld;
-      for (int r = 0; r < d; ++r) lu[c * d + r] = col[a + index[r]];
-      std::copy(col, col + a, f_ap + c * a);
+      const Index col = ps + index[c];
+      double* cc = cw + c * n4;
+      std::copy(f + col * ld, f + col * ld + n, cc);  // the column, kept below the block
+      std::fill(cc + n, cc + n4, 0.0);
+      if (symmetric_ && c >= nc) {  // above it: the mirror (free rows)
+        const double* row = f + col;
+        for (Index x = 0; x < ps; ++x)
+          if (!fixed_at[x]) cc[x] = row[x * ld];
+      }
     }
+    for (int r = 0; r < m; ++r) {  // the free rows of the node over the front
+      const double* row = f + ps + index[nc + r];
+      double* wr = rw + r * n;
+      if (symmetric_) {  // the column where the freedom is free, else a fixed one's column
+        const double* cc = cw + (nc + r) * n4;
+        for (Index x = 0; x < n; ++x) wr[x] = fixed_at[x] ? row[x * ld] : cc[x];
+      } else {
+        for (Index x = 0; x < n; ++x) wr[x] = row[x * ld];
+      }
+    }
+    for (int t = 0; t < extent; ++t) {  // zero at the node itself and at free slots
+      if (t != s && node_at_[static_cast<std::size_t>(t)] >= 0) continue;
+      const Index x = static_cast<Index>(t) * d;
+      for (int c = 0; c < d; ++c) std::fill(cw + c * n4 + x, cw + c * n4 + x + d, 0.0);
+      for (int r = 0; r < m; ++r) std::fill(rw + r * n + x, rw + r * n + x + d, 0.0);
+    }
+    double* lu = factor_values_.data() + block.values;
+    for (int c = 0; c < d; ++c)
+      for (int r = 0; r < d; ++r) {
+        const Index row = ps + index[r], col = ps + index[c];
+        lu[c * d + r] = symmetric_ && r >= nc && c >= nc && row < col ? at(col, row) : at(row, col);
+      }
     if (m > 0) statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
     double pivot = 0.0;
-    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * ready_scale_.front(), &pivot);
+    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * pivot_scale, &pivot);
     if (bad >= 0) throw SingularPivot(v, index[bad], pivot);
-    if (m > 0 && a > 0) {
-      for (int r = 0; r < m; ++r) {  // the free rows of the node over the front
-        const double* row = f + a + index[nc + r];
-        double* wr = w + r * a;
-        for (Index j = 0; j < a; ++j) wr[j] = row[j * ld];
+    if (m > 0) {
+      solve_rows(lu, d, perm, nc, rw, n);
+    }
+    // Stored factors: F_Ap (all d columns) and W over the other nodes, in slot order.
+    double* f_ap = lu + d * d;  // a x d, column-major
+    double* w = f_ap + a * d;   // m x a, row by row
+    Index kept_row = 0;
+    for (int t = 0; t < extent;) {  // runs of other nodes' slots
+      if (t == s || node_at_[static_cast<std::size_t>(t)] < 0) {
+        ++t;
+        continue;
       }
-      solve_rows(lu, d, perm, nc, w, a);
-      rank_update(front.data(), ld, f_ap + nc * a, a, w, a, a, m);
+      int end = t + 1;
+      while (end < extent && end != s && node_at_[static_cast<std::size_t>(end)] >= 0) ++end;
+      const Index x = static_cast<Index>(t) * d, length = static_cast<Index>(end - t) * d;
+      for (int c = 0; c < d; ++c)
+        std::copy(cw + c * n4 + x, cw + c * n4 + x + length, f_ap + c * a + kept_row);
+      for (int r = 0; r < m; ++r)
+        std::copy(rw + r * n + x, rw + r * n + x + length, w + r * a + kept_row);
+      kept_row += length;
+      t = end;
+    }
+    if (m > 0 && a > 0) {
+      rank_update(front.data(), ld, cw + nc * n4, n4, rw, n, n, m, symmetric_ ? fixed_at : nullptr);
     }
     blocks_.push_back(block);
     slot_of_[static_cast<std::size_t>(v)] = -1;
+    node_at_[static_cast<std::size_t>(s)] = -1;
     is_ready_[static_cast<std::size_t>(v)] = 0;
-    active = na;
-    ready_.clear();
-    ready_scale_.clear();
+    --active;
+    while (extent > 0 && node_at_[static_cast<std::size_t>(extent - 1)] < 0) --extent;
   };
 
   // Eliminate the ready nodes, in the order they became ready (a panel).
   const auto eliminate_panel = [&]() {
     const int q = static_cast<int>(ready_.size());
+    if (narrow) {  // one node at a time, each where it is
+      for (int i = 0; i < q; ++i)
+        eliminate_in_place(ready_[static_cast<std::size_t>(i)],
+                           ready_scale_[static_cast<std::size_t>(i)]);
+      ready_.clear();
+      ready_scale_.clear();
+      return;
+    }
     const int na = active - q;     // nodes staying in the front
     for (int i = 0; i < q; ++i) {  // the panel to the end of the front, in order
       const int target = na + i;
@@ -696,10 +840,6 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     }
     const Index a = static_cast<Index>(na) * d;
     const Index k = static_cast<Index>(q) * d;
-    if (q == 1 && a <= kDirectUpdate) {
-      eliminate_last(a);
-      return;
-    }
 
     // Block order of each panel node's freedoms (fixed first), kept in factor_indices_ per
     // block; the panel's rows and columns in that order go to the workspaces.

@@ -79,13 +79,17 @@ class FrontalSolver final : public LinearSolver {
   std::vector<double> factor_values_;
   std::vector<int> factor_indices_;
   Eigen::MatrixXd front_;
-  Eigen::MatrixXd panel_;         // panel x panel freedoms (block order)
-  Eigen::MatrixXd panel_cols_;    // front x panel: the panel's columns
-  Eigen::MatrixXd panel_rows_;    // panel x front: the panel's rows
-  Eigen::MatrixXd update_left_;   // front x panel: the free columns of every pivot
-  Eigen::MatrixXd update_right_;  // panel x front: the rows of W over the front
-  Eigen::MatrixXd pivot_rows_;    // dofs_per_node x (front + panel): one node's W
-  std::vector<int> pivot_order_;  // block order of the panel's freedoms
+  Eigen::MatrixXd panel_;                 // panel x panel freedoms (block order)
+  Eigen::MatrixXd panel_cols_;            // front x panel: the panel's columns
+  Eigen::MatrixXd panel_rows_;            // panel x front: the panel's rows
+  Eigen::MatrixXd update_left_;           // front x panel: the free columns of every pivot
+  Eigen::MatrixXd update_right_;          // panel x front: the rows of W over the front
+  Eigen::MatrixXd pivot_rows_;            // dofs_per_node x (front + panel): one node's W
+  std::vector<int> pivot_order_;          // block order of the panel's freedoms
+  std::vector<char> front_fixed_;         // per front row/column: a fixed freedom (unit row)
+  std::vector<double> elimination_cols_;  // narrow fronts: one node's columns over the front
+  std::vector<double> elimination_rows_;  // and its free rows
+  bool symmetric_ = false;  // this factorization keeps the front by its lower triangle
   // solve()'s workspaces (so solve() on one solver object is not for concurrent use).
   mutable Eigen::MatrixXd solve_pivot_rows_;
   mutable Eigen::MatrixXd solve_front_rows_;
