@@ -1036,9 +1036,13 @@ void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
   const Index k = rhs.cols();
   if (k == 0) return;
   // Workspaces kept between solves (no allocation once they are large enough).
-  if (solve_pivot_rows_.rows() != d || solve_pivot_rows_.cols() != k)
-    solve_pivot_rows_.resize(d, k);
-  if (solve_front_rows_.rows() < statistics_.max_front_freedoms || solve_front_rows_.cols() != k)
+  // (Up to four columns a buffer of four: Newton's solves alternate between two right-hand
+  // sides and one; more columns (solve_many) take it of their number.)
+  const Index pivot_cols = k <= 4 ? 4 : k;
+  if (solve_pivot_rows_.rows() != d || solve_pivot_rows_.cols() != pivot_cols)
+    solve_pivot_rows_.resize(d, pivot_cols);
+  if (k > 4 &&
+      (solve_front_rows_.rows() < statistics_.max_front_freedoms || solve_front_rows_.cols() != k))
     solve_front_rows_.resize(std::max<Index>(statistics_.max_front_freedoms, 1), k);
   Eigen::MatrixXd& pivot_rows = solve_pivot_rows_;
   Eigen::MatrixXd& front_rows = solve_front_rows_;

@@ -153,9 +153,12 @@ void NewtonIteration::solve(Eigen::Ref<Eigen::MatrixXd> rhs) {
     solver_->solve(rhs);
     return;
   }
-  solve_rhs_ = rhs;
+  // The right-hand sides kept for the residuals (room for two: no allocation per solve).
+  if (solve_rhs_.rows() != rhs.rows() || solve_rhs_.cols() < rhs.cols())
+    solve_rhs_.resize(rhs.rows(), std::max<Eigen::Index>(rhs.cols(), 2));
+  solve_rhs_.leftCols(rhs.cols()) = rhs;
   solver_->solve(rhs);
-  refinement_.refine(*solver_, tangents(), fixed_, solve_rhs_, rhs);
+  refinement_.refine(*solver_, tangents(), fixed_, solve_rhs_.leftCols(rhs.cols()), rhs);
 }
 
 namespace {
@@ -196,7 +199,13 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
   state.U = state.Uc;
   state.lambda = state.lambda_c;
   const int n = model_.num_freedoms();
-  Vector residual(n), du(n);
+  // Work vectors kept between steps (no allocation once sized).
+  Vector& residual = residual_;
+  Vector& du = du_;
+  Vector& step_increment = step_increment_;
+  residual.resize(n);
+  du.resize(n);
+  step_increment.resize(n);
   double previous_norm = std::numeric_limits<double>::infinity();
   const bool force_norm_used = settings_.norm == SolutionSettings::Norm::force;
   const int reformations = std::max(1, settings_.reformations);
@@ -207,8 +216,6 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
     kinematics.acceleration = &state.A;
     kinematics.factors = integrator_->factors();
   }
-  Vector step_increment(n);
-
   for (int i = 0;; ++i) {  // i: iterations (solves) done so far in this step
     const bool reform = i < reformations;
     try {

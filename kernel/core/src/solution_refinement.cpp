@@ -89,7 +89,8 @@ void SolutionRefinement::set_topology(const SolverTopology& topology) {
 }
 
 void SolutionRefinement::residual(const LinearSolver::ElementMatrix& element_matrix,
-                                  const std::vector<bool>& fixed, const Eigen::MatrixXd& b,
+                                  const std::vector<bool>& fixed,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& b,
                                   const Eigen::Ref<Eigen::MatrixXd>& x, Eigen::Index c) {
   const Eigen::Index n = b.rows();
   double* r_hi = r_hi_.col(c).data();
@@ -130,16 +131,21 @@ void SolutionRefinement::residual(const LinearSolver::ElementMatrix& element_mat
 
 int SolutionRefinement::refine(const LinearSolver& solver,
                                const LinearSolver::ElementMatrix& element_matrix,
-                               const std::vector<bool>& fixed, const Eigen::MatrixXd& b,
+                               const std::vector<bool>& fixed,
+                               const Eigen::Ref<const Eigen::MatrixXd>& b,
                                Eigen::Ref<Eigen::MatrixXd> x) {
   const Eigen::Index n = b.rows(), columns = b.cols();
   if (n == 0 || columns == 0) return 0;
-  x_lo_.setZero(n, columns);
+  const auto ensure = [n, columns](Eigen::MatrixXd& m) {
+    if (m.rows() != n || m.cols() < columns) m.resize(n, columns);
+  };
+  ensure(x_lo_);
+  x_lo_.leftCols(columns).setZero();
   free_.resize(static_cast<std::size_t>(n));
   for (std::size_t g = 0; g < static_cast<std::size_t>(n); ++g) free_[g] = fixed[g] ? 0 : 1;
-  r_hi_.resize(n, columns);
-  r_lo_.resize(n, columns);
-  correction_.resize(n, columns);
+  ensure(r_hi_);
+  ensure(r_lo_);
+  ensure(correction_);
   // A correction is applied only while the corrections shrink (by half or better): the first
   // is measured against the solution itself. Where they stop shrinking the residual has
   // reached double-double round-off, or the system is too ill-conditioned to refine.
@@ -163,7 +169,7 @@ int SolutionRefinement::refine(const LinearSolver& solver,
         any = true;
     }
     if (!any) break;
-    solver.solve(correction_);
+    solver.solve(correction_.leftCols(columns));
     any = false;
     for (Eigen::Index c = 0; c < columns; ++c) {
       const std::size_t cs = static_cast<std::size_t>(c);

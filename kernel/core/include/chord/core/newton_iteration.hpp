@@ -106,7 +106,8 @@ class NewtonIteration {
   std::vector<bool> rotation_;
   TimeIntegrator* integrator_ = nullptr;
   Eigen::MatrixXd rhs_;
-  Vector scale_value_, scale_rate_;  // member-load scales of the current trial
+  Vector residual_, du_, step_increment_;  // try_step()'s work vectors
+  Vector scale_value_, scale_rate_;        // member-load scales of the current trial
   std::unique_ptr<MemberLoadScales> scales_;
 };
 

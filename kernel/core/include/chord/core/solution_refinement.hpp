@@ -28,18 +28,20 @@ class SolutionRefinement {
   /// element matrices the solver factorized. Returns the corrections applied (0: the
   /// solver's solution was already the rounded one, or the system too ill-conditioned).
   int refine(const LinearSolver& solver, const LinearSolver::ElementMatrix& element_matrix,
-             const std::vector<bool>& fixed, const Eigen::MatrixXd& b,
+             const std::vector<bool>& fixed, const Eigen::Ref<const Eigen::MatrixXd>& b,
              Eigen::Ref<Eigen::MatrixXd> x);
 
  private:
   /// r = b − K·(x_hi + x_lo) at free freedoms, b − x at fixed ones, in double-double, for
   /// one column (x_hi: that column of `x`, x_lo: of x_lo_).
   void residual(const LinearSolver::ElementMatrix& element_matrix, const std::vector<bool>& fixed,
-                const Eigen::MatrixXd& b, const Eigen::Ref<Eigen::MatrixXd>& x,
+                const Eigen::Ref<const Eigen::MatrixXd>& b, const Eigen::Ref<Eigen::MatrixXd>& x,
                 Eigen::Index column);
 
   std::vector<std::vector<int>> element_freedoms_;  ///< global freedoms, element by element
   std::vector<char> in_system_;                     ///< freedom belongs to an element
+  /// Work space, as many columns as the most right-hand sides so far (Newton's solves
+  /// alternate between two and one: no allocation once sized).
   Eigen::MatrixXd x_lo_, r_hi_, r_lo_, correction_;
   std::vector<double> previous_;   ///< per column: the last correction's largest component
   std::vector<char> active_;       ///< per column: still refined
