@@ -1,6 +1,7 @@
 // Issue 12: the linear solver chosen by name (`solver: {type: ...}`, `--solver`) and threads
-// for element state determination (`solution.threads`, `--threads`). Threads must not change
-// a single bit of the results; nor must the solver (refined solves, solution_refinement.hpp).
+// for element state determination (`solution.threads`, `--threads`). With refined solves
+// (`refine_solves: true`, solution_refinement.hpp) threads must not change a single bit of the
+// results, nor must the solver.
 
 #include <gtest/gtest.h>
 
@@ -42,10 +43,27 @@ double worst_difference(const History& a, const History& b, std::size_t rows) {
   return worst;
 }
 
-void expect_same_bytes(const std::string& config) {
+/// A copy of the run file with `solution: {refine_solves: true}` (the bit-for-bit claims hold
+/// for refined solves; the default is unrefined), its `file:` paths made absolute.
+std::string refined(const std::string& config) {
+  const std::filesystem::path path = config.front() == '/' ? config : source_path(config);
+  std::string text = read_text(path.string());
+  const std::string block = "\n  solution:\n";
+  const std::size_t at = text.find(block);
+  EXPECT_NE(at, std::string::npos) << config;
+  if (at == std::string::npos) return config;
+  text.insert(at + block.size(), "    refine_solves: true\n");
+  const std::string folder = path.parent_path().string() + "/";
+  for (std::size_t f = text.find("{file: "); f != std::string::npos; f = text.find("{file: ", f + 1))
+    if (text[f + 7] != '/') text.insert(f + 7, folder);
+  return write_file("refined_" + path.stem().string() + ".yaml", text);
+}
+
+void expect_same_bytes(const std::string& original) {
   {
-    SCOPED_TRACE(config);
-    const std::string stem = std::filesystem::path(config).stem().string();
+    SCOPED_TRACE(original);
+    const std::string config = refined(original);
+    const std::string stem = std::filesystem::path(original).stem().string();
     run(config, stem + "_t1", "--threads 1");
     run(config, stem + "_t2", "--threads 2");
     const std::string one = read_text(output_path("solvers_threads/" + stem + "_t1/history.csv"));
@@ -107,9 +125,10 @@ std::vector<std::string> sparse_solvers() {
   return names;
 }
 
-void expect_same_solver_bytes(const std::string& config, const std::string& options = "") {
-  SCOPED_TRACE(config);
-  const std::string stem = std::filesystem::path(config).stem().string();
+void expect_same_solver_bytes(const std::string& original, const std::string& options = "") {
+  SCOPED_TRACE(original);
+  const std::string config = refined(original);
+  const std::string stem = std::filesystem::path(original).stem().string();
   run(config, stem + "_frontal", "--solver frontal " + options);
   const std::string frontal =
       read_text(output_path("solvers_threads/" + stem + "_frontal/history.csv"));

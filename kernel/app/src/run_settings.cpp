@@ -77,10 +77,12 @@ const ParamSchema& solution_schema() {
                "matrix products (1: a serial run); with refine_solves the results are the "
                "same, bit for bit, for any number (--threads N on the command line overrides)")
         .range(1, 256);
-    s.optional("refine_solves", ParamType::boolean, "true",
+    s.optional("refine_solves", ParamType::boolean, "false",
                "refine every linear solve with double-double residuals from the element "
-               "matrices (solution_refinement.hpp): the solution is the same, bit for bit, "
-               "whichever solver factorized the tangent; false saves the refinement's time");
+               "matrices (solution_refinement.hpp): the solution is then the same, bit for "
+               "bit, whichever solver factorized the tangent and for any number of threads, "
+               "at 25-45 % more time on frames (docs/performance.md); unrefined, solvers "
+               "agree to the solves' round-off and path-dependent runs may part there");
     return s;
   }();
   return schema;

@@ -66,7 +66,7 @@ struct SolutionSettings {
   double max_norm = 1.0e10;
   int threads = 1;      ///< threads for element state determination (results do not depend on it)
   SolverChoice solver;  ///< the linear solver of the iterations
-  bool refine_solves = true;  ///< double-double refinement of each solve (same bits, any solver)
+  bool refine_solves = false;  ///< double-double refinement of each solve (same bits, any solver)
 };
 
 struct Track {
