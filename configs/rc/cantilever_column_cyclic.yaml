@@ -59,6 +59,9 @@ analysis:
     - {control: displacement, node: 9, dof: ux, increment: -0.8, steps: 120}
     - {control: displacement, node: 9, dof: ux, increment: 0.8, steps: 60}
   solution:
+    # Refined solves: unrefined, this run's path parts from the refined one at the
+    # reversals and its drift control overshoots (59 mm against 48; see docs/performance.md).
+    refine_solves: true
     iterations: 40
     divergence_check_after: 40
     tolerance: 1.0e-7
