@@ -54,7 +54,8 @@ std::string refined(const std::string& config) {
   if (at == std::string::npos) return config;
   text.insert(at + block.size(), "    refine_solves: true\n");
   const std::string folder = path.parent_path().string() + "/";
-  for (std::size_t f = text.find("{file: "); f != std::string::npos; f = text.find("{file: ", f + 1))
+  for (std::size_t f = text.find("{file: "); f != std::string::npos;
+       f = text.find("{file: ", f + 1))
     if (text[f + 7] != '/') text.insert(f + 7, folder);
   return write_file("refined_" + path.stem().string() + ".yaml", text);
 }
