@@ -390,6 +390,49 @@ TEST(FrontalSolver, PanelsWithPrescribedFreedomsInsideMatchDense) {
   }
 }
 
+TEST(FrontalSolver, NarrowSymmetricFrontWithPrescribedFreedomsInsideMatchesDense) {
+  // A narrow front (the frame in its own order): nodes eliminated in place, the symmetric
+  // free-free tangent kept by its lower triangle and the fixed freedoms' columns whole
+  // (frontal_solver.cpp). Prescribed freedoms scattered over the nodes, a shifted
+  // (indefinite) tangent, two right-hand sides: the dense solve with row replacement and the
+  // inertia of the free-free tangent; then the same with an unsymmetric part (full updates).
+  for (const bool unsymmetric : {false, true}) {
+    SCOPED_TRACE(unsymmetric ? "unsymmetric" : "symmetric");
+    Model m = random_frame(24, 4, 95);
+    std::mt19937 rng(96);
+    for (std::size_t g = 3 * kDofs; g < m.fixed.size(); ++g) {
+      if (rng() % 7 == 0) m.fixed[g] = true;
+    }
+    const MatrixXd kff = free_free(m);
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(kff, Eigen::EigenvaluesOnly);
+    const double sigma = 0.5 * (eig.eigenvalues()(5) + eig.eigenvalues()(6));
+    for (MatrixXd& k : m.matrices)  // shifted in the elements (the order stays narrow)
+      k -= 0.5 * sigma * MatrixXd::Identity(k.rows(), k.cols());
+    const int negative = negative_eigenvalues(free_free(m));
+    ASSERT_GT(negative, 0);
+    if (unsymmetric) {
+      for (MatrixXd& k : m.matrices) {
+        MatrixXd r(k.rows(), k.cols());
+        for (Eigen::Index i = 0; i < r.size(); ++i) r(i) = uniform(rng, -1.0, 1.0);
+        k += 1e-3 * k.norm() / r.norm() * r;
+      }
+    }
+    const MatrixXd rhs = random_rhs(m, 2, 97);
+    const MatrixXd reference = dense_solve(m, rhs);
+    const FrontalRun run = frontal_solve(m, identity(m.element_nodes.size()), rhs);
+    EXPECT_LE(run.statistics.max_front_freedoms, 96);
+    EXPECT_LE(relative_error(run.x, reference), 1e-10);
+    if (!unsymmetric) {
+      EXPECT_EQ(run.statistics.negative_pivots, negative);
+    }
+    for (Eigen::Index g = 0; g < rhs.rows(); ++g) {
+      if (m.fixed[static_cast<std::size_t>(g)]) {
+        EXPECT_EQ(run.x.row(g), rhs.row(g));
+      }
+    }
+  }
+}
+
 TEST(FrontalSolver, UnsymmetricTangentMatchesDense) {
   // Unsymmetric element matrices (as with follower loads): 5% random unsymmetric part.
   Model m = random_frame(10, 12, 51);
