@@ -48,7 +48,8 @@
 /// depends on the topology only and is computed once by set_topology().
 ///
 /// Stored per block for solve(): LU of the block (d x d, with interchanges), F_Ap (front
-/// rows x d: forward reduction), W = B^-1 F_fA (free freedoms x front: back substitution),
+/// rows x d: forward reduction), W = B^-1 F_fA (free freedoms x front, row by row: back
+/// substitution),
 /// the block's freedom order and the nodes in the front at that moment. All blocks live in
 /// two pools (doubles, ints) sized exactly from the elimination schedule and reused by later
 /// factorizations; the front is allocated once at its widest (known from the topology).
@@ -69,6 +70,7 @@ using Eigen::Index;
 constexpr double kZeroPivot = 1e-13;  // relative to the largest free diagonal seen
 constexpr int kPanelFreedoms = 64;    // largest panel eliminated together (unless one step
                                       // readies more)
+constexpr Index kLanes = 4;           // doubles in a vector register (AVX2), for the padding
 constexpr Index kDirectUpdate = 96;   // fronts up to this many freedoms: coefficient-wise update
 
 /// A panel is eliminated when its ready freedoms reach this, for a front of `front` freedoms.
@@ -219,48 +221,173 @@ void solve_block_columns(const double* lu, int d, const int* perm, int first, do
   b.triangularView<Eigen::Upper>().solveInPlace(xm);
 }
 
-/// F(0:a, 0:a) -= C W for C (a x M, leading dimension ldc) and W (M x a, leading dimension
-/// ldw), column by column; M known at compile time.
-template <int M>
-void rank_update_fixed(double* f, Index ldf, const double* c, Index ldc, const double* w, Index ldw,
-                       Index a) {
-  for (Index j = 0; j < a; ++j) {
-    double wj[M];
-    for (int k = 0; k < M; ++k) wj[k] = w[j * ldw + k];
-    double* fj = f + j * ldf;
-    for (Index i = 0; i < a; ++i) {
-      double sum = c[i] * wj[0];
-      for (int k = 1; k < M; ++k) sum += c[k * ldc + i] * wj[k];
-      fj[i] -= sum;
+/// W = B^-1 F_fA for a single node's elimination: the M trailing rows of a factor_block()
+/// result (first = D - M) applied to W, M rows of `a` columns stored row by row (row stride
+/// a), in place. Column by column the operations of solve_block_fixed() with the pivots
+/// inverted (the same bits); the columns run in the inner loop, so they go in vector
+/// registers side by side.
+template <int D, int M>
+[[gnu::always_inline]] inline void solve_rows_fixed(const double* lu, const int* perm, double* w,
+                                                    Index a) {
+  if constexpr (M == 0) {
+    return;
+  } else {
+    constexpr int first = D - M;
+    const auto at = [lu](int row, int col) { return lu[col * D + row]; };
+    for (int k = 0; k < M; ++k) {  // the row interchanges (rare), whole rows
+      const int p = perm[first + k] - first;
+      if (p != k) std::swap_ranges(w + k * a, w + (k + 1) * a, w + p * a);
+    }
+    double l[M > 0 ? M : 1][M > 0 ? M : 1];
+    double inverse[M > 0 ? M : 1];
+    for (int k = 0; k < M; ++k) {
+      inverse[k] = 1.0 / at(first + k, first + k);
+      for (int i = 0; i < M; ++i) l[i][k] = at(first + i, first + k);
+    }
+    for (Index c = 0; c < a; ++c) {
+      double v[M > 0 ? M : 1];
+      for (int k = 0; k < M; ++k) v[k] = w[k * a + c];
+      for (int k = 0; k < M; ++k)
+        for (int i = k + 1; i < M; ++i) v[i] -= l[i][k] * v[k];
+      for (int k = M - 1; k >= 0; --k) {
+        v[k] *= inverse[k];
+        for (int i = 0; i < k; ++i) v[i] -= l[i][k] * v[k];
+      }
+      for (int k = 0; k < M; ++k) w[k * a + c] = v[k];
     }
   }
 }
 
-/// The rank-m update of a front of a freedoms by one node (m its free freedoms, 1..6).
+template <int D, int... M>
+void solve_rows_dispatch(const double* lu, const int* perm, int first, double* w, Index a,
+                         std::integer_sequence<int, M...> /*unused*/) {
+  (void)((D - M == first ? (solve_rows_fixed<D, M>(lu, perm, w, a), true) : false) || ...);
+}
+
+/// solve_rows_fixed() for a node of d freedoms of which the trailing d - first are free.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void solve_rows(const double* lu, int d, const int* perm, int first, double* w, Index a) {
+  if (d == 3) {
+    solve_rows_dispatch<3>(lu, perm, first, w, a, std::make_integer_sequence<int, 4>{});
+  } else if (d == 6) {
+    solve_rows_dispatch<6>(lu, perm, first, w, a, std::make_integer_sequence<int, 7>{});
+  } else {  // other node sizes: a column at a time (rows -> a column and back)
+    const int m = d - first;
+    std::vector<double> column(static_cast<std::size_t>(m));
+    for (Index c = 0; c < a; ++c) {
+      for (int k = 0; k < m; ++k) column[static_cast<std::size_t>(k)] = w[k * a + c];
+      solve_block(lu, d, perm, first, column.data(), m, 1);
+      for (int k = 0; k < m; ++k) w[k * a + c] = column[static_cast<std::size_t>(k)];
+    }
+  }
+}
+
+/// Columns j0..j0+J-1 of F -= C W from row `first` to `rows` (a multiple of kLanes): the
+/// entries of C loaded once for the J columns. Each entry: sum_k C(i,k) W(k,j) in order k,
+/// subtracted once (the same bits column by column or blocked).
+template <int M, int J>
+[[gnu::always_inline]] inline void update_columns(double* __restrict f, Index ldf,
+                                                  const double* __restrict c, Index ldc,
+                                                  const double* __restrict w, Index ldw, Index j0,
+                                                  Index first, Index rows) {
+  double wj[J][M];
+  for (int q = 0; q < J; ++q)
+    for (int k = 0; k < M; ++k) wj[q][k] = w[k * ldw + j0 + q];
+  double* __restrict fj = f + j0 * ldf;
+#pragma GCC ivdep
+  for (Index i = first; i < rows; ++i) {
+    double ck[M];
+    for (int k = 0; k < M; ++k) ck[k] = c[k * ldc + i];
+    for (int q = 0; q < J; ++q) {
+      double sum = ck[0] * wj[q][0];
+      for (int k = 1; k < M; ++k) sum += ck[k] * wj[q][k];
+      fj[q * ldf + i] -= sum;
+    }
+  }
+}
+
+/// F(0:a, 0:a) -= C W for C (rows x M, leading dimension ldc) and W (M x a, stored row by
+/// row with row stride ldw), four columns at a time; M known at compile time. The rows run
+/// to a multiple of kLanes past a (F and C padded there, C with zeros): whole vectors, no
+/// remainder. `fixed` (symmetric fronts, else null): only the lower triangle is updated
+/// (from the vector holding the diagonal of the block's first column down; the entries
+/// above the diagonal are stale in a symmetric front anyway), except the whole columns of
+/// fixed freedoms (their rows are unit rows, their columns not symmetric to them).
+template <int M>
+[[gnu::always_inline]] inline void rank_update_fixed(double* f, Index ldf, const double* c,
+                                                     Index ldc, const double* w, Index ldw, Index a,
+                                                     const char* fixed) {
+  constexpr int J = 4;
+  const Index rows = (a + kLanes - 1) / kLanes * kLanes;
+  const auto first = [&](Index j, Index count) -> Index {
+    if (!fixed) return 0;
+    for (Index q = 0; q < count; ++q)
+      if (fixed[j + q]) return 0;
+    return j / kLanes * kLanes;
+  };
+  Index j = 0;
+  for (; j + J <= a; j += J) update_columns<M, J>(f, ldf, c, ldc, w, ldw, j, first(j, J), rows);
+  for (; j < a; ++j) update_columns<M, 1>(f, ldf, c, ldc, w, ldw, j, first(j, 1), rows);
+}
+
+/// The rank-m update of a front of a freedoms by one node (m its free freedoms, 1..6);
+/// `fixed`: see rank_update_fixed(). Compiled twice, with and without AVX2 (wider vectors,
+/// no FMA: the same bits), chosen when the library loads.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void rank_update(double* f, Index ldf, const double* c, Index ldc, const double* w, Index ldw,
-                 Index a, int m) {
+                 Index a, int m, const char* fixed) {
   switch (m) {
     case 1:
-      return rank_update_fixed<1>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<1>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 2:
-      return rank_update_fixed<2>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<2>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 3:
-      return rank_update_fixed<3>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<3>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 4:
-      return rank_update_fixed<4>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<4>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 5:
-      return rank_update_fixed<5>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<5>(f, ldf, c, ldc, w, ldw, a, fixed);
     case 6:
-      return rank_update_fixed<6>(f, ldf, c, ldc, w, ldw, a);
+      return rank_update_fixed<6>(f, ldf, c, ldc, w, ldw, a, fixed);
     default:
       break;
   }
-  Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> front(f, a, a, Eigen::OuterStride<>(ldf));
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> cm(c, a, m,
-                                                                      Eigen::OuterStride<>(ldc));
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> wm(w, m, a,
-                                                                      Eigen::OuterStride<>(ldw));
-  front.noalias() -= cm * wm;
+  for (Index j = 0; j < a; ++j)  // more freedoms a node: the same, m at run time
+    for (Index i = fixed && !fixed[j] ? j : 0; i < a; ++i) {
+      double sum = c[i] * w[j];
+      for (int k = 1; k < m; ++k) sum += c[k * ldc + i] * w[k * ldw + j];
+      f[j * ldf + i] -= sum;
+    }
+}
+
+/// True when every element matrix is symmetric where both freedoms are free, to 1e-14 of its
+/// largest entry (the products forming a tangent leave it symmetric to about 1e-17).
+bool free_part_symmetric(const LinearSolver::ElementMatrix& element_matrix,
+                         const std::vector<std::vector<int>>& element_nodes, int d,
+                         const std::vector<bool>& fixed) {
+  std::vector<Index> free;  // the element's free local freedoms
+  for (std::size_t e = 0; e < element_nodes.size(); ++e) {
+    const Eigen::MatrixXd& ke = element_matrix(e);
+    const Index n = ke.rows();
+    if (n != ke.cols() || n != static_cast<Index>(element_nodes[e].size()) * d) return false;
+    free.clear();
+    for (std::size_t k = 0; k < element_nodes[e].size(); ++k)
+      for (int j = 0; j < d; ++j)
+        if (!fixed[static_cast<std::size_t>(element_nodes[e][k] * d + j)])
+          free.push_back(static_cast<Index>(k) * d + j);
+    double largest = 0.0, asymmetry = 0.0;
+    const double* k = ke.data();
+    for (Index j = 0; j < n * n; ++j) largest = std::max(largest, std::abs(k[j]));
+    for (std::size_t q = 0; q < free.size(); ++q)
+      for (std::size_t p = q + 1; p < free.size(); ++p)
+        asymmetry = std::max(asymmetry, std::abs(ke(free[p], free[q]) - ke(free[q], free[p])));
+    if (!(asymmetry <= 1e-14 * largest)) return false;
+  }
+  return true;
 }
 
 /// Negative eigenvalues of a symmetric m x m matrix (column-major, overwritten) by
@@ -360,7 +487,7 @@ SingularPivot::SingularPivot(int node, int freedom, double pivot)
       freedom_(freedom) {}
 
 /// One eliminated node. Offsets into the solver's pools:
-///   factor_values_[values ...]: LU (d x d), F_Ap (a x d), W (m x a), column-major,
+///   factor_values_[values ...]: LU (d x d), F_Ap (a x d) column-major, W (m x a) row-major,
 ///   factor_indices_[indices ...]: block order of the local freedoms (d), row interchanges
 ///   of the LU (d), the nodes in the front at elimination (front_nodes);
 /// with a = front_nodes x d and m = d - num_fixed.
@@ -473,6 +600,10 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
                                 " entries, the system " + std::to_string(nn * ud) + " freedoms");
   }
   fixed_ = fixed;
+  // A symmetric free-free tangent in a narrow front, every node its own panel: the front is
+  // kept by its lower triangle (eliminate_last), half the update flops.
+  const bool narrow = (front_nodes_bound_ - 1) * d <= kDirectUpdate;
+  symmetric_ = narrow && free_part_symmetric(element_matrix, topo.element_nodes, d, fixed);
   blocks_.clear();
   statistics_ = FrontalStatistics{};
 
@@ -501,7 +632,14 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   const auto ensure = [](Eigen::MatrixXd& m, Index rows, Index cols) {
     if (m.rows() < rows || m.cols() < cols) m.resize(rows, cols);
   };
-  ensure(front_, capacity, capacity);
+  // Rows padded to a multiple of kLanes: the narrow updates run whole vectors down a column.
+  const Index padded = (capacity + kLanes - 1) / kLanes * kLanes;
+  if (front_.rows() < padded || front_.cols() < capacity) front_.setZero(padded, capacity);
+  front_fixed_.resize(static_cast<std::size_t>(capacity));
+  if (narrow) {
+    elimination_cols_.resize(static_cast<std::size_t>(padded) * ud);
+    elimination_rows_.resize(static_cast<std::size_t>(capacity) * ud);
+  }
   ensure(panel_, panel_capacity, panel_capacity);
   ensure(panel_cols_, capacity, panel_capacity);
   ensure(panel_rows_, panel_capacity, capacity);
@@ -521,16 +659,26 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     return fixed[static_cast<std::size_t>(node) * ud + static_cast<std::size_t>(local)];
   };
 
+  // Narrow fronts: nodes stay in their slots; an eliminated node leaves a hole, which the
+  // next node to enter takes (the lowest free slot), so slots up to `extent` are in use.
+  int extent = 0;
   const auto enter = [&](int v) {
-    const int s = active++;
+    int s = active++;
+    if (narrow) {
+      s = 0;
+      while (node_at_[static_cast<std::size_t>(s)] >= 0) ++s;
+      extent = std::max(extent, s + 1);
+    }
     slot_of_[static_cast<std::size_t>(v)] = s;
     node_at_[static_cast<std::size_t>(s)] = v;
     const Index r0 = static_cast<Index>(s) * d;
-    const Index size = static_cast<Index>(active) * d;
+    const Index size = static_cast<Index>(narrow ? extent : active) * d;
     front.block(r0, 0, d, size).setZero();
     front.block(0, r0, size, d).setZero();
     for (int j = 0; j < d; ++j) {
-      if (is_fixed(v, j)) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
+      const bool f = is_fixed(v, j);
+      if (f) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
+      front_fixed_[static_cast<std::size_t>(r0 + j)] = f ? 1 : 0;
     }
   };
 
@@ -542,6 +690,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       const Index r2 = static_cast<Index>(s2) * d + j;
       front.row(r1).head(size).swap(front.row(r2).head(size));
       front.col(r1).head(size).swap(front.col(r2).head(size));
+      std::swap(front_fixed_[static_cast<std::size_t>(r1)],
+                front_fixed_[static_cast<std::size_t>(r2)]);
     }
     const int v1 = node_at_[static_cast<std::size_t>(s1)];
     const int v2 = node_at_[static_cast<std::size_t>(s2)];
@@ -551,9 +701,137 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     slot_of_[static_cast<std::size_t>(v2)] = s1;
   };
 
+  // One node of a narrow front eliminated where it is (slot s; the front rows and columns
+  // 0..n-1 held, holes included). Its columns C = F_Ap and free rows F_fA gathered into
+  // workspaces in front order (zero at its own and at free slots), W = B^-1 F_fA solved in
+  // place, F_AA -= C_f W over the front; the stored factors are the workspaces without
+  // those zeros (the nodes in slot order). A symmetric front keeps its free-free part by the
+  // lower triangle: an entry above it is read from its mirror, and the update is only of
+  // the lower triangle (and the whole columns of fixed freedoms, not symmetric to their
+  // unit rows).
+  const auto eliminate_in_place = [&](int v, double pivot_scale) {
+    const int s = slot_of_[static_cast<std::size_t>(v)];
+    const Index n = static_cast<Index>(extent) * d;
+    const Index n4 = (n + kLanes - 1) / kLanes * kLanes;  // rows updated (padding: zero C)
+    const Index ps = static_cast<Index>(s) * d;
+    EliminatedBlock block;
+    block.node = v;
+    block.indices = indices_used;
+    block.values = values_used;
+    int nc = 0;
+    for (int j = 0; j < d; ++j) nc += is_fixed(v, j) ? 1 : 0;
+    block.num_fixed = nc;
+    const int m = d - nc;
+    int* index = factor_indices_.data() + indices_used;
+    int* perm = index + d;
+    int* kept = index + 2 * d;
+    {
+      int c = 0;  // block order: fixed freedoms first
+      for (int pass = 0; pass < 2; ++pass)
+        for (int j = 0; j < d; ++j)
+          if (is_fixed(v, j) == (pass == 0)) index[c++] = j;
+    }
+    // Every other node in the front entered by this step: the front of the order.
+    int na = 0;
+    for (int t = 0; t < extent; ++t) {
+      const int u = node_at_[static_cast<std::size_t>(t)];
+      if (t != s && u >= 0) kept[na++] = u;
+    }
+    if (elimination_others_[blocks_.size()] != na)
+      throw std::logic_error("frontal solver: schedule mismatch");
+    const Index a = static_cast<Index>(na) * d;
+    block.front_nodes = na;
+    indices_used += 2 * ud + static_cast<std::size_t>(na);
+    values_used += ud * ud + static_cast<std::size_t>(a) * ud +
+                   static_cast<std::size_t>(m) * static_cast<std::size_t>(a);
+
+    const double* f = front.data();
+    const Index ld = front.outerStride();
+    const auto at = [f, ld](Index r, Index c) { return f[c * ld + r]; };
+    const char* fixed_at = front_fixed_.data();
+    double* cw = elimination_cols_.data();  // n4 x d, column-major, columns in block order
+    double* rw = elimination_rows_.data();  // m x n, row by row
+    for (int c = 0; c < d; ++c) {
+      const Index col = ps + index[c];
+      double* cc = cw + c * n4;
+      std::copy(f + col * ld, f + col * ld + n, cc);  // the column, kept below the block
+      std::fill(cc + n, cc + n4, 0.0);
+      if (symmetric_ && c >= nc) {  // above it: the mirror (free rows)
+        const double* row = f + col;
+        for (Index x = 0; x < ps; ++x)
+          if (!fixed_at[x]) cc[x] = row[x * ld];
+      }
+    }
+    for (int r = 0; r < m; ++r) {  // the free rows of the node over the front
+      const double* row = f + ps + index[nc + r];
+      double* wr = rw + r * n;
+      if (symmetric_) {  // the column where the freedom is free, else a fixed one's column
+        const double* cc = cw + (nc + r) * n4;
+        for (Index x = 0; x < n; ++x) wr[x] = fixed_at[x] ? row[x * ld] : cc[x];
+      } else {
+        for (Index x = 0; x < n; ++x) wr[x] = row[x * ld];
+      }
+    }
+    for (int t = 0; t < extent; ++t) {  // zero at the node itself and at free slots
+      if (t != s && node_at_[static_cast<std::size_t>(t)] >= 0) continue;
+      const Index x = static_cast<Index>(t) * d;
+      for (int c = 0; c < d; ++c) std::fill(cw + c * n4 + x, cw + c * n4 + x + d, 0.0);
+      for (int r = 0; r < m; ++r) std::fill(rw + r * n + x, rw + r * n + x + d, 0.0);
+    }
+    double* lu = factor_values_.data() + block.values;
+    for (int c = 0; c < d; ++c)
+      for (int r = 0; r < d; ++r) {
+        const Index row = ps + index[r], col = ps + index[c];
+        lu[c * d + r] = symmetric_ && r >= nc && c >= nc && row < col ? at(col, row) : at(row, col);
+      }
+    if (m > 0) statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
+    double pivot = 0.0;
+    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * pivot_scale, &pivot);
+    if (bad >= 0) throw SingularPivot(v, index[bad], pivot);
+    if (m > 0) {
+      solve_rows(lu, d, perm, nc, rw, n);
+    }
+    // Stored factors: F_Ap (all d columns) and W over the other nodes, in slot order.
+    double* f_ap = lu + d * d;  // a x d, column-major
+    double* w = f_ap + a * d;   // m x a, row by row
+    Index kept_row = 0;
+    for (int t = 0; t < extent;) {  // runs of other nodes' slots
+      if (t == s || node_at_[static_cast<std::size_t>(t)] < 0) {
+        ++t;
+        continue;
+      }
+      int end = t + 1;
+      while (end < extent && end != s && node_at_[static_cast<std::size_t>(end)] >= 0) ++end;
+      const Index x = static_cast<Index>(t) * d, length = static_cast<Index>(end - t) * d;
+      for (int c = 0; c < d; ++c)
+        std::copy(cw + c * n4 + x, cw + c * n4 + x + length, f_ap + c * a + kept_row);
+      for (int r = 0; r < m; ++r)
+        std::copy(rw + r * n + x, rw + r * n + x + length, w + r * a + kept_row);
+      kept_row += length;
+      t = end;
+    }
+    if (m > 0 && a > 0) {
+      rank_update(front.data(), ld, cw + nc * n4, n4, rw, n, n, m, symmetric_ ? fixed_at : nullptr);
+    }
+    blocks_.push_back(block);
+    slot_of_[static_cast<std::size_t>(v)] = -1;
+    node_at_[static_cast<std::size_t>(s)] = -1;
+    is_ready_[static_cast<std::size_t>(v)] = 0;
+    --active;
+    while (extent > 0 && node_at_[static_cast<std::size_t>(extent - 1)] < 0) --extent;
+  };
+
   // Eliminate the ready nodes, in the order they became ready (a panel).
   const auto eliminate_panel = [&]() {
     const int q = static_cast<int>(ready_.size());
+    if (narrow) {  // one node at a time, each where it is
+      for (int i = 0; i < q; ++i)
+        eliminate_in_place(ready_[static_cast<std::size_t>(i)],
+                           ready_scale_[static_cast<std::size_t>(i)]);
+      ready_.clear();
+      ready_scale_.clear();
+      return;
+    }
     const int na = active - q;     // nodes staying in the front
     for (int i = 0; i < q; ++i) {  // the panel to the end of the front, in order
       const int target = na + i;
@@ -651,7 +929,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       }
       // Stored factors: F_Ap (all d columns) and W over the front of the order.
       Eigen::Map<Eigen::MatrixXd> f_ap(lu + d * d, a_kept, d);
-      Eigen::Map<Eigen::MatrixXd> w_kept(lu + d * d + a_kept * d, m, a_kept);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> w_kept(
+          lu + d * d + a_kept * d, m, a_kept);
       for (int n = 0; n < block.front_nodes; ++n) {
         const int s = kept[n];
         const Index row = static_cast<Index>(n) * d;
@@ -680,13 +959,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
             panel_rows_.block(o + d, 0, r, a).noalias() -= f_r * w.leftCols(a);
           }
         }
-        if (a > 0 && q == 1 && a <= kDirectUpdate) {
-          // A panel of one node in a narrow front: its rank-m update coefficient by coefficient
-          // (a general product's packing costs more than its flops here).
-          rank_update(front.data(), front.outerStride(),
-                      panel_cols_.data() + (o + nc) * panel_cols_.outerStride(),
-                      panel_cols_.outerStride(), pivot_rows_.data(), d, a, m);
-        } else if (a > 0 && q == 1) {  // a panel of one node: its update directly
+        if (a > 0 && q == 1) {  // a panel of one node: its update directly
           front.topLeftCorner(a, a).noalias() -= panel_cols_.block(0, o + nc, a, m) * w.leftCols(a);
         } else if (a > 0) {
           update_left_.block(0, gathered, a, m) = panel_cols_.block(0, o + nc, a, m);
@@ -763,20 +1036,29 @@ void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
   const Index k = rhs.cols();
   if (k == 0) return;
   // Workspaces kept between solves (no allocation once they are large enough).
-  if (solve_pivot_rows_.rows() != d || solve_pivot_rows_.cols() != k)
-    solve_pivot_rows_.resize(d, k);
-  if (solve_front_rows_.rows() < statistics_.max_front_freedoms || solve_front_rows_.cols() != k)
+  // (Up to four columns a buffer of four: Newton's solves alternate between two right-hand
+  // sides and one; more columns (solve_many) take it of their number.)
+  const Index pivot_cols = k <= 4 ? 4 : k;
+  if (solve_pivot_rows_.rows() != d || solve_pivot_rows_.cols() != pivot_cols)
+    solve_pivot_rows_.resize(d, pivot_cols);
+  if (k > 4 &&
+      (solve_front_rows_.rows() < statistics_.max_front_freedoms || solve_front_rows_.cols() != k))
     solve_front_rows_.resize(std::max<Index>(statistics_.max_front_freedoms, 1), k);
   Eigen::MatrixXd& pivot_rows = solve_pivot_rows_;
   Eigen::MatrixXd& front_rows = solve_front_rows_;
-  if (k <= 4) {  // a few columns: one after the other, each straight on its vector
-    for (Index c = 0; c < k; ++c) {
+  if (k <= 4) {  // a few columns: two at a time, each straight on its vector
+    for (Index c = 0; c < k; c += 2) {
+      double* columns[2] = {rhs.col(c).data(), c + 1 < k ? rhs.col(c + 1).data() : nullptr};
+      const bool two = c + 1 < k;
       if (d == 3)
-        solve_one<3>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<3, 2>(columns, pivot_rows.data())
+            : solve_columns<3, 1>(columns, pivot_rows.data());
       else if (d == 6)
-        solve_one<6>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<6, 2>(columns, pivot_rows.data())
+            : solve_columns<6, 1>(columns, pivot_rows.data());
       else
-        solve_one<0>(rhs.col(c).data(), pivot_rows.data());
+        two ? solve_columns<0, 2>(columns, pivot_rows.data())
+            : solve_columns<0, 1>(columns, pivot_rows.data());
     }
   } else {
     solve_many(rhs, pivot_rows, front_rows);
@@ -791,11 +1073,13 @@ void FrontalSolver::solve(Eigen::Ref<Eigen::MatrixXd> rhs) const {
   }
 }
 
-template <int D>
-void FrontalSolver::solve_one(double* b, double* y) const {
-  // One right-hand side (the usual Newton solve and its refinements): the same reduction
-  // and back substitution as solve_many(), straight on the vector (no gathered copies).
-  // D: the freedoms per node when known at compile time (3 in 2D, 6 in 3D), else 0.
+template <int D, int K>
+void FrontalSolver::solve_columns(double* const* b, double* y) const {
+  // One or two right-hand sides (the usual Newton solve and its refinements): the same
+  // reduction and back substitution as solve_many(), straight on the vectors (no gathered
+  // copies), the K columns together in one pass over the factors (each with the operations
+  // of a single column: the same bits). D: the freedoms per node when known at compile time
+  // (3 in 2D, 6 in 3D), else 0. y: K x d doubles.
   const int d = D > 0 ? D : topology_.dofs_per_node;
   for (const EliminatedBlock& block : blocks_) {
     const double* lu = factor_values_.data() + block.values;
@@ -803,18 +1087,24 @@ void FrontalSolver::solve_one(double* b, double* y) const {
     const int* perm = local + d;
     const int* nodes = local + 2 * d;
     const Index base = static_cast<Index>(block.node) * d;
-    for (int r = 0; r < d; ++r) y[r] = b[base + local[r]];
-    solve_block(lu, d, perm, 0, y, d, 1);
-    for (int r = 0; r < d; ++r) b[base + local[r]] = y[r];
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < d; ++r) y[q * d + r] = b[q][base + local[r]];
+    solve_block(lu, d, perm, 0, y, d, K);
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < d; ++r) b[q][base + local[r]] = y[q * d + r];
     const Index a = static_cast<Index>(block.front_nodes) * d;
     const double* f_ap = lu + d * d;  // a x d, column-major
     for (int i = 0; i < block.front_nodes; ++i) {
       const Index g = static_cast<Index>(nodes[i]) * d;
       const Index row = static_cast<Index>(i) * d;
       for (int j = 0; j < d; ++j) {
-        double sum = 0.0;
-        for (int c = 0; c < d; ++c) sum += f_ap[c * a + row + j] * y[c];
-        b[g + j] -= sum;
+        double sum[K];
+        for (int q = 0; q < K; ++q) sum[q] = 0.0;
+        for (int c = 0; c < d; ++c) {
+          const double f = f_ap[c * a + row + j];
+          for (int q = 0; q < K; ++q) sum[q] += f * y[q * d + c];
+        }
+        for (int q = 0; q < K; ++q) b[q][g + j] -= sum[q];
       }
     }
   }
@@ -826,18 +1116,23 @@ void FrontalSolver::solve_one(double* b, double* y) const {
     const double* lu = factor_values_.data() + block.values;
     const int* local = factor_indices_.data() + block.indices;
     const int* nodes = local + 2 * d;
-    const double* w = lu + d * d + a * d;  // m x a, column-major
-    for (int r = 0; r < m; ++r) y[r] = 0.0;
+    const double* w = lu + d * d + a * d;  // m x a, row by row
+    for (int r = 0; r < K * m; ++r) y[r] = 0.0;
     for (int i = 0; i < block.front_nodes; ++i) {
       const Index g = static_cast<Index>(nodes[i]) * d;
+      const Index col = static_cast<Index>(i) * d;
       for (int j = 0; j < d; ++j) {
-        const double x = b[g + j];
-        const double* wc = w + (static_cast<Index>(i) * d + j) * m;
-        for (int r = 0; r < m; ++r) y[r] += wc[r] * x;
+        double x[K];
+        for (int q = 0; q < K; ++q) x[q] = b[q][g + j];
+        for (int r = 0; r < m; ++r) {
+          const double wr = w[r * a + col + j];
+          for (int q = 0; q < K; ++q) y[q * m + r] += wr * x[q];
+        }
       }
     }
     const Index base = static_cast<Index>(block.node) * d;
-    for (int r = 0; r < m; ++r) b[base + local[block.num_fixed + r]] -= y[r];
+    for (int q = 0; q < K; ++q)
+      for (int r = 0; r < m; ++r) b[q][base + local[block.num_fixed + r]] -= y[q * m + r];
   }
 }
 
@@ -887,7 +1182,8 @@ void FrontalSolver::solve_many(Eigen::Ref<Eigen::MatrixXd> rhs, Eigen::MatrixXd&
     const double* lu = factor_values_.data() + block.values;
     const int* local = factor_indices_.data() + block.indices;
     const int* nodes = local + 2 * d;
-    const Eigen::Map<const Eigen::MatrixXd> w(lu + d * d + a * d, m, a);
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+        w(lu + d * d + a * d, m, a);
     gather(nodes, block.front_nodes);
     pivot_rows.topRows(m).noalias() = w * front_rows.topRows(a);
     const Index base = static_cast<Index>(block.node) * d;
