@@ -7,6 +7,7 @@
 
 #include <chord/params.hpp>
 #include <string>
+#include <utility>
 
 namespace chord::beam {
 
@@ -37,6 +38,29 @@ GeometricRefinement geometric_refinement(const ParamSet& params, double L);
 /// correction of a half's chord length (quartic2d_part), left out when negative.
 std::string geometric_split_note(double indicator, double tolerance, double half_length,
                                  double misfit = -1.0);
+
+/// The indicator of the state it was last computed for, kept so that the report of the
+/// converged state (after commit) reuses what refine() computed for it at the trial instead
+/// of computing it again. `Key` identifies the state exactly (operator==, bitwise).
+template <class Key, class Value>
+class IndicatorMemo {
+ public:
+  /// The value for `key`, computed by `compute()` unless it was the last one asked for.
+  template <class Compute>
+  const Value& get(const Key& key, Compute&& compute) const {
+    if (!(valid_ && key_ == key)) {
+      value_ = std::forward<Compute>(compute)();
+      key_ = key;
+      valid_ = true;
+    }
+    return value_;
+  }
+
+ private:
+  mutable Key key_{};
+  mutable Value value_{};
+  mutable bool valid_ = false;
+};
 
 /// The reason a geometric split gives the kernel (Refinement::reason).
 inline constexpr const char* kGeometricReason = "geometric";

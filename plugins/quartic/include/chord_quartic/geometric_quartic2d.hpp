@@ -38,18 +38,16 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
 
   /// The error indicator at the converged trial (with the member loads at their trial scales).
   beam::QuarticIndicator indicator() const {
-    return beam::quartic2d_geometric_indicator(
-        local(), trial_chord_displacement(), local().trial_t(),
-        {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()});
+    return indicator_at(trial_chord_displacement(), local().trial_t(),
+                        member_loads().trial_value(), trial_rotation());
   }
 
-  /// The base's report and "eta", the indicator at the committed state.
+  /// The base's report and "eta", the indicator at the committed state (the one refine()
+  /// computed at the converged trial, when the step was committed without a split).
   ElementReport report() const override {
     ElementReport out = Base::report();
-    out.emplace_back("eta", beam::quartic2d_geometric_indicator(
-                                local(), committed_chord_displacement(), local().committed_t(),
-                                {&member_loads(), member_loads().committed_value(),
-                                 chord().angle() + committed_rotation()})
+    out.emplace_back("eta", indicator_at(committed_chord_displacement(), local().committed_t(),
+                                         member_loads().committed_value(), committed_rotation())
                                 .eta);
     return out;
   }
@@ -114,8 +112,30 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
   }
 
  private:
+  /// The state the indicator depends on, exactly.
+  struct IndicatorState {
+    Eigen::Vector3d chord_displacement;
+    double t = 0.0, rotation = 0.0;
+    Vector load_scales;
+    bool operator==(const IndicatorState& o) const {
+      return chord_displacement == o.chord_displacement && t == o.t &&
+             rotation == o.rotation && load_scales.size() == o.load_scales.size() &&
+             load_scales == o.load_scales;
+    }
+  };
+
+  beam::QuarticIndicator indicator_at(const Eigen::Vector3d& chord_displacement, double t,
+                                      const Vector& load_scales, double rotation) const {
+    return indicator_memo_.get({chord_displacement, t, rotation, load_scales}, [&] {
+      return beam::quartic2d_geometric_indicator(
+          local(), chord_displacement, t,
+          {&member_loads(), load_scales, chord().angle() + rotation});
+    });
+  }
+
   Eigen::Vector2d x1_;
   beam::GeometricRefinement geometric_;
+  beam::IndicatorMemo<IndicatorState, beam::QuarticIndicator> indicator_memo_;
 };
 
 }  // namespace chord::quartic

@@ -40,8 +40,7 @@ class GeometricQuartic3d final : public beam::BeamElement3d<beam::Quartic3d> {
   /// field estimate beside it (quartic3d_geometric.hpp).
   ElementReport report() const override {
     ElementReport out = Base::report();
-    const auto ind = beam::quartic3d_geometric_indicator(local(), committed_chord_displacement(),
-                                                         local().committed_t());
+    const auto& ind = indicator_at(committed_chord_displacement(), local().committed_t());
     out.emplace_back("eta", ind.eta);
     out.emplace_back("eta_field", ind.field_eta);
     return out;
@@ -52,9 +51,7 @@ class GeometricQuartic3d final : public beam::BeamElement3d<beam::Quartic3d> {
     // loads out, so it would split for the load rather than for the geometry (issue 24).
     if (!member_loads().empty()) return {};
     if (!geometric_.may_split(local().length())) return {};
-    const double eta =
-        beam::quartic3d_geometric_indicator(local(), trial_chord_displacement(), local().trial_t())
-            .eta;
+    const double eta = indicator_at(trial_chord_displacement(), local().trial_t()).eta;
     if (!(eta > geometric_.tolerance)) return {};
     return split_halves(ctx, eta);
   }
@@ -100,9 +97,23 @@ class GeometricQuartic3d final : public beam::BeamElement3d<beam::Quartic3d> {
   }
 
  private:
+  /// The state the indicator depends on, exactly: chord displacements and mid-sides.
+  using IndicatorState = Eigen::Matrix<double, 8, 1>;
+
+  /// The indicator at (q, t), computed once for a state (refine() at the converged trial,
+  /// then report() at the same committed state).
+  const beam::Quartic3dIndicator& indicator_at(const beam::Vector6d& q,
+                                               const Eigen::Vector2d& t) const {
+    IndicatorState key;
+    key << q, t;
+    return indicator_memo_.get(key,
+                               [&] { return beam::quartic3d_geometric_indicator(local(), q, t); });
+  }
+
   Eigen::Vector3d x1_;  ///< initial position of end 1
   Eigen::Vector3d y0_;  ///< initial local y axis
   beam::GeometricRefinement geometric_;
+  beam::IndicatorMemo<IndicatorState, beam::Quartic3dIndicator> indicator_memo_;
 };
 
 }  // namespace chord::quartic
