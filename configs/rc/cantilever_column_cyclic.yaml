@@ -59,8 +59,10 @@ analysis:
     - {control: displacement, node: 9, dof: ux, increment: -0.8, steps: 120}
     - {control: displacement, node: 9, dof: ux, increment: 0.8, steps: 60}
   solution:
-    # Refined solves: unrefined, this run's path parts from the refined one at the
-    # reversals and its drift control overshoots (59 mm against 48; see docs/performance.md).
+    # Refined solves: unrefined, the path parts from the refined one at -20.8 mm (step 229
+    # finds another equilibrium), the next step's Newton iterations cycle at every reduction
+    # level, phase 6 is cut short and the later drifts miss their targets (59.2 mm against
+    # 48; docs/performance.md, "Cost of the refinement").
     refine_solves: true
     iterations: 40
     divergence_check_after: 40

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_chord.hpp"
@@ -52,6 +53,47 @@ TEST(RcSections, CantileverColumnCyclicHysteresis) {
   EXPECT_NEAR(min_of(u), -48.0, 1e-9);
   EXPECT_LT(std::abs(H.back()), 0.5 * max_of(H));
   EXPECT_NEAR(u.back(), 0.0, 1e-9);
+}
+
+// The same run's drift follows its schedule at every written step: phase p (increment d_p,
+// n_p steps) starts at time T_p = n_1 + ... + n_(p-1) and drift u_p = d_1 n_1 + ... and the
+// tip is at u_p + d_p (t - T_p) for every row, sub-steps of a reduced step included (their
+// time is fractional), and every phase ends at its full n_p. Tolerance 1e-9 mm: each step
+// imposes U_f = U_f,committed + dU (eq. 7.4-7.5) to rounding (1e-16 of 48 mm), summed over
+// 526 steps < 1e-11 mm, while the smallest sub-step is 0.8/64 = 0.0125 mm. Unrefined solves
+// (refine_solves: false) fail it: the step from -20.8 mm of phase 6 converges at no reduction
+// level (Newton cycles, docs/performance.md), phase 6 ends 14 steps short and phase 7 at 59.2.
+TEST(RcSections, CantileverColumnCyclicDriftFollowsItsSchedule) {
+  const std::vector<std::pair<double, int>> phases = {{0.8, 10},  {-0.8, 20},  {0.8, 30},
+                                                      {-0.8, 40}, {0.8, 60},   {-0.8, 80},
+                                                      {0.8, 100}, {-0.8, 120}, {0.8, 60}};
+  const History h =
+      read_history(run_case("configs/rc/cantilever_column_cyclic.yaml", "column_drift"));
+  const auto& t = h.at("time");
+  const auto& phase = h.at("phase");
+  const auto& u = h.at("node9.ux");
+  std::vector<double> start_time{0.0}, start_drift{0.0};
+  for (const auto& [d, n] : phases) {
+    start_time.push_back(start_time.back() + n);
+    start_drift.push_back(start_drift.back() + d * n);
+  }
+  // Every phase ran its full n_p steps (a phase terminated at reduction level 3 hands over
+  // to the next one early, 7.3.1.2, and the drifts after it are then off by what it missed).
+  std::vector<double> end_time(phases.size(), -1.0);
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const auto p = static_cast<std::size_t>(phase[k]) - 1;
+    ASSERT_LT(p, phases.size()) << "step " << k + 1;
+    end_time[p] = t[k];
+  }
+  for (std::size_t p = 0; p < phases.size(); ++p)
+    EXPECT_NEAR(end_time[p] - (p > 0 ? end_time[p - 1] : 0.0), phases[p].second, 1e-9)
+        << "phase " << p + 1 << " cut short";
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const auto p = static_cast<std::size_t>(phase[k]) - 1;
+    const double target = start_drift[p] + phases[p].first * (t[k] - start_time[p]);
+    ASSERT_NEAR(u[k], target, 1e-9)
+        << "step " << k + 1 << " (phase " << p + 1 << ", time " << t[k] << ")";
+  }
 }
 
 // Pushover with P-delta: one quartic_spread element against a 20-element cubic mesh, the
