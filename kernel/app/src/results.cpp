@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <chord/app/results.hpp>
 #include <cmath>
 #include <cstdio>
@@ -39,11 +40,28 @@ std::string json_escape(const std::string& s) {
 }
 
 namespace {
+/// x as `%.12g` writes it (std::to_chars, general format, precision 12: the same characters
+/// without a stream and its locale a number), "null" when not finite (JSON).
+void append_number(std::string& out, double x) {
+  if (!std::isfinite(x)) {
+    out += "null";
+    return;
+  }
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 12);
+  out.append(buffer, end.ptr);
+}
+
 std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(12) << x;
-  return os.str();
+  std::string out;
+  append_number(out, x);
+  return out;
+}
+
+void append_integer(std::string& out, long long x) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x);
+  out.append(buffer, end.ptr);
 }
 }  // namespace
 
@@ -111,13 +129,27 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
 }
 
 void ResultsWriter::write_step(const HistoryRow& row) {
-  std::ostringstream line;
-  line << row.step << ',' << row.phase << ',' << number(row.time) << ','
-       << (row.has_load_factor ? number(row.load_factor) : std::string()) << ',' << row.level << ','
-       << row.iterations << ',' << number(row.norm);
-  for (double x : row.tracked) line << ',' << number(x);
-  line << '\n';
-  history_.write(line.str());
+  std::string& line = history_line_;  // kept between steps: no allocation once it has grown
+  line.clear();
+  append_integer(line, row.step);
+  line += ',';
+  append_integer(line, row.phase);
+  line += ',';
+  append_number(line, row.time);
+  line += ',';
+  if (row.has_load_factor) append_number(line, row.load_factor);
+  line += ',';
+  append_integer(line, row.level);
+  line += ',';
+  append_integer(line, row.iterations);
+  line += ',';
+  append_number(line, row.norm);
+  for (double x : row.tracked) {
+    line += ',';
+    append_number(line, x);
+  }
+  line += '\n';
+  history_.write(line);
 }
 
 void ResultsWriter::enable_vtk(int every, int segments) {

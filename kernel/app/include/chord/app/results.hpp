@@ -81,6 +81,7 @@ class ResultsWriter {
  private:
   std::filesystem::path directory_;
   OutputFile history_;
+  std::string history_line_;  ///< the history.csv line being written (kept between steps)
   OutputFile progress_;
   bool quiet_;
   ProgressDisplay display_;
