@@ -38,8 +38,8 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
 
   /// The error indicator at the converged trial (with the member loads at their trial scales).
   beam::QuarticIndicator indicator() const {
-    return indicator_at(trial_chord_displacement(), local().trial_t(),
-                        member_loads().trial_value(), trial_rotation());
+    return indicator_at(trial_chord_displacement(), local().trial_t(), member_loads().trial_value(),
+                        trial_rotation());
   }
 
   /// The base's report and "eta", the indicator at the committed state (the one refine()
@@ -118,9 +118,8 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
     double t = 0.0, rotation = 0.0;
     Vector load_scales;
     bool operator==(const IndicatorState& o) const {
-      return chord_displacement == o.chord_displacement && t == o.t &&
-             rotation == o.rotation && load_scales.size() == o.load_scales.size() &&
-             load_scales == o.load_scales;
+      return chord_displacement == o.chord_displacement && t == o.t && rotation == o.rotation &&
+             load_scales.size() == o.load_scales.size() && load_scales == o.load_scales;
     }
   };
 

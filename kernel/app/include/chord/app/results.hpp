@@ -5,10 +5,10 @@
 /// was already computed. Only committed (equilibrium) states are written. ParaView files
 /// (vtk_output.hpp) follow the same rule.
 
+#include <chord/app/output_file.hpp>
 #include <chord/app/progress.hpp>
 #include <chord/app/vtk_output.hpp>
 #include <chord/core/run_record.hpp>
-#include <chord/app/output_file.hpp>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
