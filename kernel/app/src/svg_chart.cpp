@@ -1,38 +1,13 @@
 #include <algorithm>
 #include <charconv>
 #include <chord/app/svg_chart.hpp>
+#include <chord/app/xml_text.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 namespace chord {
 namespace {
-
-/// Text as SVG character data or attribute value.
-std::string escaped(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0 text.
-        out += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
-    }
-  }
-  return out;
-}
 
 /// A pixel coordinate with one decimal (enough at 800 pixels), formatted by hand: a chart
 /// has thousands of them, and snprintf costs more than the rest of the chart.
@@ -227,7 +202,7 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
     const char* dots = c.dots ? " marker-start=\"url(#dot)\" marker-mid=\"url(#dot)\" "
                                 "marker-end=\"url(#dot)\""
                               : "";
-    out += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + escaped(c.colour) +
+    out += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + xml_escaped(c.colour) +
            "\" stroke-width=\"" + tick_text(c.width, 0.1) + "\" stroke-linejoin=\"round\"" +
            (c.dashed ? " stroke-dasharray=\"6,4\"" : "") + dots + "/>\n";
   }
@@ -236,20 +211,21 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
   // Title and axis labels.
   out += "<text x=\"";
   coordinate(out, left + plot_w / 2);
-  out += "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escaped(p.title) + "</text>\n";
+  out +=
+      "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + xml_escaped(p.title) + "</text>\n";
   if (!p.x_label.empty()) {
     out += "<text x=\"";
     coordinate(out, left + plot_w / 2);
     out += "\" y=\"";
     coordinate(out, height - 12);
-    out += "\" text-anchor=\"middle\">" + escaped(p.x_label) + "</text>\n";
+    out += "\" text-anchor=\"middle\">" + xml_escaped(p.x_label) + "</text>\n";
   }
   if (!p.y_label.empty()) {
     out += "<text transform=\"translate(";
     coordinate(out, x0 + 16);
     out += ",";
     coordinate(out, top + plot_h / 2);
-    out += ") rotate(-90)\" text-anchor=\"middle\">" + escaped(p.y_label) + "</text>\n";
+    out += ") rotate(-90)\" text-anchor=\"middle\">" + xml_escaped(p.y_label) + "</text>\n";
   }
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chord/app/output_file.hpp>
 #include <chord/app/vtk_output.hpp>
+#include <chord/app/xml_text.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -53,29 +54,6 @@ struct Text {
     return *this;
   }
 };
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// One drawn point: initial position and the committed values of its fields.
 struct DrawnPoint {
@@ -129,7 +107,7 @@ class AppendedData {
 void write_array(Text& os, const char* type, const std::string& name, int components,
                  std::size_t offset) {
   os << "        <DataArray type=\"" << type << "\"";
-  if (!name.empty()) os << " Name=\"" << xml_escape(name) << "\"";
+  if (!name.empty()) os << " Name=\"" << xml_escaped(name) << "\"";
   if (components > 1) os << " NumberOfComponents=\"" << components << "\"";
   os << " format=\"appended\" offset=\"" << offset << "\"/>\n";
 }
@@ -310,7 +288,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
        << "\" header_type=\"UInt64\">\n"
        << "  <UnstructuredGrid>\n    <FieldData>\n";
     for (const auto& [name, value] : globals)
-      os << "      <DataArray type=\"Float64\" Name=\"" << xml_escape(name)
+      os << "      <DataArray type=\"Float64\" Name=\"" << xml_escaped(name)
          << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(value) << "</DataArray>\n";
     os << "    </FieldData>\n"
        << "    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size()
@@ -365,7 +343,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
   if (!collection_file_.is_open()) open_collection();
   collection_file_.seekp(closing_at_);
   collection_file_ << "    <DataSet timestep=\"" << number(time_value) << "\" part=\"0\" file=\""
-                   << xml_escape(relative_folder_ + "/" + file) << "\"/>\n";
+                   << xml_escaped(relative_folder_ + "/" + file) << "\"/>\n";
   closing_at_ = collection_file_.tellp();
   write_closing();
   ++files_;
