@@ -701,6 +701,17 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     slot_of_[static_cast<std::size_t>(v2)] = s1;
   };
 
+  // The block of node v about to be eliminated: where its factors go in the pools, how many
+  // of its freedoms are fixed.
+  const auto start_block = [&](int v) {
+    EliminatedBlock block;
+    block.node = v;
+    block.indices = indices_used;
+    block.values = values_used;
+    for (int j = 0; j < d; ++j) block.num_fixed += is_fixed(v, j) ? 1 : 0;
+    return block;
+  };
+
   // One node of a narrow front eliminated where it is (slot s; the front rows and columns
   // 0..n-1 held, holes included). Its columns C = F_Ap and free rows F_fA gathered into
   // workspaces in front order (zero at its own and at free slots), W = B^-1 F_fA solved in
@@ -714,13 +725,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     const Index n = static_cast<Index>(extent) * d;
     const Index n4 = (n + kLanes - 1) / kLanes * kLanes;  // rows updated (padding: zero C)
     const Index ps = static_cast<Index>(s) * d;
-    EliminatedBlock block;
-    block.node = v;
-    block.indices = indices_used;
-    block.values = values_used;
-    int nc = 0;
-    for (int j = 0; j < d; ++j) nc += is_fixed(v, j) ? 1 : 0;
-    block.num_fixed = nc;
+    EliminatedBlock block = start_block(v);
+    const int nc = block.num_fixed;
     const int m = d - nc;
     int* index = factor_indices_.data() + indices_used;
     int* perm = index + d;
@@ -873,13 +879,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       const Index r = k - o - d;  // panel freedoms after this node
       const int ready_step = last_step_[static_cast<std::size_t>(v)];
 
-      EliminatedBlock block;
-      block.node = v;
-      block.indices = indices_used;
-      block.values = values_used;
-      int nc = 0;
-      for (int j = 0; j < d; ++j) nc += is_fixed(v, j) ? 1 : 0;
-      block.num_fixed = nc;
+      EliminatedBlock block = start_block(v);
+      const int nc = block.num_fixed;
       const int m = d - nc;
       int* index = factor_indices_.data() + indices_used;
       for (int j = 0; j < d; ++j) index[j] = order_of[static_cast<std::size_t>(o + j)];
