@@ -95,6 +95,9 @@ void expect_bit_identical_resume(const std::string& config, const std::string& n
     EXPECT_EQ(read_text(killed + "/steps.pvd"), read_text(reference + "/steps.pvd")) << config;
   }
   EXPECT_EQ(summary_field(killed, "status"), "completed");
+  // the phases cut short before the kill are in the checkpoint (format 5), so the message
+  // says them as the uninterrupted run's does
+  EXPECT_EQ(summary_field(killed, "message"), summary_field(reference, "message"));
   EXPECT_EQ(summary_field(killed, "steps"), summary_field(reference, "steps"));
   EXPECT_EQ(summary_field(killed, "iterations"), summary_field(reference, "iterations"));
   EXPECT_EQ(summary_field(killed, "subdivisions"), summary_field(reference, "subdivisions"));

@@ -165,4 +165,18 @@ TEST(StepReduction, LoadControlEndsAtTheLimitAfterLevelThreeFails) {
   EXPECT_EQ(level[last1 + 1], 0.0);  // the next phase starts afresh at level 0
   const std::string log = read_text(out + "/progress.log");
   EXPECT_NE(log.find("phase 1 (load control) terminated at reduction level 3"), std::string::npos) << log;
+  EXPECT_NE(log.find("phase 1 (load control) cut short: the next phase starts"), std::string::npos)
+      << log;
+  // The run goes on and completes, but summary.json says a phase was cut short (not "all
+  // phases completed") and which one, with its message.
+  const std::string summary = read_text(out + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"message\": \"last phase completed; 1 of 2 phases cut short, first: "
+                         "phase 1 (load control) terminated at reduction level 3"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"phases_cut_short\": [\"phase 1 (load control) terminated at "
+                         "reduction level 3"),
+            std::string::npos)
+      << summary;
 }

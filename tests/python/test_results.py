@@ -164,3 +164,18 @@ def test_summary_counts_geometric_splits_as_summary_json(work):
     assert summary["subdivisions_by_reason"] == {"geometric": summary["subdivisions"]}
     assert r.summary["subdivisions_by_reason"] == summary["subdivisions_by_reason"]
     assert r.summary["subdivisions"] == summary["subdivisions"] >= 1
+
+
+def test_summary_lists_phases_cut_short_as_summary_json(work):
+    # Lee's frame: load control ends at the limit point (level 3 fails) and hands over to
+    # automatic control (thesis 7.3.1.2): the run completes, one phase cut short.
+    lee = os.path.join(ROOT, "configs", "lee_frame_5.yaml")
+    assert cli_run(lee, work / "cli") == 0
+    with open(work / "cli" / "summary.json") as f:
+        summary = json.load(f)
+    r = chord.load(lee).run(progress=False)
+    assert summary["status"] == r.summary["status"] == "completed"
+    assert len(summary["phases_cut_short"]) == 1
+    assert summary["phases_cut_short"][0].startswith("phase 1 (load control) terminated")
+    assert r.summary["phases_cut_short"] == summary["phases_cut_short"]
+    assert r.summary["message"] == summary["message"]

@@ -210,6 +210,15 @@ void ResultsWriter::write_summary(const RunSummary& s) {
     }
     os << "},\n";
   }
+  if (!s.phases_cut_short.empty()) {  // only then: other runs keep the summary they had
+    os << "  \"phases_cut_short\": [";
+    first = true;
+    for (const std::string& message : s.phases_cut_short) {
+      os << (first ? "" : ", ") << '"' << json_escape(message) << '"';
+      first = false;
+    }
+    os << "],\n";
+  }
   os << "  \"nodes\": " << s.nodes << ",\n"
      << "  \"wall_seconds\": " << number(s.wall_seconds) << "\n}\n";
   write_file_atomically(directory_ / "summary.json", os.str());

@@ -270,6 +270,16 @@ void ProportionalLoading::level0_done(const StepResult& last, int level) {
   }
 }
 
+/// A phase that ended before its steps hands over to the next (7.3.1.2): said in the log and
+/// kept for summary.json, so that a run that goes on is not reported as if every phase ran.
+void hand_over(const Phase& phase, RunSummary& summary, AnalysisObserver& observer) {
+  summary.phases_cut_short.push_back(summary.message.empty() ? phase.label + " could not begin"
+                                                             : summary.message);
+  observer.log(phase.label + " cut short: the next phase starts from its last equilibrium "
+               "(thesis 7.3.1.2)");
+  summary.message.clear();
+}
+
 }  // namespace
 
 void run_static_analysis(Model& model, const AnalysisSettings& settings, AnalysisObserver& observer,
@@ -316,11 +326,13 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings, Analysi
   for (std::size_t p = static_cast<std::size_t>(position.segment); p < settings.phases.size();
        ++p) {
     const Phase& phase = settings.phases[p];
+    const bool last = p + 1 == settings.phases.size();
     if (!resumed) {
       position =
           LoopPosition{static_cast<int>(p), 0, ReductionLevels(settings.solution.step_reduction)};
       if (!loading.begin_phase(p, observer)) {
         end = IncrementLoop::End::terminated;
+        if (!last) hand_over(phase, summary, observer);
         summary.max_front = std::max(summary.max_front, loop.newton().front().max_front_nodes);
         continue;
       }
@@ -330,6 +342,8 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings, Analysi
     if (end == IncrementLoop::End::steps_done)
       observer.log(phase.label + ": " + std::to_string(phase.steps) +
                    " steps done at load factor " + log_number(state.lambda_c));
+    else if (end == IncrementLoop::End::terminated && !last)
+      hand_over(phase, summary, observer);
     summary.max_front = std::max(summary.max_front, loop.newton().front().max_front_nodes);
   }
   // A terminated phase hands over to the next (7.3.1.2); only the last one decides.
@@ -337,7 +351,12 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings, Analysi
     summary.status = "stopped";
   } else {
     summary.status = "completed";
-    summary.message = "all phases completed";
+    const std::size_t cut = summary.phases_cut_short.size();
+    summary.message = cut == 0 ? "all phases completed"
+                               : "last phase completed; " + std::to_string(cut) + " of " +
+                                     std::to_string(settings.phases.size()) +
+                                     " phases cut short, first: " +
+                                     summary.phases_cut_short.front();
   }
 }
 

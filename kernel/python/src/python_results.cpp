@@ -69,6 +69,9 @@ py::dict summary_dict(const RunSummary& s) {
   py::dict by_reason;  // summary.json's subdivisions_by_reason (geometric splits apart)
   for (const auto& [reason, count] : s.subdivisions_by_reason) by_reason[py::str(reason)] = count;
   d["subdivisions_by_reason"] = by_reason;
+  py::list cut_short;  // summary.json's phases_cut_short (static phases handed over early)
+  for (const std::string& message : s.phases_cut_short) cut_short.append(py::str(message));
+  d["phases_cut_short"] = cut_short;
   d["nodes"] = s.nodes;
   d["wall_seconds"] = s.wall_seconds;
   return d;

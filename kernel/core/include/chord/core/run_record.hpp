@@ -49,6 +49,10 @@ struct RunSummary {
       }
     subdivisions_by_reason.emplace_back(reason, 1);
   }
+  /// Static phases that ended before their steps (terminated at the last reduction level)
+  /// and handed over to the next phase (thesis 7.3.1.2): each one's message. A run whose
+  /// last phase ran to its end is still "completed", but not "all phases completed".
+  std::vector<std::string> phases_cut_short;
   int nodes = 0;  ///< nodes at the end (subdivision adds some)
   std::string title;
 
@@ -57,7 +61,7 @@ struct RunSummary {
   static void io(Archive& ar, Self& self) {
     ar(self.status, self.message, self.steps, self.max_load_factor, self.min_load_factor,
        self.max_front, self.iterations, self.step_reductions, self.subdivisions,
-       self.subdivisions_by_reason);
+       self.subdivisions_by_reason, self.phases_cut_short);
   }
 };
 
