@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "run_chord.hpp"
 
@@ -127,6 +128,51 @@ TEST(GeometricRefinement, TheHingeAndSpreadElementsRefineAsTheQuarticWhileElasti
     EXPECT_NEAR(limit_load(read_history(out)), 1.8557, 0.001 * 1.8557) << type;
     EXPECT_EQ(summary_field(out, "subdivisions"), "9") << type;
   }
+}
+
+TEST(GeometricRefinement, TheThreeDimensionalHingeAndSpreadElementsRefineAsTheQuartic) {
+  // configs/geometric/lee_frame_adaptive.yaml as a 3D model (in its plane; docs/geometric-
+  // refinement.md "3D": 13 splits, 16 elements at the end, limit +0.09 %), of quartic,
+  // quartic_hinge and quartic_spread elements that never yield: while elastic the hinge and
+  // spread elements are the 3D quartic, with the same indicator and the same halves, so the
+  // three histories are the same to the last digit.
+  std::string quartic = read_text(source_path("configs/geometric/lee_frame_adaptive.yaml"));
+  quartic.replace(quartic.find("dimension: 2"), 12, "dimension: 3");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"1: [0, 0]", "1: [0, 0, 0]"},
+                                 {"2: [0, 120]", "2: [0, 120, 0]"},
+                                 {"3: [24, 120]", "3: [24, 120, 0]"},
+                                 {"4: [120, 120]", "4: [120, 120, 0]"}})
+    quartic.replace(quartic.find(from), from.size(), to);
+  for (std::size_t at; (at = quartic.find("dofs: [ux, uy]}")) != std::string::npos;)
+    quartic.replace(at, 15, "dofs: [ux, uy, uz, rx, ry]}");
+  // local y in the frame's plane for every member
+  for (std::size_t at = 0;
+       (at = quartic.find("geometric_refinement: true}", at)) != std::string::npos; at += 30)
+    quartic.replace(at, 27, "geometric_refinement: true, orientation: [1, 1, 0]}");
+  std::string histories[3];
+  int k = 0;
+  for (const std::string type : {"quartic", "quartic_hinge", "quartic_spread"}) {
+    std::string text = quartic;
+    if (type != "quartic")
+      for (std::size_t at; (at = text.find("type: quartic,")) != std::string::npos;)
+        text.replace(at, 14, "type: " + type + ",");
+    if (type == "quartic_hinge")
+      for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
+        text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
+    if (type == "quartic_spread")
+      text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
+                   "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+    const std::string out = output_path("geo_lee_3d_" + type);
+    const RunResult r = run_chord("run '" + write_file("geo_lee_3d_" + type + ".yaml", text) +
+                                  "' --out '" + out + "' --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // the 0.1 % of the converged 1.8557 (3D measured +0.09 %)
+    EXPECT_NEAR(limit_load(read_history(out)), 1.8557, 0.001 * 1.8557) << type;
+    EXPECT_EQ(summary_field(out, "subdivisions"), "13") << type;
+    histories[k++] = read_text(out + "/history.csv");
+  }
+  EXPECT_EQ(histories[1], histories[0]) << "quartic_hinge";
+  EXPECT_EQ(histories[2], histories[0]) << "quartic_spread";
 }
 
 TEST(GeometricRefinement, SplitsDuringAnUndampedTimeHistoryKeepItsEnergy) {
@@ -353,17 +399,17 @@ analysis:
   EXPECT_EQ(negative.exit_code, 2) << negative.output;
   EXPECT_NE(negative.output.find("tolerance must be a number > 0"), std::string::npos)
       << negative.output;
-  // 3D: the quartic takes it, the hinge element not yet.
+  // 3D: the hinge element takes it too (it refines while elastic, as the 3D quartic).
   std::string space = text;
   space.replace(space.find("dimension: 2"), 12, "dimension: 3");
   space.replace(space.find("[0, 0]"), 6, "[0, 0, 0]");
   space.replace(space.find("[0, 120]"), 8, "[0, 120, 0]");
-  space.replace(space.find("VALUE"), 5, "true");
+  space.replace(space.find("VALUE"), 5, "{tolerance: 0}");
   space.replace(space.find("type: quartic,"), 14, "type: quartic_hinge, yield_stress: 1.0e9,");
   const RunResult three = run_chord("run '" + write_file("geo_3d.yaml", space) + "' --out '" +
                                     output_path("geo_3d") + "' --quiet");
   EXPECT_EQ(three.exit_code, 2) << three.output;
-  EXPECT_NE(three.output.find("2D only"), std::string::npos) << three.output;
+  EXPECT_NE(three.output.find("tolerance must be a number > 0"), std::string::npos) << three.output;
 }
 
 }  // namespace

@@ -8,8 +8,8 @@ namespace chord::beam {
 void add_geometric_refinement_param(ParamSchema& schema) {
   schema.optional(
       "geometric_refinement", ParamType::any, "false",
-      "geometric adaptivity (docs/geometric-refinement.md; quartic 2D and 3D, quartic_hinge and "
-      "quartic_spread 2D): `true` or {tolerance: 0.015, "
+      "geometric adaptivity (docs/geometric-refinement.md; quartic, quartic_hinge and "
+      "quartic_spread, 2D and 3D): `true` or {tolerance: 0.015, "
       "min_length: L/32}: after each converged step the element splits into halves when its "
       "error indicator (relative energy-norm error against its two halves, from the converged "
       "state; reported as `eta`) exceeds `tolerance`; the halves may split again down to "

@@ -231,10 +231,6 @@ std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
   const auto cells = spread_pattern(params);
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  if (chord::beam::geometric_refinement(params, L).enabled)
-    params.fail("geometric_refinement",
-                "geometric refinement is 2D only so far (docs/geometric-refinement.md); remove it "
-                "or use a 2D model");
   const auto imperfection = chord::beam::quartic_imperfection_3d(params, L);
   const auto section = std::static_pointer_cast<const chord::cubic::SpreadSection3d>(
       ctx.shared(shared_section_key("3d", params),
@@ -242,7 +238,7 @@ std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
   return std::make_unique<chord::cubic::SpreadElement3d>(
       ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
       ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section, cells,
-      params.boolean("subdivide"));
+      params.boolean("subdivide"), chord::beam::geometric_refinement(params, L));
 }
 
 std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,

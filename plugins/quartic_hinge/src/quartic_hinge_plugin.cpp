@@ -96,10 +96,6 @@ std::unique_ptr<chord::Element> make_3d(const chord::ElementContext& ctx,
   const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, kType);
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  if (chord::beam::geometric_refinement(params, L).enabled)
-    params.fail("geometric_refinement",
-                "geometric refinement is 2D only so far (docs/geometric-refinement.md); remove it "
-                "or use a 2D model");
   const chord::beam::QuarticImperfection3d imperfection =
       chord::beam::quartic_imperfection_3d(params, L);
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
@@ -107,7 +103,8 @@ std::unique_ptr<chord::Element> make_3d(const chord::ElementContext& ctx,
       ctx.nodes(), chord,
       HingeLaw<Space>(chord::beam::Quartic3d(section, L, imperfection), surface_of(ctx, params),
                       hinge_options(ctx, params)),
-      x1, chord::beam::orientation_3d(ctx, params), params.boolean("subdivide"));
+      x1, chord::beam::orientation_3d(ctx, params), params.boolean("subdivide"),
+      chord::beam::geometric_refinement(params, L));
 }
 
 chord::ParamSchema schema() {

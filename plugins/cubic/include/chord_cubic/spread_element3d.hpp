@@ -14,6 +14,10 @@
 /// with the state of the last equilibrium through quartic3d_subdivision.hpp (positions with
 /// eq. 2.19 in both planes, end triads reset onto the children's chords, twist shared
 /// linearly, imperfections from the parent's initial shape).
+/// With geometric refinement (docs/geometric-refinement.md) an element still elastic splits
+/// into two quartic_spread halves when the 3D elastic quartic's error indicator
+/// (quartic3d_geometric.hpp) exceeds the tolerance, as the 3D `quartic` does; each half keeps
+/// the potential cubics it covers.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -22,8 +26,10 @@
 #include <chord/section.hpp>
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/chord3d.hpp>
+#include <chord_beam/geometric_refinement.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_beam/quartic3d.hpp>
+#include <chord_beam/quartic3d_geometric.hpp>
 #include <chord_beam/quartic3d_subdivision.hpp>
 #include <chord_beam/section_shape.hpp>
 #include <chord_cubic/cubic_plastic.hpp>
@@ -87,13 +93,14 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   SpreadElement3d(std::vector<int> nodes, const beam::Chord3d& chord, beam::Quartic3d quartic,
                   Eigen::Vector3d x1, Eigen::Vector3d y_initial,
                   std::shared_ptr<const SpreadSection3d> section, std::vector<PotentialCubic> cells,
-                  bool subdivide)
+                  bool subdivide, beam::GeometricRefinement geometric = {})
       : Base(std::move(nodes), chord, std::move(quartic)),
         x1_(x1),
         y0_(y_initial),
         section_(std::move(section)),
         cells_(std::move(cells)),
-        subdivide_(subdivide) {}
+        subdivide_(subdivide),
+        geometric_(geometric) {}
 
   const std::vector<PotentialCubic>& cells() const { return cells_; }
 
@@ -124,12 +131,60 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    if (!subdivide_) return {};
-    return refine_where_yielded(
-        cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
-        [&](const std::vector<bool>& yielded, double worst) {
-          return refine_cells(ctx, yielded, worst);
-        });
+    if (subdivide_) {
+      Refinement r = refine_where_yielded(
+          cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
+          [&](const std::vector<bool>& yielded, double worst) {
+            return refine_cells(ctx, yielded, worst);
+          });
+      if (!r.elements.empty()) return r;
+    }
+    // Geometric refinement: the element is the elastic 3D quartic (not yet under member
+    // loads: the 3D indicator leaves them out, geometric_quartic3d.hpp).
+    if (!geometric_.may_split(local().length()) || !member_loads().empty()) return {};
+    const double eta =
+        beam::quartic3d_geometric_indicator(local(), trial_chord_displacement(), local().trial_t())
+            .eta;
+    if (!(eta > geometric_.tolerance)) return {};
+    return geometric_halves(ctx, eta);
+  }
+
+  /// Two quartic_spread halves from the committed state (as the 3D quartic's,
+  /// geometric_quartic3d.hpp), each with the potential cubics it covers.
+  Refinement geometric_halves(RefinementContext& ctx, double eta) {
+    const beam::Quartic3d& quartic = local();
+    const double L = quartic.length();
+    const int n1 = nodes()[0], n2 = nodes()[1];
+    const beam::Quartic3dSubdivision parent(x1_, ctx.coordinates(n2), y0_, chord(), quartic,
+                                            committed_chord_displacement(), quartic.committed_t(),
+                                            ctx.displacements(n1), ctx.displacements(n2), 0.0);
+    const Vector vel = 0.5 * (ctx.velocities(n1) + ctx.velocities(n2));
+    const Vector acc = 0.5 * (ctx.accelerations(n1) + ctx.accelerations(n2));
+    const int nn = ctx.add_node(parent.initial_point(0.0), parent.node_displacement(0.0), vel, acc);
+    const Eigen::Vector3d ends[3] = {parent.end_position(0), parent.current_point(0.0),
+                                     parent.end_position(1)};
+    const beam::Triad3d triads[3] = {parent.end_triad(0), parent.triad_at(0.0),
+                                     parent.end_triad(1)};
+    const int at[3] = {n1, nn, n2};
+    Refinement r;
+    for (int k = 0; k < 2; ++k) {
+      const double xa = (k - 1) * 0.5 * L, xb = k * 0.5 * L;
+      const beam::QuarticChild3d g = parent.child(xa, xb);
+      const double lc = g.chord.initial_length();
+      beam::Quartic3d law(quartic.section(), lc, g.imperfection);
+      law.start_from(parent.part_midside(g, xa, xb));
+      auto e = std::make_unique<SpreadElement3d>(
+          std::vector<int>{at[k], at[k + 1]}, g.chord, std::move(law), g.start, parent.initial_y(),
+          section_, cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_);
+      const beam::ChildChordState3d st = parent.child_state(
+          triads[k], triads[k + 1], ends[k], ends[k + 1], xa, xb, lc, 0.5 * parent.twist());
+      e->take_member_loads(member_loads(), 0.5 * k, 0.5 * (k + 1));
+      e->adopt(st.chord, st.y, st.q);
+      r.elements.push_back({type, std::move(e)});
+    }
+    r.log.push_back(beam::geometric_split_note(eta, geometric_.tolerance, 0.5 * L));
+    r.reason = beam::kGeometricReason;
+    return r;
   }
 
   /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,
@@ -184,7 +239,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       } else {
         auto e = std::make_unique<SpreadElement3d>(
             ends, g.chord, beam::Quartic3d(quartic.section(), lc, g.imperfection), g.start,
-            parent.initial_y(), section_, piece.cells, true);
+            parent.initial_y(), section_, piece.cells, true, geometric_);
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(st.chord, st.y, st.q);
         r.elements.push_back({type, std::move(e)});
@@ -211,6 +266,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   std::shared_ptr<const SpreadSection3d> section_;
   std::vector<PotentialCubic> cells_;
   bool subdivide_;
+  beam::GeometricRefinement geometric_;
 };
 
 }  // namespace chord::cubic

@@ -10,15 +10,21 @@
 /// initial shape, their end vectors (the parent's at the old nodes, the deflected shape's
 /// tangent and the interpolated twist at the new node, each reset onto the child's chord as in
 /// eq. 2.12), chord displacements, plastic deformations and chord forces. Products do not
-/// split again.
+/// split again plastically.
+/// With geometric refinement (docs/geometric-refinement.md) an element that has not yielded
+/// also splits into halves when the 3D elastic quartic's error indicator
+/// (quartic3d_geometric.hpp) exceeds the tolerance, as the 3D `quartic` does; the halves keep
+/// both kinds of refinement.
 
 #include <array>
 #include <chord/element.hpp>
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/chord3d.hpp>
+#include <chord_beam/geometric_refinement.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_beam/quartic3d.hpp>
+#include <chord_beam/quartic3d_geometric.hpp>
 #include <chord_beam/quartic3d_subdivision.hpp>
 #include <chord_quartic_hinge/hinge_law.hpp>
 #include <cmath>
@@ -37,11 +43,21 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
 
   /// `x1`, `y_initial`: end 1's initial position and the initial local y axis.
   HingeElement3d(std::vector<int> nodes, const beam::Chord3d& chord, HingeLaw<Space> law,
-                 Eigen::Vector3d x1, Eigen::Vector3d y_initial, bool subdivide)
+                 Eigen::Vector3d x1, Eigen::Vector3d y_initial, bool subdivide,
+                 beam::GeometricRefinement geometric = {})
       : Base(std::move(nodes), chord, std::move(law)),
         x1_(x1),
         y0_(y_initial),
-        subdivide_(subdivide) {}
+        subdivide_(subdivide),
+        geometric_(geometric) {}
+
+  /// No hinge has formed, at the trial or before: the element is the elastic quartic.
+  bool elastic() const {
+    const auto& law = local();
+    return !law.trial_plastic(0) && !law.trial_plastic(1) && !law.committed_plastic(0) &&
+           !law.committed_plastic(1) && law.trial_plastic_displacement().isZero(0.0) &&
+           law.committed_plastic_displacement().isZero(0.0);
+  }
 
   /// Shapes of the two local planes at elastic chord displacements qe and mid-sides t:
   /// v (x–y plane: θ1y, θ2y, ty) and w (x–z plane: θ1z, θ2z, tz).
@@ -65,27 +81,53 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    if (!subdivide_) return {};
     const auto& law = local();
     const double L = law.elastic().length();
-    const beam::Vector6d f = law.trial_force(), qe = law.trial_elastic_displacement();
-    const Eigen::Vector2d t = law.elastic().trial_t();
-    // 9 abscissas along the span (thesis 3.4.1.1); the worst one, if plastic.
-    double best = -1.0, xd = 0.0;
-    for (int k = 1; k <= 9; ++k) {
-      const double x = -0.5 * L + L * k / 10.0;
-      const double p = phi_at(f, qe, t, x);
-      if (p > best) {
-        best = p;
-        xd = x;
+    if (subdivide_) {
+      const beam::Vector6d f = law.trial_force(), qe = law.trial_elastic_displacement();
+      const Eigen::Vector2d t = law.elastic().trial_t();
+      // 9 abscissas along the span (thesis 3.4.1.1); the worst one, if plastic.
+      double best = -1.0, xd = 0.0;
+      for (int k = 1; k <= 9; ++k) {
+        const double x = -0.5 * L + L * k / 10.0;
+        const double p = phi_at(f, qe, t, x);
+        if (p > best) {
+          best = p;
+          xd = x;
+        }
       }
+      if (best >= 1.0) return split(ctx, xd, best);
     }
-    if (best < 1.0) return {};
-    return split(ctx, xd, best);
+    // Geometric refinement while elastic, as the 3D quartic (not yet under member loads: the
+    // 3D indicator leaves them out, geometric_quartic3d.hpp).
+    if (!geometric_.may_split(L) || !elastic() || !member_loads().empty()) return {};
+    const double eta = beam::quartic3d_geometric_indicator(
+                           law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t())
+                           .eta;
+    if (!(eta > geometric_.tolerance)) return {};
+    Refinement r = divide(ctx, 0.0, subdivide_, true);
+    r.log.push_back(beam::geometric_split_note(eta, geometric_.tolerance, 0.5 * L));
+    r.reason = beam::kGeometricReason;
+    return r;
   }
 
   /// Split at chord abscissa xd from the committed state (3.4.1.2).
   Refinement split(RefinementContext& ctx, double xd, double phi) {
+    Refinement r = divide(ctx, xd, false, false);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "plastic inside the span (phi = %.4f) at %.4g of the length from end 1 (eq. "
+                  "3.49-3.50, 9 abscissas)",
+                  phi, (xd + 0.5 * local().elastic().length()) / local().elastic().length());
+    r.log.push_back(line);
+    return r;
+  }
+
+  /// The two children at xd from the committed state; `children_subdivide` their plastic
+  /// subdivision; `start_from_shape`: each child's (ty, tz) starts from its part of the
+  /// parent's shape (geometric splits, as the 3D quartic's halves).
+  Refinement divide(RefinementContext& ctx, double xd, bool children_subdivide,
+                    bool start_from_shape) {
     const auto& law = local();
     const auto& quartic = law.elastic();
     const double L = quartic.length();
@@ -108,11 +150,12 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
       const double lc = g.chord.initial_length();
       HingeOptions o = law.options();
       o.suppression = suppression;
-      HingeLaw<Space> child_law(beam::Quartic3d(quartic.section(), lc, g.imperfection),
-                                law.surface_pointer(), o);
-      auto e =
-          std::make_unique<HingeElement3d>(std::vector<int>{a, b}, g.chord, std::move(child_law),
-                                           g.start, parent.initial_y(), false);
+      beam::Quartic3d child_quartic(quartic.section(), lc, g.imperfection);
+      if (start_from_shape) child_quartic.start_from(parent.part_midside(g, xa, xb));
+      HingeLaw<Space> child_law(std::move(child_quartic), law.surface_pointer(), o);
+      auto e = std::make_unique<HingeElement3d>(std::vector<int>{a, b}, g.chord,
+                                                std::move(child_law), g.start, parent.initial_y(),
+                                                children_subdivide, geometric_);
       const beam::ChildChordState3d st =
           parent.child_state(tri_a, tri_b, ca, cb, xa, xb, lc, twist);
       e->take_member_loads(member_loads(), (xa + 0.5 * L) / L, (xb + 0.5 * L) / L);
@@ -136,12 +179,6 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
                                       tri1, trin, parent.end_position(0), pc, twist * frac)});
     r.elements.push_back({type, child(nn, n2, xd, 0.5 * L, {1, sup[1]}, {false, hinges[1]}, qpb,
                                       trin, tri2, pc, parent.end_position(1), twist * (1 - frac))});
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "plastic inside the span (phi = %.4f) at %.4g of the length from end 1 (eq. "
-                  "3.49-3.50, 9 abscissas)",
-                  phi, frac);
-    r.log.push_back(line);
     return r;
   }
 
@@ -149,6 +186,7 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
   Eigen::Vector3d x1_;  ///< initial position of end 1
   Eigen::Vector3d y0_;  ///< initial local y axis
   bool subdivide_;
+  beam::GeometricRefinement geometric_;
 };
 
 }  // namespace chord::quartic_hinge
