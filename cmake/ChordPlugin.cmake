@@ -7,9 +7,11 @@ function(chord_add_plugin name)
   add_library(${name} MODULE ${ARG_SOURCES})
   if(TARGET chord_sdk)
     target_link_libraries(${name} PRIVATE chord_sdk chord_warnings ${ARG_LIBRARIES})
-    # Installed in <prefix>/lib/chord/plugins: libchord_beam.so is two folders up.
+    # Installed in <prefix>/lib/chord/plugins: libchord_beam.so is two folders up; so it is
+    # in the build tree too (no build RPATH: it ends with an empty entry, the current folder).
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CHORD_PLUGIN_OUTPUT_DIR}"
-                                             INSTALL_RPATH "$ORIGIN/../..")
+                                             INSTALL_RPATH "$ORIGIN/../.."
+                                             BUILD_WITH_INSTALL_RPATH ON)
     install(TARGETS ${name} LIBRARY DESTINATION "${CHORD_PLUGIN_SUBDIR}")
   else()
     target_link_libraries(${name} PRIVATE chord::sdk ${ARG_LIBRARIES})

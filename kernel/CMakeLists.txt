@@ -78,6 +78,11 @@ set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL
 foreach(lib chord_core chord_app)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
 endforeach()
+# The build tree has the install layout, so the build uses the install RPATH too: CMake's
+# build RPATH ends with an empty entry (".../build/lib:"), which the dynamic loader reads as
+# the current folder — 12 failed openat per system library at every start of `chord`, and a
+# libstdc++.so.6 in the folder chord is run from would be loaded (issue 23).
+set_target_properties(chord chord_core chord_app PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
 
 # Installed CMake package: find_package(chord) gives chord::sdk (chord::kernel, its old
 # name, still works) and chord_add_plugin().

@@ -3,8 +3,9 @@
 #include <unistd.h>
 
 #include <chord/app/crash_guard.hpp>
-#include <chord/errors.hpp>
 #include <chord/app/results.hpp>
+#include <chord/errors.hpp>
+#include <memory>
 #include <vector>
 
 namespace chord {
@@ -21,7 +22,10 @@ struct CrashTexts {
 CrashTexts* texts = nullptr;  // set by the CrashGuard of the running analysis
 constexpr int kSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 struct sigaction previous[sizeof kSignals / sizeof kSignals[0]];
-std::vector<char> alternate_stack;
+// Its pages are touched only when a handler runs: not zeroed (16 page faults at every start,
+// about 0.2 ms on a virtual machine; issue 23).
+constexpr std::size_t kAlternateStackSize = 1 << 16;
+std::unique_ptr<char[]> alternate_stack;
 
 /// Appends `text` at `at` (bounded); async-signal-safe.
 void put(char* buffer, std::size_t& at, const char* text) {
@@ -115,10 +119,11 @@ CrashGuard::CrashGuard(const Model& model, const Registry& registry,
   t->title = json_escape(title);
   texts = t;
   // Its own stack, so that a stack overflow can be reported too.
-  alternate_stack.resize(1 << 16);
+  if (!alternate_stack)
+    alternate_stack = std::make_unique_for_overwrite<char[]>(kAlternateStackSize);
   stack_t stack{};
-  stack.ss_sp = alternate_stack.data();
-  stack.ss_size = alternate_stack.size();
+  stack.ss_sp = alternate_stack.get();
+  stack.ss_size = kAlternateStackSize;
   ::sigaltstack(&stack, nullptr);
   struct sigaction action {};
   action.sa_handler = on_crash;

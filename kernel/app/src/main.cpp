@@ -12,6 +12,7 @@
 #include <chord/app/results_lock.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chord/app/run_settings.hpp>
+#include <chord/app/startup_trace.hpp>
 #include <chord/app/yaml_reader.hpp>
 #include <chord/version.hpp>
 #include <filesystem>
@@ -222,6 +223,8 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
   if (needs_file) options.file = positional[1];
+  StartupTrace startup_trace;  // CHORD_TRACE_STARTUP=1: time to the first iteration (issue 23)
+  if (options.command == "run" && StartupTrace::requested()) options.run.listener = &startup_trace;
 
   // Libraries outlive the registry and every object made through it (their code lives there).
   PluginLibraries libraries;
