@@ -127,6 +127,24 @@ TEST(PlainYaml, GeneratedFramesAreReadByTheFastScanner) {
   EXPECT_EQ(tree_or_error(text, false), tree_or_error(text, true));
 }
 
+TEST(PlainYaml, IndicatorsInsideBlockScalarsAndFlowOverLinesAreReadByTheFastScanner) {
+  const std::vector<std::string> texts = {
+      "title: Lee's frame, 5 quartic elements\n",
+      "title: a \"quoted\" word, 5 % damping & more! a|b >c `d` @e\n",
+      "glob: ../ground-motions/ida-suite/*.AT2\n",
+      "a: 30   # a comment after a block scalar\nb: x # c\n",
+      "a:\n  - {control: automatic, kind: translation, sign: load,\n"
+      "     stop: [{load_factor: {between: [-2.0, 2.0]}},\n"
+      "            {node: 3, dof: uy}]}\n  - 2\n",
+      "a: [1,\n  2]\nb: {c: 1,\n d: [3, 4\n  ]}\n",
+      "a: [\n  1, 2\n  ]\n",
+  };
+  for (const std::string& text : texts) {
+    EXPECT_TRUE(scanned(text)) << "text: " << text;
+    EXPECT_EQ(tree_or_error(text, false), tree_or_error(text, true)) << "text: " << text;
+  }
+}
+
 TEST(PlainYaml, AnythingElseIsLeftToYamlCppWithItsMessages) {
   const std::vector<std::string> texts = {
       "",
@@ -167,6 +185,19 @@ TEST(PlainYaml, AnythingElseIsLeftToYamlCppWithItsMessages) {
       "k.e-y+: v\n_x: (1/2)\n",                   // key and scalar characters
       "a: \xc3\xa9t\xc3\xa9\n",                   // UTF-8
       "a: [[[[[[[[[[1]]]]]]]]]]\n",               // deep nesting
+      "a: [1,\n2]\n",                             // a flow line not indented
+      "a:\n  b: [1,\n  2]\n",                     // a flow line at its block's column
+      "a: [1,\n\n  2]\n",                         // a blank line inside a flow collection
+      "a: [1, # c\n  2]\n",                       // a comment inside a flow collection
+      "a: {b:\n  1}\n",                           // a flow value on the next line
+      "a: [1\n  , 2]\n",                          // a comma on the next line
+      "a: [x y\n  z]\n",                          // a multi-line flow scalar
+      "a: [it's]\nb: {c: 5 %}\n",                 // indicators in flow scalars
+      "a: x[1]\nb: y{2}\nc: d\\e\n",              // brackets, backslash in block scalars
+      "a: 'b' c\n",                               // a quoted scalar followed by text
+      "a: b 'c\n  d'\n",                          // a quote and a continuation line
+      "a: [1,\n  2]x\n",                          // text after a multi-line flow
+      "a: [1,\n  2]# c\n",                        // '#' right after a flow collection
   };
   for (const std::string& text : texts)
     EXPECT_EQ(tree_or_error(text, false), tree_or_error(text, true)) << "text: " << text;

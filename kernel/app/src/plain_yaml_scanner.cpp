@@ -13,14 +13,17 @@ namespace {
 // - a root block map from column 0; keys [A-Za-z0-9_][A-Za-z0-9_.+-]* followed by ": " or
 //   ":" at the end of the line;
 // - a key's value on its line (a plain scalar to the end of the line or a comment, or a
-//   flow collection that ends on that line), or on the following lines, indented more (a
-//   block map or a block sequence), or nothing;
+//   flow collection), or on the following lines, indented more (a block map or a block
+//   sequence), or nothing;
 // - block sequences "- item" (a plain scalar, a flow collection, or a compact map "- key: v"
 //   continued at the column of its key), indented more than their key;
-// - flow sequences and maps on one line, of plain scalars and flow collections, without
-//   trailing commas or empty values;
-// - plain scalars of printable ASCII without quotes, brackets, ':' or '#' (block scalars
-//   may hold ',', flow scalars may not), not starting with an indicator;
+// - flow sequences and maps of plain scalars and flow collections, without trailing commas or
+//   empty values, on one line or continued on the next lines, indented more than the block
+//   they are in, where a blank may stand (after '[', '{' or ',', after an item, not after a
+//   key's ':'; no comments, no blank lines inside);
+// - plain scalars of printable ASCII without brackets, '\\', ':' or '#', not starting with an
+//   indicator; block scalars may hold ',', quotes and the other indicators (& * ! | > ` @ %)
+//   after their first character (a title "Lee's frame, 5 % damping"), flow scalars may not;
 // - comments (" #" to the end of the line) and blank lines; no tabs, no CR, no "---".
 // Marks are yaml-cpp's: a scalar at its first character, a flow collection at its bracket,
 // a block sequence at its first '-', a block map at its first key.
@@ -93,7 +96,8 @@ class Scanner {
     const std::size_t from = pos_;
     while (at(pos_) == ' ') ++pos_;
     if (at(pos_) == '#') {
-      if (pos_ == from) throw Outside{};
+      // A comment after a blank: a block scalar stops there, its blanks taken.
+      if (pos_ == from && (pos_ == 0 || text_[pos_ - 1] != ' ')) throw Outside{};
       while (pos_ < end_ && text_[pos_] != '\n') ++pos_;
     }
     if (pos_ >= end_) return;
@@ -140,9 +144,10 @@ class Scanner {
       const char c = text_[pos_];
       if (c == '\n') break;
       if (c == '#' && text_[pos_ - 1] == ' ') break;
-      if (c < 0x20 || c > 0x7e || c == ':' || c == '#' || c == '"' || c == '\'' || c == '[' ||
-          c == ']' || c == '{' || c == '}' || c == '&' || c == '*' || c == '!' || c == '|' ||
-          c == '>' || c == '`' || c == '@' || c == '%' || c == '\\')
+      // Indicators after the first character (starts_scalar) are plain text in a block
+      // scalar: a title "Lee's frame, 5 % damping", a glob "records/*.AT2".
+      if (c < 0x20 || c > 0x7e || c == ':' || c == '#' || c == '[' || c == ']' || c == '{' ||
+          c == '}' || c == '\\')
         throw Outside{};
       ++pos_;
       if (c != ' ') last = pos_;
@@ -150,7 +155,8 @@ class Scanner {
     scalar_event(m, text_.substr(from, last - from));
   }
 
-  /// A plain scalar in flow context: to ',', ']' or '}' on the same line.
+  /// A plain scalar in flow context: to ',', ']', '}' or the line's end (where the next
+  /// line must go on with one of those: flow_blanks, not a multi-line scalar).
   void flow_scalar() {
     if (!starts_scalar(at(pos_), at(pos_ + 1))) throw Outside{};
     const YAML::Mark m = mark();
@@ -158,18 +164,31 @@ class Scanner {
     std::size_t last = pos_;
     while (true) {
       const char c = at(pos_);
-      if (c == ',' || c == ']' || c == '}') break;
+      if (c == ',' || c == ']' || c == '}' || c == '\n') break;
       if (c < 0x20 || c > 0x7e || c == ':' || c == '#' || c == '"' || c == '\'' || c == '[' ||
           c == '{' || c == '&' || c == '*' || c == '!' || c == '|' || c == '>' || c == '`' ||
           c == '@' || c == '%' || c == '\\' || c == '?')
-        throw Outside{};  // the line's end too (a multi-line scalar)
+        throw Outside{};  // the text's end too
       ++pos_;
       if (c != ' ') last = pos_;
     }
     scalar_event(m, text_.substr(from, last - from));
   }
 
+  /// Blanks where a flow collection may break its line: then the line's end and the next
+  /// line's indentation, which must be more than the block's (`flow_indent_`).
   void flow_blanks() {
+    while (true) {
+      while (at(pos_) == ' ') ++pos_;
+      if (at(pos_) != '\n') return;
+      new_line();
+      while (at(pos_) == ' ') ++pos_;
+      if (column() <= flow_indent_ || at(pos_) == '\n') throw Outside{};
+    }
+  }
+
+  /// Blanks between a flow map's key and its value (on the key's line).
+  void key_blanks() {
     while (at(pos_) == ' ') ++pos_;
   }
 
@@ -213,7 +232,7 @@ class Scanner {
         const std::size_t length = key_length();
         if (length == 0 || at(pos_ + length + 1) != ' ') throw Outside{};
         key(length);
-        flow_blanks();
+        key_blanks();
         const char c = at(pos_);
         if (c == ',' || c == '}') throw Outside{};  // an empty value
         flow_node(depth);
@@ -233,6 +252,7 @@ class Scanner {
   /// next content, which must not be indented more than `indent` (no continuation lines).
   void inline_value(int indent, int depth) {
     const char c = at(pos_);
+    flow_indent_ = indent;
     if (c == '[' || c == '{')
       flow_node(depth);
     else
@@ -308,6 +328,7 @@ class Scanner {
   std::size_t pos_ = 0;
   std::size_t line_start_ = 0;
   int line_ = 0;
+  int flow_indent_ = 0;  ///< the column of the block a flow collection is in
 };
 
 }  // namespace

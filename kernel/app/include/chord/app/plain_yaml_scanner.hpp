@@ -1,10 +1,11 @@
 #pragma once
 /// \file plain_yaml_scanner.hpp
 /// A fast reader of the plain YAML that run files are written in (issue 23): block maps of
-/// plain keys, block sequences, flow collections on one line, plain scalars, comments. It
-/// gives the parser events yaml-cpp gives, with the same marks, and stops at anything else
-/// (quotes, anchors, tags, multi-line scalars, tabs, syntax errors, ...) so that the caller
-/// reads the text with yaml-cpp instead: the fast path never decides what a text means.
+/// plain keys, block sequences, flow collections (also over several lines), plain scalars,
+/// comments. It gives the parser events yaml-cpp gives, with the same marks, and stops at
+/// anything else (quoted scalars, anchors, tags, multi-line scalars, tabs, syntax errors, ...)
+/// so that the caller reads the text with yaml-cpp instead: the fast path never decides what
+/// a text means.
 
 #include <string>
 
