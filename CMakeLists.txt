@@ -76,6 +76,16 @@ target_compile_options(chord_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(CHORD_WERROR)
   target_compile_options(chord_warnings INTERFACE -Werror)
 endif()
+# How chord's shared libraries are linked (start-up, issue 23; docs/performance.md): calls
+# and references from a library to its own functions are bound when it is linked
+# (-Bsymbolic-functions: no PLT entry, no symbol lookup by the dynamic loader at start or at
+# the first call; nothing in chord replaces a function of another library by interposition;
+# data keep their default binding, so typeinfo and inline statics stay one per process), and
+# the linker optimizes the hash tables (-O1).
+add_library(chord_shared_linking INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  target_link_options(chord_shared_linking INTERFACE -Wl,-O1 -Wl,-Bsymbolic-functions)
+endif()
 # The UBSan checks null, alignment and vptr are left out: they triple the compile time of the
 # Eigen-heavy files (measured: 96 s -> 40 s for one test file) and ASan reports a null access
 # as a SEGV with its stack anyway. -O1 -g1: sanitizer reports with file:line at a third of the

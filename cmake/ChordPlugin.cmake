@@ -6,7 +6,8 @@ function(chord_add_plugin name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_library(${name} MODULE ${ARG_SOURCES})
   if(TARGET chord_sdk)
-    target_link_libraries(${name} PRIVATE chord_sdk chord_warnings ${ARG_LIBRARIES})
+    target_link_libraries(${name} PRIVATE chord_sdk chord_warnings chord_shared_linking
+                          ${ARG_LIBRARIES})
     # Installed in <prefix>/lib/chord/plugins: libchord_beam.so is two folders up; so it is
     # in the build tree too (no build RPATH: it ends with an empty entry, the current folder).
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CHORD_PLUGIN_OUTPUT_DIR}"

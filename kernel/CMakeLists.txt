@@ -31,7 +31,7 @@ target_include_directories(chord_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
   $<BUILD_INTERFACE:${CHORD_SDK_GENERATED}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings)
+target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings chord_shared_linking)
 add_dependencies(chord_sdk chord_abi_tag)
 if(CHORD_SANITIZE)
   # Plugins built against an installed sanitizer SDK get the same flags (same ABI).
@@ -49,7 +49,8 @@ add_library(chord_core SHARED ${CHORD_CORE_SOURCES})
 set_source_files_properties(core/src/solution_refinement.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 target_include_directories(chord_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
-target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_warnings Threads::Threads)
+target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_warnings chord_shared_linking
+  Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(chord_core PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -61,8 +62,12 @@ file(GLOB CHORD_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/s
 list(REMOVE_ITEM CHORD_APP_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/app/src/main.cpp")
 add_library(chord_app SHARED ${CHORD_APP_SOURCES})
 target_include_directories(chord_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
+# yaml-cpp's headers only: its parser is in libchord_yaml_parser.so, loaded when a run file
+# needs it (yaml_cpp_parser.hpp).
+target_include_directories(chord_app PRIVATE
+  $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(chord_app PUBLIC chord_core
-  PRIVATE chord_warnings Boost::headers yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE chord_warnings chord_shared_linking Boost::headers Threads::Threads ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)
   target_link_libraries(chord_app PRIVATE MPI::MPI_CXX)
   target_compile_definitions(chord_app PRIVATE CHORD_HAVE_MPI)
@@ -71,6 +76,17 @@ target_compile_definitions(chord_app PRIVATE BOOST_DLL_USE_STD_FS
   CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
 set_target_properties(chord_app PROPERTIES OUTPUT_NAME chord_app
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# The full YAML parser (yaml-cpp), a module beside libchord_app.so that the run-file reader
+# loads on demand: a plain run file is read without mapping yaml-cpp (issue 23).
+add_library(chord_yaml_parser MODULE app/yaml_cpp/yaml_cpp_parser.cpp)
+target_include_directories(chord_yaml_parser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
+target_link_libraries(chord_yaml_parser PRIVATE chord_sdk chord_warnings chord_shared_linking
+  yaml-cpp)
+set_target_properties(chord_yaml_parser PROPERTIES PREFIX "lib" OUTPUT_NAME chord_yaml_parser
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}" CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+add_dependencies(chord_app chord_yaml_parser)  # whatever links the reader gets its parser
 
 add_executable(chord app/src/main.cpp)
 target_link_libraries(chord PRIVATE chord_app chord_warnings)
@@ -90,7 +106,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS chord_sdk EXPORT chordTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS chord_core chord_app LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS chord_core chord_app chord_yaml_parser LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS chord RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY sdk/include/chord DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chord)

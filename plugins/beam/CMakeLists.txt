@@ -28,7 +28,7 @@ add_library(chord::beam ALIAS chord_beam)
 target_include_directories(chord_beam PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(chord_beam PUBLIC chord_sdk PRIVATE chord_warnings)
+target_link_libraries(chord_beam PUBLIC chord_sdk PRIVATE chord_warnings chord_shared_linking)
 set_target_properties(chord_beam PROPERTIES OUTPUT_NAME chord_beam EXPORT_NAME beam
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   INSTALL_RPATH "$ORIGIN")

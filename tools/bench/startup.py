@@ -34,7 +34,7 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TRACE = re.compile(r"chord startup: first iteration at monotonic (\d+) ns; since the fork "
-                   r"([0-9.]+) ms CPU .*?, (\d+) minor page faults")
+                   r"([0-9.]+) ms CPU, (\d+) minor page faults")
 
 HELLO = '#include <iostream>\nint main() { std::cout << "hello\\n"; }\n'
 

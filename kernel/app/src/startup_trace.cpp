@@ -16,10 +16,6 @@ long long nanoseconds(clockid_t clock) {
   return static_cast<long long>(t.tv_sec) * 1000000000LL + t.tv_nsec;
 }
 
-double milliseconds(const timeval& t) {
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) * 1e-3;
-}
-
 }  // namespace
 
 bool StartupTrace::requested() {
@@ -31,14 +27,16 @@ void StartupTrace::initial_state(const Model& /*model*/, const StructureState& /
   if (written_) return;
   written_ = true;
   const long long monotonic = nanoseconds(CLOCK_MONOTONIC);
+  // The process's CPU time to the nanosecond (getrusage's user/system split is sampled at
+  // the scheduler's ticks), its page faults from getrusage.
+  const long long cpu = nanoseconds(CLOCK_PROCESS_CPUTIME_ID);
   rusage usage{};
   ::getrusage(RUSAGE_SELF, &usage);
   // One fprintf: no stream state, no locale; stderr is unbuffered.
   std::fprintf(stderr,
-               "chord startup: first iteration at monotonic %lld ns; since the fork %.3f ms CPU "
-               "(user %.3f, system %.3f), %ld minor page faults\n",
-               monotonic, milliseconds(usage.ru_utime) + milliseconds(usage.ru_stime),
-               milliseconds(usage.ru_utime), milliseconds(usage.ru_stime), usage.ru_minflt);
+               "chord startup: first iteration at monotonic %lld ns; since the fork %.3f ms CPU, "
+               "%ld minor page faults\n",
+               monotonic, static_cast<double>(cpu) * 1e-6, usage.ru_minflt);
 }
 
 }  // namespace chord

@@ -1,18 +1,16 @@
+#include <dlfcn.h>
 #include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/mark.h>
-#include <yaml-cpp/parser.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chord/app/plain_yaml_scanner.hpp>
+#include <chord/app/yaml_cpp_parser.hpp>
 #include <chord/app/yaml_reader.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <istream>
 #include <optional>
-#include <streambuf>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -199,14 +197,27 @@ class SecondDocument : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-/// An input stream over `text` without copying it.
-class TextBuffer : public std::streambuf {
- public:
-  explicit TextBuffer(const std::string& text) {
-    char* begin = const_cast<char*>(text.data());
-    setg(begin, begin, begin + text.size());
+/// Where libchord_app.so is: libchord_yaml_parser.so is beside it.
+const char kThisLibrary = 0;
+
+/// yaml-cpp's parser (yaml_cpp_parser.hpp), loaded the first time a text needs it; later
+/// calls find it loaded (dlopen counts, the library stays for the process).
+YamlCppParse* yaml_cpp_parser() {
+  Dl_info info{};
+  if (!::dladdr(&kThisLibrary, &info) || !info.dli_fname)
+    throw std::runtime_error("cannot find libchord_app.so's folder for the YAML parser");
+  const std::filesystem::path library =
+      std::filesystem::path(info.dli_fname).parent_path() / yaml_cpp_parser_library;
+  void* handle = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* reason = ::dlerror();
+    throw std::runtime_error("cannot load the full YAML parser " + library.string() + ": " +
+                             (reason ? reason : "unknown reason"));
   }
-};
+  void* symbol = ::dlsym(handle, yaml_cpp_parse_symbol);
+  if (!symbol) throw std::runtime_error(library.string() + " has no " + yaml_cpp_parse_symbol);
+  return reinterpret_cast<YamlCppParse*>(symbol);
+}
 
 /// The place of the first byte that is not UTF-8 (0 line when the text is UTF-8).
 SourceMark first_non_utf8(const std::string& text, const std::string& name, unsigned& byte) {
@@ -258,34 +269,25 @@ void require_utf8(const std::string& text, const std::string& name) {
 
 /// The tree as yaml-cpp's parser gives it (after require_utf8).
 Value parse_with_yaml_cpp(const std::string& text, const std::string& name) {
-  try {
-    // Aliases can stand for far more values than the file holds: count first, build after.
-    if (text.find('*') != std::string::npos) {
-      TextBuffer buffer(text);
-      std::istream in(&buffer);
-      YAML::Parser parser(in);
-      ValueBuilder counter(name, false);
-      parser.HandleNextDocument(counter);
-    }
-    TextBuffer buffer(text);
-    std::istream in(&buffer);
-    YAML::Parser parser(in);
-    ValueBuilder builder(name, true);
-    parser.HandleNextDocument(builder);
-    try {
-      SecondDocument second;
-      parser.HandleNextDocument(second);
-    } catch (const SecondDocument::Found& found) {
-      throw InputError(mark_at(found.mark, name), "",
-                       "a second YAML document ('---'): a run file is one document");
-    }
-    if (!builder.root || !builder.root->is_map())
-      throw InputError(SourceMark{name, 1, 1}, "", "a run file must be a YAML map of sections");
-    return std::move(*builder.root);
-  } catch (const YAML::Exception& e) {
-    throw InputError(SourceMark{name, e.mark.line + 1, e.mark.column + 1}, "",
-                     "YAML syntax: " + e.msg);
+  YamlCppParse* const parse = yaml_cpp_parser();
+  // Aliases can stand for far more values than the file holds: count first, build after.
+  if (text.find('*') != std::string::npos) {
+    ValueBuilder counter(name, false);
+    YAML::EventHandler* const handlers[] = {&counter};
+    parse(text, name, handlers, 1);
   }
+  ValueBuilder builder(name, true);
+  SecondDocument second;
+  YAML::EventHandler* const handlers[] = {&builder, &second};
+  try {
+    parse(text, name, handlers, 2);
+  } catch (const SecondDocument::Found& found) {
+    throw InputError(mark_at(found.mark, name), "",
+                     "a second YAML document ('---'): a run file is one document");
+  }
+  if (!builder.root || !builder.root->is_map())
+    throw InputError(SourceMark{name, 1, 1}, "", "a run file must be a YAML map of sections");
+  return std::move(*builder.root);
 }
 
 }  // namespace
