@@ -1,13 +1,15 @@
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chord/app/plugin_index.hpp>
 #include <chord/version.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <string_view>
 
 namespace chord {
 namespace {
@@ -44,50 +46,90 @@ std::string library_line(const IndexedLibrary& l) {
          std::to_string(l.inode) + "\t" + l.path + "\n";
 }
 
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream is(line);
-  while (std::getline(is, field, '\t')) out.push_back(field);
-  if (!line.empty() && line.back() == '\t') out.emplace_back();
-  return out;
+/// The tab-separated fields of a line (views into it; no streams: read at every start).
+std::vector<std::string_view> fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  while (true) {
+    const std::size_t tab = line.find('\t');
+    out.push_back(line.substr(0, tab));
+    if (tab == std::string_view::npos) return out;
+    line.remove_prefix(tab + 1);
+  }
 }
 
-std::optional<PluginIndex> parse(const std::string& text, const std::string& folder) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line) || line != kHeader) return std::nullopt;
-  if (!std::getline(in, line) || line != std::string("abi\t") + CHORD_ABI_TAG) return std::nullopt;
-  if (!std::getline(in, line) || line != "folder\t" + folder) return std::nullopt;
+/// A whole decimal number (optionally negative), or nullopt.
+template <typename Number>
+std::optional<Number> number(std::string_view text) {
+  Number n{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return n;
+}
+
+std::optional<PluginIndex> parse(std::string_view text, const std::string& folder) {
+  // Lines to their '\n'; a last line without one is cut short (no "end" after it).
+  const auto next_line = [&text](std::string_view& line) {
+    const std::size_t end = text.find('\n');
+    if (end == std::string_view::npos) return false;
+    line = text.substr(0, end);
+    text.remove_prefix(end + 1);
+    return true;
+  };
+  std::string_view line;
+  if (!next_line(line) || line != kHeader) return std::nullopt;
+  if (!next_line(line) || line != std::string("abi\t") + CHORD_ABI_TAG) return std::nullopt;
+  if (!next_line(line) || line != "folder\t" + folder) return std::nullopt;
   PluginIndex index;
   index.folder = folder;
   bool ended = false;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = fields(line);
-    try {
-      if (f.size() == 5 && f[0] == "library") {
-        IndexedLibrary l;
-        l.size = std::stoull(f[1]);
-        l.mtime_ns = std::stoll(f[2]);
-        l.inode = std::stoull(f[3]);
-        l.path = f[4];
-        index.libraries.push_back(std::move(l));
-      } else if (f.size() == 5 && f[0] == "name" && !index.libraries.empty()) {
-        const int kind = std::stoi(f[1]);
-        if (kind < 0 || kind > static_cast<int>(PluginKind::object)) return std::nullopt;
-        index.libraries.back().names.push_back(
-            IndexedName{static_cast<PluginKind>(kind), f[2], f[3], f[4] == "1"});
-      } else if (line == "end") {
-        ended = true;
-      } else {
-        return std::nullopt;
-      }
-    } catch (const std::exception&) {
+  while (next_line(line)) {
+    if (ended) return std::nullopt;  // nothing after "end"
+    const std::vector<std::string_view> f = fields(line);
+    if (f.size() == 5 && f[0] == "library") {
+      const auto size = number<std::uintmax_t>(f[1]);
+      const auto mtime = number<std::int64_t>(f[2]);
+      const auto inode = number<std::uint64_t>(f[3]);
+      if (!size || !mtime || !inode) return std::nullopt;
+      index.libraries.push_back(IndexedLibrary{std::string(f[4]), *size, *mtime, *inode, {}});
+    } else if (f.size() == 5 && f[0] == "name" && !index.libraries.empty()) {
+      const auto kind = number<int>(f[1]);
+      if (!kind || *kind < 0 || *kind > static_cast<int>(PluginKind::object)) return std::nullopt;
+      index.libraries.back().names.push_back(IndexedName{
+          static_cast<PluginKind>(*kind), std::string(f[2]), std::string(f[3]), f[4] == "1"});
+    } else if (line == "end") {
+      ended = true;
+    } else {
       return std::nullopt;
     }
   }
-  if (!ended) return std::nullopt;  // cut short
+  if (!ended || !text.empty()) return std::nullopt;  // cut short
   return index;
+}
+
+/// The whole file, or nullopt when it cannot be read.
+std::optional<std::string> file_text(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::string text;
+  char buffer[8192];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      ::close(fd);
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
+
+std::vector<std::filesystem::path> locations_of(const std::string& canonical) {
+  std::vector<std::filesystem::path> out{std::filesystem::path(canonical) / kFileName};
+  if (const std::filesystem::path cache = user_cache(); !cache.empty())
+    out.push_back(cache / ("plugin-index-" + folder_key(canonical)));
+  return out;
 }
 
 bool writable_folder(const std::filesystem::path& folder) {
@@ -130,11 +172,7 @@ std::vector<IndexedLibrary> folder_libraries(const std::filesystem::path& folder
 
 std::vector<std::filesystem::path> plugin_index_locations(const std::filesystem::path& folder) {
   std::error_code ec;
-  const std::string canonical = std::filesystem::canonical(folder, ec).string();
-  std::vector<std::filesystem::path> out{std::filesystem::path(canonical) / kFileName};
-  if (const std::filesystem::path cache = user_cache(); !cache.empty())
-    out.push_back(cache / ("plugin-index-" + folder_key(canonical)));
-  return out;
+  return locations_of(std::filesystem::canonical(folder, ec).string());
 }
 
 std::optional<PluginIndex> read_plugin_index(const std::filesystem::path& folder,
@@ -142,12 +180,10 @@ std::optional<PluginIndex> read_plugin_index(const std::filesystem::path& folder
   std::error_code ec;
   const std::string canonical = std::filesystem::canonical(folder, ec).string();
   if (ec) return std::nullopt;
-  for (const std::filesystem::path& location : plugin_index_locations(folder)) {
-    std::ifstream in(location, std::ios::binary);
-    if (!in) continue;
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::optional<PluginIndex> index = parse(text.str(), canonical);
+  for (const std::filesystem::path& location : locations_of(canonical)) {
+    const std::optional<std::string> text = file_text(location);
+    if (!text) continue;
+    std::optional<PluginIndex> index = parse(*text, canonical);
     if (!index || index->libraries.size() != now.size()) continue;
     bool matches = true;
     for (std::size_t i = 0; i < now.size() && matches; ++i)
