@@ -17,9 +17,11 @@ of each per round, so that all of them see the same load), after --warmup untime
 - `chord run configs/lee_frame_5.yaml` with its default outputs (--full), the whole run.
 
 Prints a Markdown table of medians (and the least wall time) over --runs rounds: wall time,
-CPU time (user + system, from wait4) and minor page faults.
+CPU time (user + system, from wait4) and minor page faults. --baseline OTHER_CHORD times
+another build's chord rows in the same rounds (before and after in one sitting).
 
-    tools/bench/startup.py [--chord build/bin/chord] [--runs 30] [--warmup 3] [--full]
+    tools/bench/startup.py [--chord build/bin/chord] [--baseline OTHER/bin/chord] [--runs 30]
+        [--warmup 3] [--full]
 """
 
 import argparse
@@ -91,12 +93,17 @@ def main():
     parser.add_argument("--chord", default=os.path.join(ROOT, "build", "bin", "chord"))
     parser.add_argument("--runs", type=int, default=30)
     parser.add_argument("--warmup", type=int, default=3)
+    parser.add_argument("--baseline", help="another chord executable, timed in the same rounds")
     parser.add_argument("--full", action="store_true",
                         help="also the whole run of configs/lee_frame_5.yaml, default outputs")
     args = parser.parse_args()
     chord = os.path.abspath(args.chord)
-    if not os.access(chord, os.X_OK):
-        sys.exit(f"no chord executable at {chord} (build first, or give --chord)")
+    builds = [("", chord)]
+    if args.baseline:
+        builds.insert(0, (" (baseline)", os.path.abspath(args.baseline)))
+    for _, executable in builds:
+        if not os.access(executable, os.X_OK):
+            sys.exit(f"no chord executable at {executable} (build first, or give --chord)")
 
     scratch = tempfile.mkdtemp(prefix="chord-startup.")
     try:
@@ -114,18 +121,20 @@ def main():
             hello = os.path.join(scratch, "hello")
             subprocess.run([compiler, "-O2", source, "-o", hello], check=True)
             cases.append(("C++ hello world (libstdc++)", [hello], env))
-        cases += [
-            ("`chord --help`", [chord, "--help"], env),
-            ("`chord check configs/lee_frame_5.yaml`", [chord, "check", lee], env),
-            ("`chord run`, one step, outputs off", [chord, "run", one_step, "--quiet", "--out",
-                                                    os.path.join(scratch, "one")], traced),
-        ]
-        if args.full:
-            cases.append(("`chord run configs/lee_frame_5.yaml`, default outputs",
-                          [chord, "run", lee, "--quiet", "--out", os.path.join(scratch, "full")],
-                          env))
+        for label, executable in builds:
+            cases += [
+                (f"`chord --help`{label}", [executable, "--help"], env),
+                (f"`chord check configs/lee_frame_5.yaml`{label}", [executable, "check", lee], env),
+                (f"`chord run`, one step, outputs off{label}",
+                 [executable, "run", one_step, "--quiet", "--out", os.path.join(scratch, "one")],
+                 traced),
+            ]
+            if args.full:
+                cases.append((f"`chord run configs/lee_frame_5.yaml`, default outputs{label}",
+                              [executable, "run", lee, "--quiet", "--out",
+                               os.path.join(scratch, "full")], env))
         results = {name: [] for name, _, _ in cases}
-        first = []  # (wall from the fork s, CPU s, minor faults) at the first iteration
+        first = {name: [] for name, _, _ in cases}  # (wall from the fork, CPU, faults) there
         stderr_path = os.path.join(scratch, "stderr.txt")
         for round_ in range(args.warmup + args.runs):
             for name, argv, case_env in cases:
@@ -139,13 +148,14 @@ def main():
                 if case_env is traced:
                     with open(stderr_path) as f:
                         m = TRACE.search(f.read())
-                    if not m:
-                        sys.exit("no 'chord startup:' line on stderr (CHORD_TRACE_STARTUP)")
-                    first.append(((int(m.group(1)) - start) * 1e-9, float(m.group(2)) * 1e-3,
-                                  int(m.group(3))))
+                    if not m:  # a build before CHORD_TRACE_STARTUP: the whole process only
+                        continue
+                    first[name].append(((int(m.group(1)) - start) * 1e-9,
+                                        float(m.group(2)) * 1e-3, int(m.group(3))))
 
         print(f"chord start-up: medians of {args.runs} processes each, round-robin, after "
-              f"{args.warmup} warm-up rounds; {chord}")
+              f"{args.warmup} warm-up rounds; " +
+              "; ".join(f"{executable}{label}" for label, executable in builds))
         print()
         print("| process | wall ms | least wall ms | CPU ms | minor faults |")
         print("| --- | --- | --- | --- | --- |")
@@ -156,10 +166,10 @@ def main():
                   f"{median([s[1] for s in samples]) * 1e3:.2f} | "
                   f"{median([s[2] for s in samples]):.0f} |")
 
-        for name, _, _ in cases:
+        for name, _, case_env in cases:
             row(name, results[name])
-            if name.startswith("`chord run`, one step"):
-                row("&nbsp;&nbsp;to its first iteration, from the fork", first)
+            if first[name]:
+                row("&nbsp;&nbsp;to its first iteration, from the fork", first[name])
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 

@@ -144,12 +144,17 @@ bool plugin_index_enabled() {
 }
 
 std::vector<IndexedLibrary> folder_libraries(const std::filesystem::path& folder) {
+  std::error_code ec;
+  const std::filesystem::path base = std::filesystem::canonical(folder, ec);
+  if (ec) return {};
+  return canonical_folder_libraries(base);
+}
+
+std::vector<IndexedLibrary> canonical_folder_libraries(const std::filesystem::path& base) {
   std::vector<IndexedLibrary> out;
   std::error_code ec;
-  // The folder made canonical once: a library that is no symbolic link is then the folder
-  // and its name (canonical() of each would read every link of the path again).
-  const std::filesystem::path base = std::filesystem::canonical(folder, ec);
-  if (ec) return out;
+  // The folder is canonical: a library that is no symbolic link is then the folder and its
+  // name (canonical() of each would read every link of the path again).
   for (const auto& entry : std::filesystem::directory_iterator(base, ec)) {
     if (entry.path().extension() != ".so") continue;
     struct stat st {};
@@ -180,6 +185,11 @@ std::optional<PluginIndex> read_plugin_index(const std::filesystem::path& folder
   std::error_code ec;
   const std::string canonical = std::filesystem::canonical(folder, ec).string();
   if (ec) return std::nullopt;
+  return read_canonical_plugin_index(canonical, now);
+}
+
+std::optional<PluginIndex> read_canonical_plugin_index(const std::string& canonical,
+                                                       const std::vector<IndexedLibrary>& now) {
   for (const std::filesystem::path& location : locations_of(canonical)) {
     const std::optional<std::string> text = file_text(location);
     if (!text) continue;

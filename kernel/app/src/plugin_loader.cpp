@@ -45,7 +45,7 @@ struct PluginLibraries::Impl final : RegistrySource {
     for (auto it = defaults.begin(); it != defaults.end();)
       it = it->second == library ? defaults.erase(it) : std::next(it);
     pending_libraries.erase(library);
-    owner->load_file(library, *registry);
+    owner->load_canonical_file(library, library, *registry);
   }
   bool provide(PluginKind kind, const std::string& object_kind, const std::string& name) override {
     const auto it = pending.find(key(kind, object_kind, name));
@@ -76,7 +76,12 @@ void PluginLibraries::load_file(const std::filesystem::path& path, Registry& reg
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw PluginError("plugin library '" + path.string() + "' does not exist");
-  const std::filesystem::path canonical = std::filesystem::canonical(path, ec);
+  load_canonical_file(std::filesystem::canonical(path, ec), path, registry);
+}
+
+void PluginLibraries::load_canonical_file(const std::filesystem::path& canonical,
+                                          const std::filesystem::path& path, Registry& registry) {
+  // From the index the file was listed (stat) a moment ago; gone since, dlopen says so.
   if (impl_->loaded.count(canonical)) return;
 
   boost::dll::shared_library library;
@@ -129,10 +134,13 @@ void PluginLibraries::load_folder(const std::filesystem::path& folder, Registry&
     throw PluginError("plugin folder '" + folder.string() + "' does not exist");
   // An index that still describes the folder: its names wait until a run asks for one.
   const bool indexed = plugin_index_enabled() && (!impl_->registry || impl_->registry == &registry);
+  // The folder made canonical once for the listing and the index.
+  const std::filesystem::path canonical =
+      indexed ? std::filesystem::canonical(folder, ec) : std::filesystem::path();
   const std::vector<IndexedLibrary> now =
-      indexed ? folder_libraries(folder) : std::vector<IndexedLibrary>();
-  if (indexed)
-    if (const std::optional<PluginIndex> index = read_plugin_index(folder, now)) {
+      indexed && !ec ? canonical_folder_libraries(canonical) : std::vector<IndexedLibrary>();
+  if (indexed && !ec)
+    if (const std::optional<PluginIndex> index = read_canonical_plugin_index(canonical, now)) {
       defer_folder(*index, registry);
       return;
     }

@@ -50,6 +50,12 @@ std::vector<IndexedLibrary> folder_libraries(const std::filesystem::path& folder
 std::optional<PluginIndex> read_plugin_index(const std::filesystem::path& folder,
                                              const std::vector<IndexedLibrary>& now);
 
+/// The same two for a folder made canonical by the caller: canonical() reads every link of
+/// the path again (a readlink per folder of it, about 5 us each here; issue 23).
+std::vector<IndexedLibrary> canonical_folder_libraries(const std::filesystem::path& canonical);
+std::optional<PluginIndex> read_canonical_plugin_index(const std::string& canonical,
+                                                       const std::vector<IndexedLibrary>& now);
+
 /// Store the index where it can be (see the file comment); false when nowhere. An index
 /// whose names cannot be written on a line (a tab or a newline in a name) is not stored.
 bool write_plugin_index(const PluginIndex& index);

@@ -40,6 +40,10 @@ class PluginLibraries {
   void index_folder(const std::filesystem::path& folder, const std::vector<IndexedLibrary>& now,
                     const Registry& registry);
   void defer_folder(const PluginIndex& index, Registry& registry);
+  /// load_file of a path already canonical (from an index: no symbolic link read again);
+  /// `path` as the messages name it.
+  void load_canonical_file(const std::filesystem::path& canonical,
+                           const std::filesystem::path& path, Registry& registry);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
