@@ -1,3 +1,4 @@
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -152,24 +153,33 @@ std::vector<IndexedLibrary> folder_libraries(const std::filesystem::path& folder
 
 std::vector<IndexedLibrary> canonical_folder_libraries(const std::filesystem::path& base) {
   std::vector<IndexedLibrary> out;
-  std::error_code ec;
-  // The folder is canonical: a library that is no symbolic link is then the folder and its
-  // name (canonical() of each would read every link of the path again).
-  for (const auto& entry : std::filesystem::directory_iterator(base, ec)) {
-    if (entry.path().extension() != ".so") continue;
+  // Each library stat-ed by its name in the open folder (no walk of the whole path again,
+  // about 1 us per folder of it here). The folder is canonical: a library that is no
+  // symbolic link is then the folder and its name.
+  DIR* folder = ::opendir(base.c_str());
+  if (!folder) return out;
+  const int fd = ::dirfd(folder);
+  while (const dirent* entry = ::readdir(folder)) {
+    const std::string_view name = entry->d_name;
+    if (name.size() <= 3 || !name.ends_with(".so")) continue;  // as path::extension()
     struct stat st {};
-    if (::stat(entry.path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    if (::fstatat(fd, entry->d_name, &st, 0) != 0 || !S_ISREG(st.st_mode)) continue;
+    bool link = entry->d_type == DT_LNK;
+    if (entry->d_type == DT_UNKNOWN) {
+      struct stat own {};
+      link = ::fstatat(fd, entry->d_name, &own, AT_SYMLINK_NOFOLLOW) != 0 || S_ISLNK(own.st_mode);
+    }
     IndexedLibrary l;
     std::error_code link_ec;
-    l.path = entry.is_symlink(link_ec) || link_ec
-                 ? std::filesystem::canonical(entry.path(), link_ec).string()
-                 : (base / entry.path().filename()).string();
+    l.path = link ? std::filesystem::canonical(base / entry->d_name, link_ec).string()
+                  : (base / entry->d_name).string();
     if (link_ec) continue;
     l.size = static_cast<std::uintmax_t>(st.st_size);
     l.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
     l.inode = static_cast<std::uint64_t>(st.st_ino);
     out.push_back(std::move(l));
   }
+  ::closedir(folder);
   std::sort(out.begin(), out.end(),
             [](const IndexedLibrary& a, const IndexedLibrary& b) { return a.path < b.path; });
   return out;
