@@ -42,15 +42,22 @@ set_target_properties(chord_sdk PROPERTIES OUTPUT_NAME chord_sdk EXPORT_NAME sdk
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # --- numerical core ------------------------------------------------------------------------
+# Compiled once (an object library) into libchord_core.so and into the `chord` executable.
 file(GLOB CHORD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp")
-add_library(chord_core SHARED ${CHORD_CORE_SOURCES})
+add_library(chord_core_objects OBJECT ${CHORD_CORE_SOURCES})
 # The refinement's double-double residual has an FMA clone (target_clones): no contraction
 # of its other products into FMAs, so that both clones round alike on every machine.
 set_source_files_properties(core/src/solution_refinement.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
+target_include_directories(chord_core_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
+target_link_libraries(chord_core_objects PUBLIC chord_sdk PRIVATE chord_warnings Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(chord_core_objects PRIVATE OpenMP::OpenMP_CXX)
+endif()
+add_library(chord_core SHARED $<TARGET_OBJECTS:chord_core_objects>)
 target_include_directories(chord_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
-target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_warnings chord_shared_linking
-  Threads::Threads)
+target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_shared_linking Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(chord_core PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -60,20 +67,29 @@ set_target_properties(chord_core PROPERTIES OUTPUT_NAME chord_core
 # --- application ---------------------------------------------------------------------------
 file(GLOB CHORD_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/src/*.cpp")
 list(REMOVE_ITEM CHORD_APP_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/app/src/main.cpp")
-add_library(chord_app SHARED ${CHORD_APP_SOURCES})
-target_include_directories(chord_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
+add_library(chord_app_objects OBJECT ${CHORD_APP_SOURCES})
+target_include_directories(chord_app_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
 # yaml-cpp's headers only: its parser is in libchord_yaml_parser.so, loaded when a run file
 # needs it (yaml_cpp_parser.hpp).
-target_include_directories(chord_app PRIVATE
+target_include_directories(chord_app_objects PRIVATE
   $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(chord_app_objects PUBLIC chord_core_objects
+  PRIVATE chord_warnings Boost::headers Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(chord_app_objects PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(chord_app_objects PRIVATE CHORD_HAVE_MPI)
+endif()
+target_compile_definitions(chord_app_objects PRIVATE BOOST_DLL_USE_STD_FS
+  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}"
+  CHORD_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+add_library(chord_app SHARED $<TARGET_OBJECTS:chord_app_objects>)
+target_include_directories(chord_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
 target_link_libraries(chord_app PUBLIC chord_core
-  PRIVATE chord_warnings chord_shared_linking Boost::headers Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE chord_shared_linking Threads::Threads ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)
   target_link_libraries(chord_app PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(chord_app PRIVATE CHORD_HAVE_MPI)
 endif()
-target_compile_definitions(chord_app PRIVATE BOOST_DLL_USE_STD_FS
-  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
 set_target_properties(chord_app PROPERTIES OUTPUT_NAME chord_app
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
@@ -88,8 +104,23 @@ set_target_properties(chord_yaml_parser PROPERTIES PREFIX "lib" OUTPUT_NAME chor
   VISIBILITY_INLINES_HIDDEN ON INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
 add_dependencies(chord_app chord_yaml_parser)  # whatever links the reader gets its parser
 
-add_executable(chord app/src/main.cpp)
-target_link_libraries(chord PRIVATE chord_app chord_warnings)
+# The executable holds the application and the core itself (the same objects as
+# libchord_app.so and libchord_core.so, which the tests and the Python module link): two
+# libraries fewer for the dynamic loader to find, map and relocate at every start, and no
+# symbol lookups between them (start-up, issue 23: about 0.7 ms of CPU and 18 page faults
+# of a one-step run on the machine measured). Plugins see only libchord_sdk.so, as before.
+add_executable(chord app/src/main.cpp $<TARGET_OBJECTS:chord_app_objects>
+  $<TARGET_OBJECTS:chord_core_objects>)
+target_include_directories(chord PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(chord PRIVATE chord_sdk chord_warnings Threads::Threads ${CMAKE_DL_LIBS})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(chord PRIVATE OpenMP::OpenMP_CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(chord PRIVATE MPI::MPI_CXX)
+endif()
+add_dependencies(chord chord_yaml_parser)
 set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 foreach(lib chord_core chord_app)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -236,7 +236,8 @@ void PluginLibraries::load_standard(Registry& registry) {
 }
 
 std::filesystem::path PluginLibraries::builtin_folder() {
-  // The kernel library itself sits in <prefix>/lib: the plugins are in lib/chord/plugins.
+  // The kernel's code sits in <prefix>/lib/libchord_app.so or <prefix>/bin/chord (which
+  // holds the application itself): either way the plugins are in <prefix>/lib/chord/plugins.
   // Normalised: loaded through an RPATH such as $ORIGIN/../../.. (the Python module), the
   // path holds '..' that parent_path() would only strip.
   const std::filesystem::path kernel =

@@ -197,17 +197,21 @@ class SecondDocument : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-/// Where libchord_app.so is: libchord_yaml_parser.so is beside it.
-const char kThisLibrary = 0;
+/// Where this code is: libchord_app.so, beside libchord_yaml_parser.so, or the `chord`
+/// executable (which holds the application itself), in bin/ beside lib/.
+const char kThisCode = 0;
 
 /// yaml-cpp's parser (yaml_cpp_parser.hpp), loaded the first time a text needs it; later
 /// calls find it loaded (dlopen counts, the library stays for the process).
 YamlCppParse* yaml_cpp_parser() {
   Dl_info info{};
-  if (!::dladdr(&kThisLibrary, &info) || !info.dli_fname)
-    throw std::runtime_error("cannot find libchord_app.so's folder for the YAML parser");
-  const std::filesystem::path library =
-      std::filesystem::path(info.dli_fname).parent_path() / yaml_cpp_parser_library;
+  if (!::dladdr(&kThisCode, &info) || !info.dli_fname)
+    throw std::runtime_error("cannot find the folder of chord's libraries for the YAML parser");
+  const std::filesystem::path folder = std::filesystem::path(info.dli_fname).parent_path();
+  std::filesystem::path library = folder / yaml_cpp_parser_library;
+  std::error_code ec;
+  if (!std::filesystem::exists(library, ec))
+    library = folder.parent_path() / CHORD_LIBDIR / yaml_cpp_parser_library;
   void* handle = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* reason = ::dlerror();

@@ -81,14 +81,6 @@ int panel_target(int front, int dofs_per_node) {
   return std::clamp(front / 8, dofs_per_node, std::max(kPanelFreedoms, dofs_per_node));
 }
 
-std::string singular_pivot_message(int node, int freedom, double pivot) {
-  std::ostringstream out;
-  out.precision(6);
-  out << "zero pivot " << pivot << " at node " << node << ", freedom " << freedom
-      << ": the structure is a mechanism or the tangent stiffness is singular";
-  return out.str();
-}
-
 /// LU with row interchanges, in place, of a d x d column-major pivot block whose first
 /// `fixed` rows are unit rows: those columns are eliminated without interchange, the others
 /// with partial pivoting. Returns the first column whose pivot is not above `tolerance`
@@ -480,11 +472,6 @@ int count_negative_eigenvalues(const double* lu, int d, int first) {
 }
 
 }  // namespace
-
-SingularPivot::SingularPivot(int node, int freedom, double pivot)
-    : std::runtime_error(singular_pivot_message(node, freedom, pivot)),
-      node_(node),
-      freedom_(freedom) {}
 
 /// One eliminated node. Offsets into the solver's pools:
 ///   factor_values_[values ...]: LU (d x d), F_Ap (a x d) column-major, W (m x a) row-major,
