@@ -31,7 +31,7 @@ target_include_directories(chord_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
   $<BUILD_INTERFACE:${CHORD_SDK_GENERATED}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings)
+target_link_libraries(chord_sdk PUBLIC Eigen3::Eigen PRIVATE chord_warnings chord_shared_linking)
 add_dependencies(chord_sdk chord_abi_tag)
 if(CHORD_SANITIZE)
   # Plugins built against an installed sanitizer SDK get the same flags (same ABI).
@@ -42,14 +42,22 @@ set_target_properties(chord_sdk PROPERTIES OUTPUT_NAME chord_sdk EXPORT_NAME sdk
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # --- numerical core ------------------------------------------------------------------------
+# Compiled once (an object library) into libchord_core.so and into the `chord` executable.
 file(GLOB CHORD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp")
-add_library(chord_core SHARED ${CHORD_CORE_SOURCES})
+add_library(chord_core_objects OBJECT ${CHORD_CORE_SOURCES})
 # The refinement's double-double residual has an FMA clone (target_clones): no contraction
 # of its other products into FMAs, so that both clones round alike on every machine.
 set_source_files_properties(core/src/solution_refinement.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
+target_include_directories(chord_core_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
+target_link_libraries(chord_core_objects PUBLIC chord_sdk PRIVATE chord_warnings Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(chord_core_objects PRIVATE OpenMP::OpenMP_CXX)
+endif()
+add_library(chord_core SHARED $<TARGET_OBJECTS:chord_core_objects>)
 target_include_directories(chord_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
-target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_warnings Threads::Threads)
+target_link_libraries(chord_core PUBLIC chord_sdk PRIVATE chord_shared_linking Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(chord_core PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -59,25 +67,69 @@ set_target_properties(chord_core PROPERTIES OUTPUT_NAME chord_core
 # --- application ---------------------------------------------------------------------------
 file(GLOB CHORD_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/src/*.cpp")
 list(REMOVE_ITEM CHORD_APP_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/app/src/main.cpp")
-add_library(chord_app SHARED ${CHORD_APP_SOURCES})
+add_library(chord_app_objects OBJECT ${CHORD_APP_SOURCES})
+target_include_directories(chord_app_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
+# yaml-cpp's headers only: its parser is in libchord_yaml_parser.so, loaded when a run file
+# needs it (yaml_cpp_parser.hpp).
+target_include_directories(chord_app_objects PRIVATE
+  $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(chord_app_objects PUBLIC chord_core_objects
+  PRIVATE chord_warnings Boost::headers Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(chord_app_objects PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(chord_app_objects PRIVATE CHORD_HAVE_MPI)
+endif()
+target_compile_definitions(chord_app_objects PRIVATE BOOST_DLL_USE_STD_FS
+  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}"
+  CHORD_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+add_library(chord_app SHARED $<TARGET_OBJECTS:chord_app_objects>)
 target_include_directories(chord_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/app/include>)
 target_link_libraries(chord_app PUBLIC chord_core
-  PRIVATE chord_warnings Boost::headers yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE chord_shared_linking Threads::Threads ${CMAKE_DL_LIBS})
 if(MPI_CXX_FOUND)
   target_link_libraries(chord_app PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(chord_app PRIVATE CHORD_HAVE_MPI)
 endif()
-target_compile_definitions(chord_app PRIVATE BOOST_DLL_USE_STD_FS
-  CHORD_PLUGIN_SUBDIR="${CHORD_PLUGIN_SUBDIR}" CHORD_BINDIR="${CMAKE_INSTALL_BINDIR}")
 set_target_properties(chord_app PROPERTIES OUTPUT_NAME chord_app
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-add_executable(chord app/src/main.cpp)
-target_link_libraries(chord PRIVATE chord_app chord_warnings)
+# The full YAML parser (yaml-cpp), a module beside libchord_app.so that the run-file reader
+# loads on demand: a plain run file is read without mapping yaml-cpp (issue 23).
+add_library(chord_yaml_parser MODULE app/yaml_cpp/yaml_cpp_parser.cpp)
+target_include_directories(chord_yaml_parser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
+target_link_libraries(chord_yaml_parser PRIVATE chord_sdk chord_warnings chord_shared_linking
+  yaml-cpp)
+set_target_properties(chord_yaml_parser PROPERTIES PREFIX "lib" OUTPUT_NAME chord_yaml_parser
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}" CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+add_dependencies(chord_app chord_yaml_parser)  # whatever links the reader gets its parser
+
+# The executable holds the application and the core itself (the same objects as
+# libchord_app.so and libchord_core.so, which the tests and the Python module link): two
+# libraries fewer for the dynamic loader to find, map and relocate at every start, and no
+# symbol lookups between them (start-up, issue 23: about 0.7 ms of CPU and 18 page faults
+# of a one-step run on the machine measured). Plugins see only libchord_sdk.so, as before.
+add_executable(chord app/src/main.cpp $<TARGET_OBJECTS:chord_app_objects>
+  $<TARGET_OBJECTS:chord_core_objects>)
+target_include_directories(chord PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(chord PRIVATE chord_sdk chord_warnings Threads::Threads ${CMAKE_DL_LIBS})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(chord PRIVATE OpenMP::OpenMP_CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(chord PRIVATE MPI::MPI_CXX)
+endif()
+add_dependencies(chord chord_yaml_parser)
 set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 foreach(lib chord_core chord_app)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
 endforeach()
+# The build tree has the install layout, so the build uses the install RPATH too: CMake's
+# build RPATH ends with an empty entry (".../build/lib:"), which the dynamic loader reads as
+# the current folder — 12 failed openat per system library at every start of `chord`, and a
+# libstdc++.so.6 in the folder chord is run from would be loaded (issue 23).
+set_target_properties(chord chord_core chord_app PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
 
 # Installed CMake package: find_package(chord) gives chord::sdk (chord::kernel, its old
 # name, still works) and chord_add_plugin().
@@ -85,7 +137,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS chord_sdk EXPORT chordTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS chord_core chord_app LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS chord_core chord_app chord_yaml_parser LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS chord RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY sdk/include/chord DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES "${CHORD_SDK_GENERATED}/chord/abi_tag.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chord)
