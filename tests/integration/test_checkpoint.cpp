@@ -127,6 +127,12 @@ TEST(Checkpoint, KilledRunWithGeometricRefinementResumesBitIdentical) {
                               5);
 }
 
+// The limit-load goal: the replayed splits read the critical mode they recorded, and the
+// resumed run knows whether the limit was passed.
+TEST(Checkpoint, KilledRunWithTheLimitLoadGoalResumesBitIdentical) {
+  expect_bit_identical_resume("configs/geometric/lee_frame_goal.yaml", "checkpoint_goal", 5);
+}
+
 TEST(Checkpoint, KilledSpaceFrameRunWithSubdivisionResumesBitIdentical) {
   expect_bit_identical_resume("configs/plastic_hinge/k_frame_3d_subdivision.yaml", "ckp_k_3d", 7,
                               {"between: [-300, 0]", "between: [-120, 0]"});

@@ -3,6 +3,7 @@
 // refines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -410,6 +411,94 @@ analysis:
                                     output_path("geo_3d") + "' --quiet");
   EXPECT_EQ(three.exit_code, 2) << three.output;
   EXPECT_NE(three.output.find("tolerance must be a number > 0"), std::string::npos) << three.output;
+  // The limit-load goal: an unknown goal, and the goal in 3D (2D only: quartic, quartic_hinge,
+  // quartic_spread).
+  const RunResult goal = run_with("{goal: buckling}", "geo_bad_goal");
+  EXPECT_EQ(goal.exit_code, 2) << goal.output;
+  EXPECT_NE(goal.output.find("unknown goal 'buckling'"), std::string::npos) << goal.output;
+  for (const std::string type : {"quartic,", "quartic_hinge, yield_stress: 1.0e9,"}) {
+    std::string space_goal = text;
+    space_goal.replace(space_goal.find("dimension: 2"), 12, "dimension: 3");
+    space_goal.replace(space_goal.find("[0, 0]"), 6, "[0, 0, 0]");
+    space_goal.replace(space_goal.find("[0, 120]"), 8, "[0, 120, 0]");
+    space_goal.replace(space_goal.find("VALUE"), 5, "{goal: limit_load}");
+    space_goal.replace(space_goal.find("type: quartic,"), 14, "type: " + type);
+    const RunResult goal3 = run_chord("run '" + write_file("geo_goal_3d.yaml", space_goal) +
+                                      "' --out '" + output_path("geo_goal_3d") + "' --quiet");
+    EXPECT_EQ(goal3.exit_code, 2) << type << goal3.output;
+    EXPECT_NE(goal3.output.find("goal: limit_load is 2D only"), std::string::npos)
+        << type << goal3.output;
+  }
+}
+
+TEST(GeometricRefinement, LeesFrameWithTheLimitLoadGoalEndsWithFewerElementsThanTheUniformMesh) {
+  // Issue 24's acceptance: from one quartic per straight segment, the limit load within
+  // 0.1 % of 1.8557 (8 and 16 elements per segment: 1.85566), the path through the snap-back
+  // to the same stop as configs/lee_frame_5.yaml, and fewer elements at the end than the 6 of
+  // the uniform mesh that reaches 0.1 % (2 per segment, +0.016 %). Measured: the column splits
+  // at load factor 0.8, the long beam at 1.1 (limit-load shares 0.0022, 0.0021 > 0.002), the
+  // 24 segment never (share <= 0.0003): 5 elements, limit 1.85705 (+0.073 %).
+  const std::string out = run_config("configs/geometric/lee_frame_goal.yaml", "geo_lee_goal");
+  const auto h = read_history(out);
+  EXPECT_NEAR(limit_load(h), 1.8557, 0.001 * 1.8557);
+  EXPECT_EQ(summary_field(out, "status"), "completed");
+  const std::string summary = read_text(out + "/summary.json");
+  EXPECT_NE(summary.find("\"elements\": {\"quartic\": 5}"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"subdivisions_by_reason\": {\"geometric\": 2}"), std::string::npos);
+  const std::string log = read_text(out + "/progress.log");
+  EXPECT_EQ(log.find("subdivision of element 2 (quartic)"), std::string::npos) << log;
+  EXPECT_NE(log.find("limit-load share"), std::string::npos);
+  // The same stop as the 5-element mesh run from the start: the load factor leaves [-2, 2]
+  // after the snap-back (its lowest load -0.964, as lee_frame_5's), at the same deflection.
+  const std::string five = run_config("configs/lee_frame_5.yaml", "geo_lee_goal_5");
+  const auto h5 = read_history(five);
+  EXPECT_GT(h.at("load_factor").back(), 2.0);
+  EXPECT_NEAR(*std::min_element(h.at("load_factor").begin(), h.at("load_factor").end()),
+              *std::min_element(h5.at("load_factor").begin(), h5.at("load_factor").end()), 1e-3);
+  EXPECT_NEAR(h.at("node3.uy").back(), h5.at("node3.uy").back(), 0.01 * 120.0);
+  EXPECT_NEAR(h.at("node3.ux").back(), h5.at("node3.ux").back(), 0.01 * 120.0);
+  // quartic_hinge and quartic_spread elements that never yield refine the same way.
+  const std::string quartic = read_text(source_path("configs/geometric/lee_frame_goal.yaml"));
+  for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
+    std::string text = quartic;
+    for (std::size_t at; (at = text.find("type: quartic,")) != std::string::npos;)
+      text.replace(at, 14, "type: " + type + ",");
+    if (type == "quartic_hinge")
+      for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
+        text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
+    else
+      text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
+                   "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+    const std::string run = output_path("geo_lee_goal_" + type);
+    const RunResult r = run_chord("run '" + write_file("geo_lee_goal_" + type + ".yaml", text) +
+                                  "' --out '" + run + "' --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NEAR(limit_load(read_history(run)), 1.8557, 0.001 * 1.8557) << type;
+    EXPECT_EQ(summary_field(run, "subdivisions"), "2") << type;
+  }
+}
+
+TEST(GeometricRefinement, TheLimitLoadGoalOnTheElasticaAndTheArch) {
+  // Without a limit point (the elastica under load control) the share weighs the load
+  // carried at the current deflection along the softest mode: it refines to the elastica
+  // within the 0.5 % acceptance (measured: 3 elements, -0.05 %, -0.05 %). The arch: its limit
+  // within 0.5 % of Marguerre's 159.6 N (measured: 4 elements, 159.69 N).
+  auto with_goal = [&](const std::string& config, const std::string& name) {
+    std::string text = read_text(source_path(config));
+    for (std::size_t at; (at = text.find("geometric_refinement: true")) != std::string::npos;)
+      text.replace(at, 26, "geometric_refinement: {goal: limit_load}");
+    const std::string run = output_path(name);
+    const RunResult r =
+        run_chord("run '" + write_file(name + ".yaml", text) + "' --out '" + run + "' --quiet");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return run;
+  };
+  const auto e = read_history(with_goal("configs/geometric/elastica_adaptive.yaml", "geo_el_goal"));
+  EXPECT_NEAR(e.at("load_factor").back(), 10.0, 1e-12);
+  EXPECT_NEAR(e.at("node2.ux").back(), -0.55500, 0.005 * 0.55500);
+  EXPECT_NEAR(e.at("node2.uy").back(), -0.81061, 0.005 * 0.81061);
+  const auto a = read_history(with_goal("configs/geometric/arch_adaptive.yaml", "geo_arch_goal"));
+  EXPECT_NEAR(100.0 * limit_load(a), 159.6, 0.005 * 159.6);
 }
 
 }  // namespace

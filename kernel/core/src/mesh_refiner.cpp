@@ -37,8 +37,14 @@ class PendingNodesContext : public RefinementContext {
     return model_.num_nodes() + static_cast<int>(pending_.size()) - 1;
   }
   long element_id() const override { return element_id_; }
+  Vector limit_mode(int node) override {
+    if (node < 0 || node >= model_.num_nodes()) return {};  // new nodes have no mode
+    return mode_of(node);
+  }
 
  protected:
+  /// The critical mode on a node of the model (empty: not offered).
+  virtual Vector mode_of(int node) = 0;
   /// Displacements (0), velocities (1) or accelerations (2) of a node of the model.
   virtual Vector existing(int node, int which) const = 0;
   const Model& model_;
@@ -60,15 +66,55 @@ class PendingNodesContext : public RefinementContext {
   long element_id_;
 };
 
+/// The critical mode of a round (RefinementContext::limit_mode), computed by the Newton
+/// iteration on the first request and kept for the round.
+class LimitModeCache {
+ public:
+  LimitModeCache(NewtonIteration& newton, StructureState& state, bool offered)
+      : newton_(newton), state_(state), offered_(offered) {}
+  /// The mode on all freedoms (empty: not offered).
+  const Vector& mode() {
+    if (offered_ && !computed_) {
+      mode_ = newton_.limit_mode(state_, negative_pivots_);
+      computed_ = true;
+    }
+    return mode_;
+  }
+  /// Whether the mode was computed and its tangent had a negative eigenvalue.
+  bool past_critical() const { return computed_ && negative_pivots_ > 0; }
+
+ private:
+  NewtonIteration& newton_;
+  StructureState& state_;
+  bool offered_;
+  bool computed_ = false;
+  int negative_pivots_ = 0;
+  Vector mode_;
+};
+
 /// The live context: the last equilibrium's values, optionally recorded for a checkpoint.
 class KernelRefinementContext final : public PendingNodesContext {
  public:
   using NodeValues = decltype(MeshRefiner::RefinementRecord::node_values);
+  using ModeValues = decltype(MeshRefiner::RefinementRecord::mode_values);
   KernelRefinementContext(const Model& model, const std::array<const Vector*, 3>& values,
-                          std::vector<PendingNode>& pending, long element_id, NodeValues* record)
-      : PendingNodesContext(model, pending, element_id), values_(values), record_(record) {}
+                          std::vector<PendingNode>& pending, long element_id, NodeValues* record,
+                          LimitModeCache& modes, ModeValues* mode_record)
+      : PendingNodesContext(model, pending, element_id),
+        values_(values),
+        record_(record),
+        modes_(modes),
+        mode_record_(mode_record) {}
 
  private:
+  Vector mode_of(int node) override {
+    const Vector& all = modes_.mode();
+    const int per = model_.freedoms_per_node();
+    Vector out = all.size() == 0 ? Vector()
+                                 : Vector(all.segment(static_cast<Eigen::Index>(node) * per, per));
+    if (mode_record_) mode_record_->emplace_back(node, out);
+    return out;
+  }
   Vector existing(int node, int which) const override {
     const int per = model_.freedoms_per_node();
     if (record_) {
@@ -88,16 +134,26 @@ class KernelRefinementContext final : public PendingNodesContext {
 
   std::array<const Vector*, 3> values_;
   NodeValues* record_;
+  LimitModeCache& modes_;
+  ModeValues* mode_record_;
 };
 
 /// Replaying a recorded refinement (resume from a checkpoint): the node values it read.
 class ReplayRefinementContext final : public PendingNodesContext {
  public:
   ReplayRefinementContext(const Model& model, const KernelRefinementContext::NodeValues& values,
+                          const KernelRefinementContext::ModeValues& modes,
                           std::vector<PendingNode>& pending, long element_id)
-      : PendingNodesContext(model, pending, element_id), values_(values) {}
+      : PendingNodesContext(model, pending, element_id), values_(values), modes_(modes) {}
 
  private:
+  Vector mode_of(int node) override {
+    for (const auto& [n, v] : modes_)
+      if (n == node) return v;
+    throw CheckpointError("checkpoint: the replayed subdivision of element " +
+                          std::to_string(element_id()) +
+                          " reads a critical mode that was not recorded");
+  }
   Vector existing(int node, int which) const override {
     for (const auto& [n, v] : values_)
       if (n == node) return v[static_cast<std::size_t>(which)];
@@ -106,6 +162,7 @@ class ReplayRefinementContext final : public PendingNodesContext {
                           " reads node values that were not recorded");
   }
   const KernelRefinementContext::NodeValues& values_;
+  const KernelRefinementContext::ModeValues& modes_;
 };
 
 std::string coordinates_text(const Eigen::Vector3d& x, int dimension) {
@@ -123,10 +180,12 @@ SubdivisionRound MeshRefiner::subdivide(StructureState& state) {
   std::vector<std::pair<std::size_t, Refinement>> refinements;
   std::vector<RefinementRecord> round;
   auto& elements = model_.elements();
+  LimitModeCache modes(newton_, state, !limit_passed_);
   for (std::size_t e = 0; e < elements.size(); ++e) {
     RefinementRecord record;
     KernelRefinementContext context(model_, {&state.Uc, &state.Vc, &state.Ac}, pending,
-                                    elements[e].id, journal_on_ ? &record.node_values : nullptr);
+                                    elements[e].id, journal_on_ ? &record.node_values : nullptr,
+                                    modes, journal_on_ ? &record.mode_values : nullptr);
     Refinement r;
     try {
       r = elements[e].element->refine(context);
@@ -147,7 +206,12 @@ SubdivisionRound MeshRefiner::subdivide(StructureState& state) {
     }
     refinements.emplace_back(e, std::move(r));
   }
-  if (refinements.empty()) return {};
+  // The step is committed as it is: once a committed tangent has a negative eigenvalue the
+  // first limit point is behind, and its load is fixed by the path computed.
+  if (refinements.empty()) {
+    if (modes.past_critical()) limit_passed_ = true;
+    return {};
+  }
 
   // Discard the step: the new elements carry the state of the last equilibrium.
   newton_.revert(state);
@@ -231,13 +295,14 @@ std::vector<std::string> SubdivisionRound::describe(int dimension) const {
 }
 
 void MeshRefiner::save_journal(StateWriter& out) const {
-  out(journal_, static_cast<std::int64_t>(model_.num_nodes()));
+  out(journal_, static_cast<std::int64_t>(model_.num_nodes()), limit_passed_);
 }
 
 void MeshRefiner::replay_journal(StateReader& in, StructureState& state) {
   std::vector<std::vector<RefinementRecord>> journal;
   std::int64_t nodes = 0;
-  in(journal, nodes);
+  bool limit_passed = false;
+  in(journal, nodes, limit_passed);
   for (const auto& round : journal) {  // the mesh grows as it did
     std::vector<PendingNode> pending;
     std::vector<std::pair<std::size_t, Refinement>> refinements;
@@ -250,7 +315,8 @@ void MeshRefiner::replay_journal(StateReader& in, StructureState& state) {
                                 "state of element " + std::to_string(record.element_id));
       parent.load_state(element_state);
       element_state.expect_end();
-      ReplayRefinementContext context(model_, record.node_values, pending, record.element_id);
+      ReplayRefinementContext context(model_, record.node_values, record.mode_values, pending,
+                                      record.element_id);
       Refinement r = parent.refine(context);
       if (r.elements.empty())
         in.fail("the subdivision of element " + std::to_string(record.element_id) +
@@ -260,6 +326,7 @@ void MeshRefiner::replay_journal(StateReader& in, StructureState& state) {
     apply(pending, refinements, state);
   }
   journal_ = std::move(journal);
+  limit_passed_ = limit_passed;
   if (nodes != model_.num_nodes())
     in.fail("the mesh has " + std::to_string(model_.num_nodes()) +
             " nodes after the replayed subdivisions, the checkpoint " + std::to_string(nodes));

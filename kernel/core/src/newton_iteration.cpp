@@ -194,6 +194,39 @@ Vector NewtonIteration::nominal_response(StructureState& state, int& negative_pi
   return column.col(0);
 }
 
+Vector NewtonIteration::limit_mode(StructureState& state, int& negative_pivots) {
+  negative_pivots = 0;
+  if (integrator_) return {};
+  // The tangent at the converged trial (the last factors may be of an earlier iterate).
+  set_load_scales(state, state.lambda);
+  assembler_.evaluate(state.U, state.Uc, nullptr, true, mode_forces_);
+  try {
+    factorize();
+  } catch (const SingularPivot&) {
+    return {};
+  }
+  negative_pivots = solver_->statistics().negative_pivots;
+  const Eigen::Index n = model_.num_freedoms();
+  Vector p = Vector::Zero(n);
+  for (Eigen::Index g = 0; g < n; ++g)
+    if (!fixed_[static_cast<std::size_t>(g)])
+      p[g] = state.load.nominal_force[g] + mode_forces_.load_rate[g];
+  // Inverse iteration: the factors' eigenvector of smallest |eigenvalue| (fixed freedoms
+  // carry zero right-hand sides, so the iterates stay zero there).
+  constexpr int kInverseIterations = 6;
+  Eigen::MatrixXd v = p;
+  solve(v);
+  for (int k = 0; k < kInverseIterations; ++k) {
+    const double size = v.norm();
+    if (!(size > 0.0) || !v.allFinite()) return {};
+    v /= size;
+    solve(v);
+  }
+  const double work = state.lambda * v.col(0).dot(p);
+  if (!(std::abs(work) > 0.0) || !std::isfinite(work)) return {};
+  return v.col(0) / work;
+}
+
 StepResult NewtonIteration::try_step(StructureState& state, const StepControl& control) {
   StepResult result;
   state.U = state.Uc;

@@ -64,9 +64,9 @@ Eigen::Vector3d loaded_part(const Chord2d& chord, const Quartic2d& law,
 /// origin, the chord on the x axis, end 2 displaced by Δ along it: the end rotations are
 /// then θ1, θ2, eq. 2.1), the new node on its deflected shape, each half's global forces f
 /// and tangent k from half(xa, xb, parent, F, u, f, k), F the parent's axial force.
-template <class Half>
+template <class Half, class Whole>
 QuarticIndicator pair_estimate(const Quartic2d& quartic, const Eigen::Vector3d& q, double t,
-                               const Half& half) {
+                               const Half& half, const Whole& whole) {
   const double L = quartic.length();
   const Chord2d axis(Eigen::Vector2d::Zero(), Eigen::Vector2d(L, 0.0));
   Vector6d u;
@@ -91,24 +91,40 @@ QuarticIndicator pair_estimate(const Quartic2d& quartic, const Eigen::Vector3d& 
   }
   const Eigen::Vector3d R = fa.tail<3>() + fb.head<3>();
   const Eigen::Matrix3d K = ka.bottomRightCorner<3, 3>() + kb.topLeftCorner<3, 3>();
-  return energy_indicator<3>(R, K, quartic2d_strain_energy(quartic, {q(0), q(1), q(2), t}),
-                             energy_floor(quartic.section().EA, L));
+  QuarticIndicator out =
+      energy_indicator<3>(R, K, quartic2d_strain_energy(quartic, {q(0), q(1), q(2), t}),
+                          energy_floor(quartic.section().EA, L));
+  if (!std::isfinite(out.eta)) {
+    out.end_force_change.setConstant(std::numeric_limits<double>::infinity());
+    return out;
+  }
+  // The new node released with the ends held (it moves by −K⁻¹R): the pair's end forces,
+  // less the element's own at the same end displacements.
+  const Eigen::Vector3d d = -K.ldlt().solve(R);
+  Vector6d ends;
+  ends << fa.head<3>() + ka.topRightCorner<3, 3>() * d,
+      fb.tail<3>() + kb.bottomLeftCorner<3, 3>() * d;
+  out.end_force_change = ends - whole(st, u);
+  return out;
 }
 
 }  // namespace
 
 QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
                                                double t) {
-  return pair_estimate(quartic, q, t,
-                       [&](double xa, double xb, const Quartic2dSubdivision& parent, double F,
-                           const Vector6d& uc, Vector6d& f, Matrix6d& k) {
-                         const QuarticPart2d part =
-                             quartic2d_part(parent, quartic.section(), F, xa, xb, uc, 0.0);
-                         const Chord2dState sc = part.chord.state(uc, 0.0);
-                         const ChordResponse2d r = part.law.evaluate(sc.q, true);
-                         f = sc.global_force(r.force);
-                         k = sc.global_tangent(r.force, r.tangent);
-                       });
+  return pair_estimate(
+      quartic, q, t,
+      [&](double xa, double xb, const Quartic2dSubdivision& parent, double F, const Vector6d& uc,
+          Vector6d& f, Matrix6d& k) {
+        const QuarticPart2d part = quartic2d_part(parent, quartic.section(), F, xa, xb, uc, 0.0);
+        const Chord2dState sc = part.chord.state(uc, 0.0);
+        const ChordResponse2d r = part.law.evaluate(sc.q, true);
+        f = sc.global_force(r.force);
+        k = sc.global_tangent(r.force, r.tangent);
+      },
+      [&](const Chord2dState& st, const Vector6d&) {
+        return Vector6d(st.global_force(quartic.forces({q(0), q(1), q(2), t}).head<3>()));
+      });
 }
 
 QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const Eigen::Vector3d& q,
@@ -118,15 +134,54 @@ QuarticIndicator quartic2d_geometric_indicator(const Quartic2d& quartic, const E
     return quartic2d_geometric_indicator(quartic, q, t);
   // Each half with its stretch of the loads.
   const double L = quartic.length();
-  return pair_estimate(quartic, q, t,
-                       [&](double xa, double xb, const Quartic2dSubdivision& parent, double F,
-                           const Vector6d& uc, Vector6d& f, Matrix6d& k) {
-                         const std::vector<MemberLoad> own = turned(
-                             loads.loads->stretch(xa / L + 0.5, xb / L + 0.5), loads.chord_angle);
-                         const QuarticPart2d part = quartic2d_part(
-                             parent, quartic.section(), F, xa, xb, uc, 0.0, &own, &loads.scales);
-                         loaded_part(part.chord, part.law, own, loads.scales, uc, f, &k);
-                       });
+  return pair_estimate(
+      quartic, q, t,
+      [&](double xa, double xb, const Quartic2dSubdivision& parent, double F, const Vector6d& uc,
+          Vector6d& f, Matrix6d& k) {
+        const std::vector<MemberLoad> own =
+            turned(loads.loads->stretch(xa / L + 0.5, xb / L + 0.5), loads.chord_angle);
+        const QuarticPart2d part =
+            quartic2d_part(parent, quartic.section(), F, xa, xb, uc, 0.0, &own, &loads.scales);
+        loaded_part(part.chord, part.law, own, loads.scales, uc, f, &k);
+      },
+      [&](const Chord2dState& st, const Vector6d& u) {
+        const std::vector<MemberLoad> all =
+            turned(loads.loads->stretch(0.0, 1.0), loads.chord_angle);
+        Quartic2d law = quartic;
+        law.start_from(t);
+        Vector6d f;
+        loaded_part(Chord2d(Eigen::Vector2d::Zero(), Eigen::Vector2d(L, 0.0)), law, all,
+                    loads.scales, u, f, nullptr);
+        (void)st;
+        return f;
+      });
+}
+
+bool geometric_split_2d(const GeometricRefinement& g, RefinementContext& ctx,
+                        const std::vector<int>& nodes, const QuarticIndicator& indicator,
+                        double angle, double& share) {
+  share = -1.0;
+  if (g.goal == GeometricRefinement::Goal::none) return indicator.eta > g.tolerance;
+  share = limit_load_share(ctx, nodes, global_end_force_change(indicator, angle));
+  return g.splits(indicator.eta, share);
+}
+
+std::string geometric_split_note_2d(const GeometricRefinement& g, double eta, double share,
+                                    double half_length, double misfit) {
+  return g.goal == GeometricRefinement::Goal::none
+             ? geometric_split_note(eta, g.tolerance, half_length, misfit)
+             : goal_split_note(g, eta, share, half_length, misfit);
+}
+
+Vector6d global_end_force_change(const QuarticIndicator& indicator, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Vector6d out = indicator.end_force_change;
+  for (int end = 0; end < 2; ++end) {
+    const double x = out(3 * end), y = out(3 * end + 1);
+    out(3 * end) = c * x - s * y;
+    out(3 * end + 1) = s * x + c * y;
+  }
+  return out;
 }
 
 }  // namespace chord::beam

@@ -238,7 +238,7 @@ std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
   return std::make_unique<chord::cubic::SpreadElement3d>(
       ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
       ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section, cells,
-      params.boolean("subdivide"), chord::beam::geometric_refinement(params, L));
+      params.boolean("subdivide"), chord::beam::geometric_refinement_3d(params, L));
 }
 
 std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,

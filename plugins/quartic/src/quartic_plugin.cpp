@@ -47,7 +47,8 @@ std::unique_ptr<chord::Element> make_quartic_3d(const chord::ElementContext& ctx
   const chord::beam::BeamSection3d section = chord::beam::section_3d(ctx, params, "quartic");
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
-  const chord::beam::GeometricRefinement geometric = chord::beam::geometric_refinement(params, L);
+  const chord::beam::GeometricRefinement geometric =
+      chord::beam::geometric_refinement_3d(params, L);
   if (geometric.enabled)
     return std::make_unique<chord::quartic::GeometricQuartic3d>(
         ctx.nodes(), chord, Quartic3d(section, L, chord::beam::quartic_imperfection_3d(params, L)),

@@ -56,6 +56,32 @@ Eigen::Vector3d free_bending(double theta) {
   return q;
 }
 
+TEST(GeometricIndicator, EndForceChangeIsSelfEquilibratedAndVanishesInTheLinearRange) {
+  // The limit-load goal's Δf (the pair's end forces after the release, less the element's):
+  // round-off for small bending without axial force (the quartic is then the exact cubic),
+  // and in double curvature under compression a self-equilibrated set (two sets of end
+  // forces in equilibrium differ by one): ΣX = ΣY = 0 and the moment about end 1 vanishes.
+  const Eigen::Vector3d small(1e-5, -1e-5, 0.0);
+  const auto linear =
+      chord::beam::quartic2d_geometric_indicator(Quartic2d(kLee, kL), small, solved_t(small));
+  EXPECT_LT(linear.end_force_change.norm(), 1e-9 * kLee.EI / kL);
+  const Eigen::Vector3d q(0.05, 0.05, -0.02);
+  const auto ind = chord::beam::quartic2d_geometric_indicator(Quartic2d(kLee, kL), q, solved_t(q));
+  const Vector6d& df = ind.end_force_change;
+  ASSERT_TRUE(df.allFinite());
+  const double scale = df.cwiseAbs().maxCoeff();
+  EXPECT_GT(scale, 1e-6 * kLee.EI / kL);
+  const double Lc = kL + q(2);  // end 2 at (L + Δ, 0) along the current chord
+  EXPECT_NEAR(df(0) + df(3), 0.0, 1e-6 * scale);
+  EXPECT_NEAR(df(1) + df(4), 0.0, 1e-6 * scale);
+  EXPECT_NEAR(df(2) + df(5) + Lc * df(4), 0.0, 1e-6 * scale * kL);
+  // In global axes: turned with the chord, moments unchanged.
+  const Vector6d g = chord::beam::global_end_force_change(ind, 0.5 * M_PI);
+  EXPECT_NEAR(g(0), -df(1), 1e-12 * scale);
+  EXPECT_NEAR(g(1), df(0), 1e-12 * scale);
+  EXPECT_EQ(g(2), df(2));
+}
+
 TEST(GeometricIndicator, GrowsWithTheChordRelativeRotations) {
   // Single-curvature bending without axial force: the quartic's approximations (eq. 2.17,
   // small rotations from the chord) are what the halves correct; η grows with θ and is far

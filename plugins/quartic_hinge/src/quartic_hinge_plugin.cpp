@@ -104,7 +104,7 @@ std::unique_ptr<chord::Element> make_3d(const chord::ElementContext& ctx,
       HingeLaw<Space>(chord::beam::Quartic3d(section, L, imperfection), surface_of(ctx, params),
                       hinge_options(ctx, params)),
       x1, chord::beam::orientation_3d(ctx, params), params.boolean("subdivide"),
-      chord::beam::geometric_refinement(params, L));
+      chord::beam::geometric_refinement_3d(params, L));
 }
 
 chord::ParamSchema schema() {

@@ -98,6 +98,16 @@ class RefinementContext {
                        const Vector& velocity = {}, const Vector& acceleration = {}) = 0;
   /// Id of the element being refined.
   virtual long element_id() const = 0;
+  /// Goal-oriented refinement for the first limit load (docs/geometric-refinement.md, "The
+  /// limit-load goal"): the critical mode φ at the converged trial — the tangent's
+  /// eigenvector of smallest |eigenvalue| (inverse iteration from K⁻¹p) — on a node's
+  /// freedoms (model freedoms per node), scaled so that λ·φᵀp = 1 (p the nominal loads, λ
+  /// the trial's load factor). A change Δf of the internal forces then changes the critical
+  /// load factor by δλ_c/λ ≈ −φᵀΔf. The kernel computes it on the first call of a round and
+  /// keeps it for the round; it offers it in static runs until the first limit point has
+  /// been passed (a committed step whose tangent had a negative eigenvalue). Empty: not
+  /// offered (the default; also dynamics, no nominal load, a singular tangent).
+  virtual Vector limit_mode(int /*node*/) { return {}; }
 };
 
 /// One element of a replacement: its type name (for output and counts) and the instance,

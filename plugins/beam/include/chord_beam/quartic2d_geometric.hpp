@@ -14,9 +14,11 @@
 
 #include <Eigen/Core>
 #include <chord_beam/chord2d.hpp>
+#include <chord_beam/geometric_refinement.hpp>
 #include <chord_beam/member_loads2d.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
+#include <string>
 #include <vector>
 
 namespace chord::beam {
@@ -25,7 +27,28 @@ struct QuarticIndicator {
   double eta = 0.0;              ///< √(ΔU/U); +∞ when K is not positive definite
   double strain_energy = 0.0;    ///< U of the element
   double released_energy = 0.0;  ///< ΔU = ½ Rᵀ K⁻¹ R
+  /// The pair's end forces after the new node is released (ends held), less the element's:
+  /// what a split changes in the forces the structure sees (the limit-load goal), in axes
+  /// along the element's current chord (x from end 1 to end 2), (X1, Y1, M1, X2, Y2, M2).
+  /// Not finite when η is not.
+  Vector6d end_force_change = Vector6d::Zero();
 };
+
+/// The end-force change of an indicator in global axes, the current chord at `angle`.
+Vector6d global_end_force_change(const QuarticIndicator& indicator, double angle);
+
+/// Whether a 2D element splits (docs/geometric-refinement.md): η above the tolerance, or,
+/// with the limit-load goal, its limit-load share (limit_load_share, the element's `nodes`,
+/// its current chord at `angle`) above the goal's tolerance. `share` receives the share
+/// (negative: no goal, or no mode offered).
+bool geometric_split_2d(const GeometricRefinement& g, RefinementContext& ctx,
+                        const std::vector<int>& nodes, const QuarticIndicator& indicator,
+                        double angle, double& share);
+
+/// The progress.log note of a 2D geometric split: geometric_split_note, or with the goal
+/// goal_split_note.
+std::string geometric_split_note_2d(const GeometricRefinement& g, double eta, double share,
+                                    double half_length, double misfit = -1.0);
 
 /// Strain energy ½ EA L ε² + ½ q4ᵀ Kb q4 of a quartic at q4 = (θ1, θ2, Δ, t) (eq. 2.25).
 double quartic2d_strain_energy(const Quartic2d& quartic, const Quartic2d::Vector4d& q4);

@@ -114,13 +114,13 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     }
     // Geometric refinement (docs/geometric-refinement.md): the element is the elastic quartic.
     if (!geometric_.may_split(local().length())) return {};
-    const double eta =
-        beam::quartic2d_geometric_indicator(
-            local(), trial_chord_displacement(), local().trial_t(),
-            {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()})
-            .eta;
-    if (!(eta > geometric_.tolerance)) return {};
-    return geometric_halves(ctx, eta);
+    const double angle = chord().angle() + trial_rotation();
+    const beam::QuarticIndicator indicator =
+        beam::quartic2d_geometric_indicator(local(), trial_chord_displacement(), local().trial_t(),
+                                            {&member_loads(), member_loads().trial_value(), angle});
+    double share = -1.0;
+    if (!beam::geometric_split_2d(geometric_, ctx, nodes(), indicator, angle, share)) return {};
+    return geometric_halves(ctx, indicator.eta, share);
   }
 
   /// The element at the last equilibrium, as subdivision sees it (thesis 3.4.2.2).
@@ -132,7 +132,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
   /// Two quartic_spread halves from the committed state, each with the potential cubics it
   /// covers, their t started from their part of the deflected shape; the new node's velocity
   /// and acceleration by the Hermite interpolation along the chord.
-  Refinement geometric_halves(RefinementContext& ctx, double eta) {
+  Refinement geometric_halves(RefinementContext& ctx, double eta, double share = -1.0) {
     const auto& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
@@ -162,7 +162,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
       e->adopt(uc, committed_rotation());
       r.elements.push_back({type, std::move(e)});
     }
-    r.log.push_back(beam::geometric_split_note(eta, geometric_.tolerance, 0.5 * L));
+    r.log.push_back(beam::geometric_split_note_2d(geometric_, eta, share, 0.5 * L));
     r.reason = beam::kGeometricReason;
     return r;
   }

@@ -49,18 +49,23 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
     out.emplace_back("eta", indicator_at(committed_chord_displacement(), local().committed_t(),
                                          member_loads().committed_value(), committed_rotation())
                                 .eta);
+    // The limit-load goal: the share refine() found at the converged trial (−1: no mode).
+    if (geometric_.goal != beam::GeometricRefinement::Goal::none) out.emplace_back("share", share_);
     return out;
   }
 
   Refinement refine(RefinementContext& ctx) override {
     if (!geometric_.may_split(local().length())) return {};
-    const double eta = indicator().eta;
-    if (!(eta > geometric_.tolerance)) return {};
-    return split_halves(ctx, eta);
+    const beam::QuarticIndicator ind = indicator();
+    if (!beam::geometric_split_2d(geometric_, ctx, nodes(), ind, chord().angle() + trial_rotation(),
+                                  share_))
+      return {};
+    return split_halves(ctx, ind.eta, share_);
   }
 
-  /// Two halves from the committed state (the last equilibrium) and a new node between them.
-  Refinement split_halves(RefinementContext& ctx, double eta) {
+  /// Two halves from the committed state (the last equilibrium) and a new node between them;
+  /// `share` the limit-load share that called for it (negative: the goal is off).
+  Refinement split_halves(RefinementContext& ctx, double eta, double share = -1.0) {
     const beam::Quartic2d& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
@@ -106,7 +111,7 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
     Refinement r;
     r.elements.push_back({type, child(n1, nn, -0.5 * L, 0.0)});
     r.elements.push_back({type, child(nn, n2, 0.0, 0.5 * L)});
-    r.log.push_back(beam::geometric_split_note(eta, geometric_.tolerance, 0.5 * L, misfit));
+    r.log.push_back(beam::geometric_split_note_2d(geometric_, eta, share, 0.5 * L, misfit));
     r.reason = beam::kGeometricReason;
     return r;
   }
@@ -134,6 +139,7 @@ class GeometricQuartic2d final : public beam::BeamElement2d<beam::Quartic2d> {
 
   Eigen::Vector2d x1_;
   beam::GeometricRefinement geometric_;
+  double share_ = -1.0;  // the limit-load share of the last refine() (report only)
   beam::IndicatorMemo<IndicatorState, beam::QuarticIndicator> indicator_memo_;
 };
 

@@ -95,15 +95,15 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
     }
     const auto& law = local();
     if (!geometric_.may_split(law.elastic().length()) || !elastic()) return {};
-    const double eta =
-        beam::quartic2d_geometric_indicator(
-            law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t(),
-            {&member_loads(), member_loads().trial_value(), chord().angle() + trial_rotation()})
-            .eta;
-    if (!(eta > geometric_.tolerance)) return {};
+    const double angle = chord().angle() + trial_rotation();
+    const beam::QuarticIndicator indicator = beam::quartic2d_geometric_indicator(
+        law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t(),
+        {&member_loads(), member_loads().trial_value(), angle});
+    double share = -1.0;
+    if (!beam::geometric_split_2d(geometric_, ctx, nodes(), indicator, angle, share)) return {};
     Refinement r = divide(ctx, 0.0, subdivide_, true);
-    r.log.push_back(
-        beam::geometric_split_note(eta, geometric_.tolerance, 0.5 * law.elastic().length()));
+    r.log.push_back(beam::geometric_split_note_2d(geometric_, indicator.eta, share,
+                                                  0.5 * law.elastic().length()));
     r.reason = beam::kGeometricReason;
     return r;
   }

@@ -77,9 +77,11 @@ class MeshRefiner {
     /// Node values the element's refine() read: node, then displacements, velocities,
     /// accelerations.
     std::vector<std::pair<int, std::array<Vector, 3>>> node_values;
+    /// The critical mode it read (RefinementContext::limit_mode): node, values.
+    std::vector<std::pair<int, Vector>> mode_values;
     template <class Archive, class Self>
     static void io(Archive& ar, Self& self) {
-      ar(self.element_id, self.parent_state, self.node_values);
+      ar(self.element_id, self.parent_state, self.node_values, self.mode_values);
     }
   };
   struct PendingNode {
@@ -97,6 +99,9 @@ class MeshRefiner {
   Model& model_;
   NewtonIteration& newton_;
   bool journal_on_ = false;
+  /// A committed step's tangent had a negative eigenvalue (seen through the critical mode):
+  /// the first limit point is passed, the limit-load goal is no longer offered.
+  bool limit_passed_ = false;
   std::vector<std::vector<RefinementRecord>> journal_;  ///< one entry per round
 };
 

@@ -55,6 +55,14 @@ class NewtonIteration {
   /// number of negative pivots of K (its stability sign).
   Vector nominal_response(StructureState& state, int& negative_pivots);
 
+  /// The critical mode estimate at the converged trial of `state` (goal-oriented
+  /// refinement, RefinementContext::limit_mode): the tangent there factorized, inverse
+  /// iteration v₀ = K⁻¹p, v_{k+1} = K⁻¹v_k / |v_k| (p the nominal loads), scaled so that
+  /// λ·vᵀp = 1; with the number of negative pivots of that tangent. Empty in dynamics, on a
+  /// singular tangent, or when λ·vᵀp vanishes. Leaves the elements' trial state as it was
+  /// (they are evaluated again at the same trial).
+  Vector limit_mode(StructureState& state, int& negative_pivots);
+
   /// Dynamic analysis (thesis 6, 7.2): steps are integrated by `integrator` (nullptr: static).
   void set_integrator(TimeIntegrator* integrator) { integrator_ = integrator; }
   /// Begin a dynamic step of length dt from the committed state.
@@ -107,6 +115,7 @@ class NewtonIteration {
   TimeIntegrator* integrator_ = nullptr;
   Eigen::MatrixXd rhs_;
   Vector residual_, du_, step_increment_;  // try_step()'s work vectors
+  ForceFamilies mode_forces_;              // limit_mode()'s evaluation
   Vector scale_value_, scale_rate_;        // member-load scales of the current trial
   std::unique_ptr<MemberLoadScales> scales_;
 };
