@@ -222,7 +222,11 @@ Vector NewtonIteration::limit_mode(StructureState& state, int& negative_pivots) 
     v /= size;
     solve(v);
   }
-  const double work = state.lambda * v.col(0).dot(p);
+  // A mode (numerically) orthogonal to the load is a bifurcation's, not a limit point's: the
+  // limit-load estimate −φᵀΔf/φᵀp does not apply, and no mode is offered.
+  const double along = v.col(0).dot(p);
+  if (!(std::abs(along) > 1e-8 * v.norm() * p.norm())) return {};
+  const double work = state.lambda * along;
   if (!(std::abs(work) > 0.0) || !std::isfinite(work)) return {};
   return v.col(0) / work;
 }

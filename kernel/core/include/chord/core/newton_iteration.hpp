@@ -59,7 +59,8 @@ class NewtonIteration {
   /// refinement, RefinementContext::limit_mode): the tangent there factorized, inverse
   /// iteration v₀ = K⁻¹p, v_{k+1} = K⁻¹v_k / |v_k| (p the nominal loads), scaled so that
   /// λ·vᵀp = 1; with the number of negative pivots of that tangent. Empty in dynamics, on a
-  /// singular tangent, or when λ·vᵀp vanishes. Leaves the elements' trial state as it was
+  /// singular tangent, at λ = 0, or when v is orthogonal to p (|vᵀp| ≤ 1e-8 |v||p|: a
+  /// bifurcation mode). Leaves the elements' trial state as it was
   /// (they are evaluated again at the same trial).
   Vector limit_mode(StructureState& state, int& negative_pivots);
 
