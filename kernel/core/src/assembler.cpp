@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <chord/core/assembler.hpp>
 #include <chord/core/element_crash_scope.hpp>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 
@@ -13,6 +15,10 @@ void Assembler::refresh() {
   element_nodes_.resize(n);
   freedoms_.resize(n);
   tangents_.resize(n);
+  // The elements may have changed (subdivision puts new ones where others were): every
+  // response starts empty again (element.hpp: ElementResponse).
+  responses_.clear();
+  responses_.resize(n);
   const int per_node = model_.freedoms_per_node();
   for (std::size_t e = 0; e < n; ++e) {
     element_nodes_[e] = model_.elements()[e].element->nodes();
@@ -36,6 +42,24 @@ void ForceFamilies::zero(int n) {
 
 namespace {
 
+/// Every entry finite: x - x is +0 (all bits zero) for a finite x and NaN for an infinite or
+/// NaN one, so the bits of all the differences or-ed together are zero exactly when every
+/// entry is finite (integer or: vectorized, no branch per entry).
+bool all_finite(const double* x, Eigen::Index n) {
+  std::uint64_t bits = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double zero_if_finite = x[i] - x[i];
+    std::uint64_t b = 0;
+    std::memcpy(&b, &zero_if_finite, sizeof b);
+    bits |= b;
+  }
+  return bits == 0;
+}
+template <class Derived>
+bool all_finite(const Eigen::PlainObjectBase<Derived>& x) {
+  return all_finite(x.data(), x.size());
+}
+
 /// Check a returned force/matrix pair; empty means no contribution. `who()` names the
 /// element, built only for a message (not at every assembly).
 template <class Who>
@@ -44,7 +68,7 @@ bool present(const Vector& f, const Matrix& k, Eigen::Index m, bool want_tangent
   if (f.size() == 0) return false;
   if (f.size() != m || (want_tangent && (k.rows() != m || k.cols() != m)))
     throw SolutionError(who() + ": the plugin returned " + what + " of the wrong size");
-  if (!f.allFinite() || (want_tangent && !k.allFinite()))
+  if (!all_finite(f) || (want_tangent && !all_finite(k)))
     throw SolutionError(who() + ": NaN or Inf in the element " + what);
   return true;
 }
@@ -77,12 +101,14 @@ void Assembler::compute(std::size_t e, const Vector& U, const Vector& Uc,
     }
     element_kinematics.emplace(ElementKinematics{slot.velocity, slot.acceleration});
   }
-  slot.response.clear();
+  // The element's own response of its previous call: it overwrites what it contributes, in
+  // the same storage (no allocation once sized; element.hpp).
+  ElementResponse& response = responses_[e];
   ElementTrial trial{slot.total, slot.increment,
                      element_kinematics ? &*element_kinematics : nullptr, want_tangent, scales_};
   try {
     const ElementCrashScope computing(e);  // a crash inside names the element (crash_guard.hpp)
-    element.compute(trial, slot.response);
+    element.compute(trial, response);
   } catch (const std::exception& ex) {
     slot.error = ex.what();
   } catch (...) {
@@ -100,32 +126,47 @@ void Assembler::assemble(std::size_t e, const GlobalKinematics* kinematics, bool
   }
   const auto who = [this, e] { return describe(e); };
   if (!slot.error.empty()) throw SolutionError(who() + ": " + slot.error);
-  const ElementResponse& response = slot.response;
-  if (want_tangent) tangents_[e].setZero(m, m);
+  const ElementResponse& response = responses_[e];
   const EffectiveFactors factors = kinematics ? kinematics->factors : EffectiveFactors{};
   auto scatter = [&](const Vector& f, Vector& global) {
     for (Eigen::Index i = 0; i < m; ++i) global[dofs[static_cast<std::size_t>(i)]] += f[i];
   };
+  // The tangent k·K + c·C + m·M summed onto zero in that order: the first part present is
+  // written as (factor × matrix) + 0 (the same bits as adding it to a zeroed matrix, signed
+  // zeros included), the others added.
+  Matrix& tangent = tangents_[e];
+  bool formed = false;
+  const auto add_tangent = [&](double factor, const Matrix& part) {
+    if (formed) {
+      tangent += factor * part;
+    } else {
+      tangent.resize(m, m);
+      tangent.array() = factor * part.array() + 0.0;
+      formed = true;
+    }
+  };
   if (present(response.force, response.stiffness, m, want_tangent, who, "forces")) {
     scatter(response.force, forces.internal);
-    if (want_tangent) tangents_[e] += factors.stiffness * response.stiffness;
+    if (want_tangent) add_tangent(factors.stiffness, response.stiffness);
   } else if (model_.elements()[e].element->is_structural()) {
     throw SolutionError(who() + ": the plugin returned no forces");
   }
   if (response.load_rate.size() != 0) {
-    if (response.load_rate.size() != m || !response.load_rate.allFinite())
+    if (response.load_rate.size() != m || !all_finite(response.load_rate))
       throw SolutionError(who() + ": member-load rate of the wrong size or not finite");
     scatter(response.load_rate, forces.load_rate);
   }
-  if (!kinematics) return;
-  if (present(response.damping_force, response.damping, m, want_tangent, who, "damping forces")) {
-    scatter(response.damping_force, forces.damping);
-    if (want_tangent) tangents_[e] += factors.damping * response.damping;
+  if (kinematics) {
+    if (present(response.damping_force, response.damping, m, want_tangent, who, "damping forces")) {
+      scatter(response.damping_force, forces.damping);
+      if (want_tangent) add_tangent(factors.damping, response.damping);
+    }
+    if (present(response.inertia_force, response.mass, m, want_tangent, who, "inertia forces")) {
+      scatter(response.inertia_force, forces.inertia);
+      if (want_tangent) add_tangent(factors.mass, response.mass);
+    }
   }
-  if (present(response.inertia_force, response.mass, m, want_tangent, who, "inertia forces")) {
-    scatter(response.inertia_force, forces.inertia);
-    if (want_tangent) tangents_[e] += factors.mass * response.mass;
-  }
+  if (want_tangent && !formed) tangent.setZero(m, m);
 }
 
 void Assembler::evaluate(const Vector& U, const Vector& Uc, const GlobalKinematics* kinematics,

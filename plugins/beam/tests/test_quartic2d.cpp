@@ -1,15 +1,13 @@
 // The 2D elastic quartic beam-column (thesis 2.3, 2.4.1; docs theory-notes).
 
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <array>
 #include <chord/errors.hpp>
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/chord2d.hpp>
 #include <chord_beam/quartic2d.hpp>
-
-#include <Eigen/LU>
-
-#include <gtest/gtest.h>
-
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -412,9 +410,15 @@ TEST(Quartic2d, ElementInterfaceAndReport) {
   EXPECT_LT(r["F"], 0.0);
   EXPECT_DOUBLE_EQ(r["Mz1"], r["M1"]);
   EXPECT_DOUBLE_EQ(r["Fy2"], response.force(4));
+  // Forces only, into the same response (ElementResponse: it holds the element's previous
+  // one): the forces are set again, the stiffness is left (not read without the tangent).
   trial.want_tangent = false;
+  const Eigen::VectorXd forces = response.force;
+  const double* storage = response.force.data();
   e.compute(trial, response);
-  EXPECT_EQ(response.stiffness.size(), 0);
+  ASSERT_EQ(response.force.size(), 6);
+  EXPECT_EQ(response.force.data(), storage);
+  EXPECT_LT((response.force - forces).norm(), 1e-9 * forces.norm());
 }
 
 }  // namespace

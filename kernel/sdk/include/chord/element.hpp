@@ -60,6 +60,17 @@ struct ElementTrial {
 /// non-structural dynamic elements (mass, damping) fill the inertia or damping parts.
 /// Empty vectors/matrices mean "no contribution". The kernel combines them with the
 /// time integrator's weights and effective-stiffness factors (thesis eq. 6.4, 6.6).
+///
+/// The kernel keeps one response per element between calls, so that no call allocates: on
+/// entry to Element::compute() the fields hold what this element returned at its previous
+/// call (all empty at its first call, and again after the model's elements change). So an
+/// element sets, at every call, every field it contributes — assigning a vector or matrix
+/// of the size it already has reuses its storage (`response.force = f;` with a fixed-size
+/// f, or writing the entries after `resize`, which keeps the storage when the size is the
+/// same) — and empties (`resize(0)`) a field it filled before and contributes nothing to
+/// now. The matrices need not be set when `want_tangent` is false (the kernel reads them
+/// only with the tangent). An element that assigns fresh vectors at every call, as before
+/// this rule, is as correct (it allocates).
 struct ElementResponse {
   Vector force;          ///< resistance forces (global, element freedoms)
   Matrix stiffness;      ///< tangent of `force` with respect to the displacements
@@ -71,6 +82,7 @@ struct ElementResponse {
   /// on the element's freedoms (`force` is the resistance minus those equivalent forces at
   /// the scales' values, `stiffness` includes their load stiffness). Empty: none.
   Vector load_rate;
+  /// Empties every field (frees its storage); for a response a caller keeps itself.
   void clear();
 };
 
@@ -123,7 +135,8 @@ class Element {
   /// Model node indices carrying the element's freedoms, in freedom order.
   virtual const std::vector<int>& nodes() const = 0;
 
-  /// Forces and tangent for a trial. Must not change the committed state.
+  /// Forces and tangent for a trial. Must not change the committed state. `response` holds
+  /// this element's previous response (see ElementResponse): set what you contribute.
   virtual void compute(const ElementTrial& trial, ElementResponse& response) = 0;
   /// Accept the last trial as the committed (equilibrium) state.
   virtual void commit() = 0;

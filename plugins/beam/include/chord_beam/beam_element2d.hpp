@@ -47,14 +47,14 @@ class BeamElement2d : public Element {
                      trial.want_tangent ? &stiffness : nullptr, *trial.loads, rate);
       response.load_rate = rate;
     } else {
+      if (response.load_rate.size() != 0) response.load_rate.resize(0);
       compute_global(trial.total, trial.want_tangent, force,
                      trial.want_tangent ? &stiffness : nullptr);
     }
+    // Into the response's own storage (ElementResponse: it holds this element's last one);
+    // without the tangent the stiffness is left as it is (not read).
     response.force = force;
-    if (trial.want_tangent)
-      response.stiffness = stiffness;
-    else
-      response.stiffness.resize(0, 0);
+    if (trial.want_tangent) response.stiffness = stiffness;
   }
 
   /// Global forces (and tangent when `stiffness` is given) at total displacements u:

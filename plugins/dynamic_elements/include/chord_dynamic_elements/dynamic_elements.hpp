@@ -110,6 +110,7 @@ class LumpedMass final : public DynamicElement {
   void compute(const ElementTrial& trial, ElementResponse& response) override {
     if (!trial.kinematics) {  // static analysis: no contribution
       trial_force_.setZero();
+      response.clear();  // no contribution (the response may hold an earlier one)
       return;
     }
     const auto& a = trial.kinematics->acceleration;
@@ -136,6 +137,7 @@ class Dashpot final : public DynamicElement {
   void compute(const ElementTrial& trial, ElementResponse& response) override {
     if (!trial.kinematics) {
       trial_force_.setZero();
+      response.clear();  // no contribution (the response may hold an earlier one)
       return;
     }
     const auto& v = trial.kinematics->velocity;
@@ -200,6 +202,7 @@ class CubicMass final : public ChordDynamicElement {
   void compute(const ElementTrial& trial, ElementResponse& response) override {
     if (!trial.kinematics) {
       trial_force_.setZero();
+      response.clear();  // no contribution (the response may hold an earlier one)
       return;
     }
     const auto& a = trial.kinematics->acceleration;
@@ -253,6 +256,7 @@ class Rayleigh final : public ChordDynamicElement {
     }
     if (!trial.kinematics) {  // static analysis: no contribution
       trial_force_.setZero();
+      response.clear();  // no contribution (the response may hold an earlier one)
       return;
     }
     const auto& v = trial.kinematics->velocity;

@@ -62,7 +62,10 @@ class Joint2d final : public Element {
         0.0, 0.0, 1.0;
     response.force = T * f;
     if (!trial.want_tangent) return;
-    Matrix K = T * k.asDiagonal() * T.transpose();
+    // In the response's own storage (ElementResponse); noalias(): evaluated as when a new
+    // matrix is built from the product (the same bits).
+    Matrix& K = response.stiffness;
+    K.noalias() = T * k.asDiagonal() * T.transpose();
     // (5.4.b, c) geometric terms Σ_k G_k f_k: only the α1 row and column are non-zero.
     const Eigen::Matrix<double, 6, 1> gu =
         (Eigen::Matrix<double, 6, 1>() << s, -c, -u, -s, c, 0.0).finished();
@@ -75,7 +78,6 @@ class Joint2d final : public Element {
       K(2, i) += geo[i];
     }
     K(2, 2) += geo[2];
-    response.stiffness = std::move(K);
   }
 
   void commit() override {

@@ -66,9 +66,8 @@ class Assembler {
   std::string describe(std::size_t e) const;
 
  private:
-  /// One element's trial and response (a chunk of them is computed in parallel).
+  /// One element's trial (a chunk of them is computed in parallel).
   struct Slot {
-    ElementResponse response;
     Vector total, increment, velocity, acceleration;
     bool computed = false;  ///< false: left out (mass/damping element in static analysis)
     std::string error;      ///< the plugin's exception, if it threw
@@ -84,6 +83,9 @@ class Assembler {
   std::vector<std::vector<int>> element_nodes_;
   std::vector<std::vector<int>> freedoms_;
   std::vector<Matrix> tangents_;
+  /// Per element its response of the last evaluate(), kept between calls: the element
+  /// overwrites it in place (element.hpp, ElementResponse), so no call allocates.
+  std::vector<ElementResponse> responses_;
   std::vector<Slot> slots_;
   int threads_ = 1;
   const MemberLoadScales* scales_ = nullptr;
