@@ -366,25 +366,35 @@ void rank_update(double* f, Index ldf, const double* c, Index ldc, const double*
 
 /// True when every element matrix is symmetric where both freedoms are free, to 1e-14 of its
 /// largest entry (the products forming a tangent leave it symmetric to about 1e-17).
+/// `fixed`: per global freedom, nonzero where fixed.
 bool free_part_symmetric(const LinearSolver::ElementMatrix& element_matrix,
                          const std::vector<std::vector<int>>& element_nodes, int d,
-                         const std::vector<bool>& fixed) {
+                         const char* fixed) {
   std::vector<Index> free;  // the element's free local freedoms
   for (std::size_t e = 0; e < element_nodes.size(); ++e) {
     const Eigen::MatrixXd& ke = element_matrix(e);
+    const std::vector<int>& nodes = element_nodes[e];
     const Index n = ke.rows();
-    if (n != ke.cols() || n != static_cast<Index>(element_nodes[e].size()) * d) return false;
-    free.clear();
-    for (std::size_t k = 0; k < element_nodes[e].size(); ++k)
+    if (n != ke.cols() || n != static_cast<Index>(nodes.size()) * d) return false;
+    free.resize(static_cast<std::size_t>(n));
+    std::size_t nf = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const char* node_fixed =
+          fixed + static_cast<std::size_t>(nodes[k]) * static_cast<std::size_t>(d);
       for (int j = 0; j < d; ++j)
-        if (!fixed[static_cast<std::size_t>(element_nodes[e][k] * d + j)])
-          free.push_back(static_cast<Index>(k) * d + j);
-    double largest = 0.0, asymmetry = 0.0;
+        if (!node_fixed[j]) free[nf++] = static_cast<Index>(k) * d + j;
+    }
+    // The largest magnitude (a maximum: the same in any order), then the largest asymmetry.
+    const double largest = ke.cwiseAbs().maxCoeff();
     const double* k = ke.data();
-    for (Index j = 0; j < n * n; ++j) largest = std::max(largest, std::abs(k[j]));
-    for (std::size_t q = 0; q < free.size(); ++q)
-      for (std::size_t p = q + 1; p < free.size(); ++p)
-        asymmetry = std::max(asymmetry, std::abs(ke(free[p], free[q]) - ke(free[q], free[p])));
+    double asymmetry = 0.0;
+    for (std::size_t q = 0; q < nf; ++q) {
+      const Index c = free[q];
+      for (std::size_t p = q + 1; p < nf; ++p) {
+        const Index r = free[p];
+        asymmetry = std::max(asymmetry, std::abs(k[c * n + r] - k[r * n + c]));
+      }
+    }
     if (!(asymmetry <= 1e-14 * largest)) return false;
   }
   return true;
@@ -600,10 +610,14 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
                                 " entries, the system " + std::to_string(nn * ud) + " freedoms");
   }
   fixed_ = fixed;
+  // The same flags a byte each (read in the inner loops).
+  fixed_mask_.resize(fixed.size());
+  for (std::size_t g = 0; g < fixed.size(); ++g) fixed_mask_[g] = fixed[g] ? 1 : 0;
+  const char* fixed_mask = fixed_mask_.data();
   // A symmetric free-free tangent in a narrow front, every node its own panel: the front is
   // kept by its lower triangle (eliminate_last), half the update flops.
   const bool narrow = (front_nodes_bound_ - 1) * d <= kDirectUpdate;
-  symmetric_ = narrow && free_part_symmetric(element_matrix, topo.element_nodes, d, fixed);
+  symmetric_ = narrow && free_part_symmetric(element_matrix, topo.element_nodes, d, fixed_mask);
   blocks_.clear();
   statistics_ = FrontalStatistics{};
 
@@ -639,6 +653,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   if (narrow) {
     elimination_cols_.resize(static_cast<std::size_t>(padded) * ud);
     elimination_rows_.resize(static_cast<std::size_t>(capacity) * ud);
+    elimination_fixed_.resize(static_cast<std::size_t>(capacity));
   }
   ensure(panel_, panel_capacity, panel_capacity);
   ensure(panel_cols_, capacity, panel_capacity);
@@ -656,7 +671,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   double scale = 0.0;  // largest free diagonal of the element matrices so far
 
   const auto is_fixed = [&](int node, int local) {
-    return fixed[static_cast<std::size_t>(node) * ud + static_cast<std::size_t>(local)];
+    return fixed_mask[static_cast<std::size_t>(node) * ud + static_cast<std::size_t>(local)] != 0;
   };
 
   // Narrow fronts: nodes stay in their slots; an eliminated node leaves a hole, which the
@@ -673,8 +688,13 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     node_at_[static_cast<std::size_t>(s)] = v;
     const Index r0 = static_cast<Index>(s) * d;
     const Index size = static_cast<Index>(narrow ? extent : active) * d;
-    front.block(r0, 0, d, size).setZero();
-    front.block(0, r0, size, d).setZero();
+    // Its rows and columns zeroed (plain loops: d entries a column, too short for memset).
+    double* values = front.data();
+    const Index ld = front.outerStride();
+    for (Index c = 0; c < size; ++c)
+      for (int j = 0; j < d; ++j) values[c * ld + r0 + j] = 0.0;
+    for (int j = 0; j < d; ++j)
+      for (Index r = 0; r < size; ++r) values[(r0 + j) * ld + r] = 0.0;
     for (int j = 0; j < d; ++j) {
       const bool f = is_fixed(v, j);
       if (f) front(r0 + j, r0 + j) = 1.0;  // row replacement (7.4)
@@ -720,21 +740,25 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   // lower triangle: an entry above it is read from its mirror, and the update is only of
   // the lower triangle (and the whole columns of fixed freedoms, not symmetric to their
   // unit rows).
-  const auto eliminate_in_place = [&](int v, double pivot_scale) {
+  // D: the freedoms a node when known at compile time (3 in 2D, 6 in 3D; 0: d), so that its
+  // loops over a node's freedoms unroll (the same operations in the same order).
+  const auto eliminate_in_place = [&]<int D>(int v, double pivot_scale) {
+    const int dn = D > 0 ? D : d;
+    const auto udn = static_cast<std::size_t>(dn);
     const int s = slot_of_[static_cast<std::size_t>(v)];
-    const Index n = static_cast<Index>(extent) * d;
+    const Index n = static_cast<Index>(extent) * dn;
     const Index n4 = (n + kLanes - 1) / kLanes * kLanes;  // rows updated (padding: zero C)
-    const Index ps = static_cast<Index>(s) * d;
+    const Index ps = static_cast<Index>(s) * dn;
     EliminatedBlock block = start_block(v);
     const int nc = block.num_fixed;
-    const int m = d - nc;
+    const int m = dn - nc;
     int* index = factor_indices_.data() + indices_used;
-    int* perm = index + d;
-    int* kept = index + 2 * d;
+    int* perm = index + dn;
+    int* kept = index + 2 * dn;
     {
       int c = 0;  // block order: fixed freedoms first
       for (int pass = 0; pass < 2; ++pass)
-        for (int j = 0; j < d; ++j)
+        for (int j = 0; j < dn; ++j)
           if (is_fixed(v, j) == (pass == 0)) index[c++] = j;
     }
     // Every other node in the front entered by this step: the front of the order.
@@ -745,19 +769,20 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     }
     if (elimination_others_[blocks_.size()] != na)
       throw std::logic_error("frontal solver: schedule mismatch");
-    const Index a = static_cast<Index>(na) * d;
+    const Index a = static_cast<Index>(na) * dn;
     block.front_nodes = na;
-    indices_used += 2 * ud + static_cast<std::size_t>(na);
-    values_used += ud * ud + static_cast<std::size_t>(a) * ud +
+    indices_used += 2 * udn + static_cast<std::size_t>(na);
+    values_used += udn * udn + static_cast<std::size_t>(a) * udn +
                    static_cast<std::size_t>(m) * static_cast<std::size_t>(a);
 
     const double* f = front.data();
     const Index ld = front.outerStride();
     const auto at = [f, ld](Index r, Index c) { return f[c * ld + r]; };
     const char* fixed_at = front_fixed_.data();
-    double* cw = elimination_cols_.data();  // n4 x d, column-major, columns in block order
-    double* rw = elimination_rows_.data();  // m x n, row by row
-    for (int c = 0; c < d; ++c) {
+    double* cw = elimination_cols_.data();          // n4 x dn, column-major, columns in block order
+    double* rw = elimination_rows_.data();          // m x n, row by row
+    Index* fixed_rows = elimination_fixed_.data();  // up to n
+    for (int c = 0; c < dn; ++c) {
       const Index col = ps + index[c];
       double* cc = cw + c * n4;
       std::copy(f + col * ld, f + col * ld + n, cc);  // the column, kept below the block
@@ -768,38 +793,46 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
           if (!fixed_at[x]) cc[x] = row[x * ld];
       }
     }
+    // Symmetric: the fixed freedoms of the front (their columns are whole, not mirrored).
+    Index num_fixed_rows = 0;
+    if (symmetric_ && m > 0)
+      for (Index x = 0; x < n; ++x)
+        if (fixed_at[x]) fixed_rows[num_fixed_rows++] = x;
     for (int r = 0; r < m; ++r) {  // the free rows of the node over the front
       const double* row = f + ps + index[nc + r];
       double* wr = rw + r * n;
       if (symmetric_) {  // the column where the freedom is free, else a fixed one's column
         const double* cc = cw + (nc + r) * n4;
-        for (Index x = 0; x < n; ++x) wr[x] = fixed_at[x] ? row[x * ld] : cc[x];
+        std::copy(cc, cc + n, wr);
+        for (Index k = 0; k < num_fixed_rows; ++k) wr[fixed_rows[k]] = row[fixed_rows[k] * ld];
       } else {
         for (Index x = 0; x < n; ++x) wr[x] = row[x * ld];
       }
     }
     for (int t = 0; t < extent; ++t) {  // zero at the node itself and at free slots
       if (t != s && node_at_[static_cast<std::size_t>(t)] >= 0) continue;
-      const Index x = static_cast<Index>(t) * d;
-      for (int c = 0; c < d; ++c) std::fill(cw + c * n4 + x, cw + c * n4 + x + d, 0.0);
-      for (int r = 0; r < m; ++r) std::fill(rw + r * n + x, rw + r * n + x + d, 0.0);
+      const Index x = static_cast<Index>(t) * dn;
+      for (int c = 0; c < dn; ++c) std::fill(cw + c * n4 + x, cw + c * n4 + x + dn, 0.0);
+      for (int r = 0; r < m; ++r) std::fill(rw + r * n + x, rw + r * n + x + dn, 0.0);
     }
     double* lu = factor_values_.data() + block.values;
-    for (int c = 0; c < d; ++c)
-      for (int r = 0; r < d; ++r) {
+    for (int c = 0; c < dn; ++c)
+      for (int r = 0; r < dn; ++r) {
         const Index row = ps + index[r], col = ps + index[c];
-        lu[c * d + r] = symmetric_ && r >= nc && c >= nc && row < col ? at(col, row) : at(row, col);
+        lu[c * dn + r] =
+            symmetric_ && r >= nc && c >= nc && row < col ? at(col, row) : at(row, col);
       }
-    if (m > 0) statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
+    if (m > 0 && count_negative_pivots_)
+      statistics_.negative_pivots += count_negative_eigenvalues(lu, dn, nc);
     double pivot = 0.0;
-    const int bad = factor_block(lu, d, nc, perm, kZeroPivot * pivot_scale, &pivot);
+    const int bad = factor_block(lu, dn, nc, perm, kZeroPivot * pivot_scale, &pivot);
     if (bad >= 0) throw SingularPivot(v, index[bad], pivot);
     if (m > 0) {
-      solve_rows(lu, d, perm, nc, rw, n);
+      solve_rows(lu, dn, perm, nc, rw, n);
     }
-    // Stored factors: F_Ap (all d columns) and W over the other nodes, in slot order.
-    double* f_ap = lu + d * d;  // a x d, column-major
-    double* w = f_ap + a * d;   // m x a, row by row
+    // Stored factors: F_Ap (all dn columns) and W over the other nodes, in slot order.
+    double* f_ap = lu + dn * dn;  // a x dn, column-major
+    double* w = f_ap + a * dn;    // m x a, row by row
     Index kept_row = 0;
     for (int t = 0; t < extent;) {  // runs of other nodes' slots
       if (t == s || node_at_[static_cast<std::size_t>(t)] < 0) {
@@ -808,8 +841,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       }
       int end = t + 1;
       while (end < extent && end != s && node_at_[static_cast<std::size_t>(end)] >= 0) ++end;
-      const Index x = static_cast<Index>(t) * d, length = static_cast<Index>(end - t) * d;
-      for (int c = 0; c < d; ++c)
+      const Index x = static_cast<Index>(t) * dn, length = static_cast<Index>(end - t) * dn;
+      for (int c = 0; c < dn; ++c)
         std::copy(cw + c * n4 + x, cw + c * n4 + x + length, f_ap + c * a + kept_row);
       for (int r = 0; r < m; ++r)
         std::copy(rw + r * n + x, rw + r * n + x + length, w + r * a + kept_row);
@@ -831,9 +864,16 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
   const auto eliminate_panel = [&]() {
     const int q = static_cast<int>(ready_.size());
     if (narrow) {  // one node at a time, each where it is
-      for (int i = 0; i < q; ++i)
-        eliminate_in_place(ready_[static_cast<std::size_t>(i)],
-                           ready_scale_[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < q; ++i) {
+        const int v = ready_[static_cast<std::size_t>(i)];
+        const double pivot_scale = ready_scale_[static_cast<std::size_t>(i)];
+        if (d == 3)
+          eliminate_in_place.template operator()<3>(v, pivot_scale);
+        else if (d == 6)
+          eliminate_in_place.template operator()<6>(v, pivot_scale);
+        else
+          eliminate_in_place.template operator()<0>(v, pivot_scale);
+      }
       ready_.clear();
       ready_scale_.clear();
       return;
@@ -909,7 +949,8 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
       int* kept = listed;  // slots for now, node ids below
       double* lu = factor_values_.data() + block.values;
       Eigen::Map<Eigen::MatrixXd>(lu, d, d) = panel_.block(o, o, d, d);
-      if (m > 0) statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
+      if (m > 0 && count_negative_pivots_)
+        statistics_.negative_pivots += count_negative_eigenvalues(lu, d, nc);
       double pivot = 0.0;
       const int bad = factor_block(lu, d, nc, perm,
                                    kZeroPivot * ready_scale_[static_cast<std::size_t>(i)], &pivot);
@@ -981,6 +1022,41 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     ready_scale_.clear();
   };
 
+  // F += ke, column by column (each entry added once, so in any order the same bits); the
+  // rows of fixed freedoms are unit rows (7.4), not assembled. Then the zero-pivot scale:
+  // the largest free diagonal so far (a maximum: any order). D as in eliminate_in_place.
+  const auto assemble_element = [&]<int D>(const std::vector<int>& nodes,
+                                           const Eigen::MatrixXd& ke) {
+    const int dn = D > 0 ? D : d;
+    const Index ne = static_cast<Index>(nodes.size()) * dn;
+    const double* k = ke.data();
+    double* f = front.data();
+    const Index ld = front.outerStride();
+    for (std::size_t bj = 0; bj < nodes.size(); ++bj) {
+      const Index col = static_cast<Index>(slot_of_[static_cast<std::size_t>(nodes[bj])]) * dn;
+      for (int j = 0; j < dn; ++j) {
+        double* fc = f + (col + j) * ld;
+        const double* kc = k + (static_cast<Index>(bj) * dn + j) * ne;
+        for (std::size_t ai = 0; ai < nodes.size(); ++ai) {
+          const auto u = static_cast<std::size_t>(nodes[ai]);
+          const char* row_fixed = fixed_mask + u * static_cast<std::size_t>(dn);
+          double* fr = fc + static_cast<Index>(slot_of_[u]) * dn;
+          const double* kr = kc + static_cast<Index>(ai) * dn;
+          for (int i = 0; i < dn; ++i)
+            if (!row_fixed[i]) fr[i] += kr[i];
+        }
+      }
+    }
+    for (std::size_t ai = 0; ai < nodes.size(); ++ai) {
+      const char* row_fixed =
+          fixed_mask + static_cast<std::size_t>(nodes[ai]) * static_cast<std::size_t>(dn);
+      for (int i = 0; i < dn; ++i) {
+        const Index r = static_cast<Index>(ai) * dn + i;
+        if (!row_fixed[i]) scale = std::max(scale, std::abs(k[r * ne + r]));
+      }
+    }
+  };
+
   for (std::size_t t = 0; t < topo.order.size(); ++t) {
     const std::size_t e = topo.order[t];
     const std::vector<int>& nodes = topo.element_nodes[e];
@@ -995,20 +1071,12 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
                                     std::to_string(ke.rows()) + "x" + std::to_string(ke.cols()) +
                                     ", expected " + std::to_string(ne) + "x" + std::to_string(ne));
       }
-      for (std::size_t bj = 0; bj < nodes.size(); ++bj) {
-        const Index col = static_cast<Index>(slot_of_[static_cast<std::size_t>(nodes[bj])]) * d;
-        const Index kc = static_cast<Index>(bj) * d;
-        for (std::size_t ai = 0; ai < nodes.size(); ++ai) {
-          const int u = nodes[ai];
-          const Index row = static_cast<Index>(slot_of_[static_cast<std::size_t>(u)]) * d;
-          const Index kr = static_cast<Index>(ai) * d;
-          for (int i = 0; i < d; ++i) {
-            if (is_fixed(u, i)) continue;  // unit row (7.4)
-            if (ai == bj) scale = std::max(scale, std::abs(ke(kr + i, kr + i)));
-            for (int j = 0; j < d; ++j) front(row + i, col + j) += ke(kr + i, kc + j);
-          }
-        }
-      }
+      if (d == 3)
+        assemble_element.template operator()<3>(nodes, ke);
+      else if (d == 6)
+        assemble_element.template operator()<6>(nodes, ke);
+      else
+        assemble_element.template operator()<0>(nodes, ke);
       for (const int v : nodes) {
         const auto u = static_cast<std::size_t>(v);
         if (last_step_[u] == static_cast<int>(t) && slot_of_[u] >= 0 && !is_ready_[u]) {

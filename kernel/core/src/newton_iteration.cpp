@@ -146,7 +146,10 @@ LinearSolver::ElementMatrix NewtonIteration::tangents() const {
   return [this](std::size_t e) -> const Eigen::MatrixXd& { return assembler_.tangent(e); };
 }
 
-void NewtonIteration::factorize() { solver_->factorize(tangents(), fixed_); }
+void NewtonIteration::factorize(bool count) {
+  solver_->count_negative_pivots(count);
+  solver_->factorize(tangents(), fixed_);
+}
 
 void NewtonIteration::solve(Eigen::Ref<Eigen::MatrixXd> rhs) {
   if (!settings_.refine_solves) {
@@ -182,7 +185,7 @@ void NewtonIteration::kinematics_for(const Vector& du, Vector& velocity,
 Vector NewtonIteration::nominal_response(StructureState& state, int& negative_pivots) {
   set_load_scales(state, state.lambda_c);
   assembler_.evaluate(state.Uc, state.Uc, nullptr, true, state.forces);
-  factorize();
+  factorize(true);
   negative_pivots = solver_->statistics().negative_pivots;
   for (Eigen::Index g = 0; g < rhs_.rows(); ++g)
     rhs_(g, 0) = fixed_[static_cast<std::size_t>(g)]
@@ -272,7 +275,7 @@ StepResult NewtonIteration::try_step(StructureState& state, const StepControl& c
     }
     if (reform) {
       try {
-        factorize();
+        factorize(pivots_in_steps_);
       } catch (const SingularPivot& p) {
         result.reason = pivot_message(p, model_);
         return result;

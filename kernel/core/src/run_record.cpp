@@ -1,4 +1,5 @@
 /// \file run_record.cpp
+#include <algorithm>
 #include <charconv>
 #include <chord/core/run_record.hpp>
 #include <iomanip>
@@ -17,6 +18,18 @@ std::string log_number(double x, int precision) {
     return os.str();
   }
   return std::string(buffer, end.ptr);
+}
+
+void append_field(std::string& line, std::string_view text, int width) {
+  if (static_cast<std::size_t>(std::max(width, 0)) > text.size())
+    line.append(static_cast<std::size_t>(width) - text.size(), ' ');
+  line.append(text);
+}
+
+void append_field(std::string& line, long value, int width) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value);
+  append_field(line, std::string_view(buffer, static_cast<std::size_t>(end.ptr - buffer)), width);
 }
 
 }  // namespace chord

@@ -7,8 +7,6 @@
 #include <chord/core/initial_loads.hpp>
 #include <chord/core/static_analysis.hpp>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 namespace chord {
 namespace {
@@ -239,11 +237,19 @@ void ProportionalLoading::committed(const ReductionLevels& /*levels*/, HistoryRo
 }
 
 std::string ProportionalLoading::step_line(const HistoryRow& row) const {
-  std::ostringstream line;
-  line << "step " << std::setw(5) << row.step << "  phase " << row.phase << "  level " << row.level
-       << "  load factor " << std::setw(13) << log_number(row.load_factor, 8) << "  iterations "
-       << std::setw(2) << row.iterations << "  norm " << log_number(row.norm, 3);
-  return line.str();
+  std::string line = "step ";
+  append_field(line, row.step, 5);
+  line += "  phase ";
+  append_field(line, row.phase);
+  line += "  level ";
+  append_field(line, row.level);
+  line += "  load factor ";
+  append_field(line, log_number(row.load_factor, 8), 13);
+  line += "  iterations ";
+  append_field(line, row.iterations, 2);
+  line += "  norm ";
+  line += log_number(row.norm, 3);
+  return line;
 }
 
 std::optional<std::string> ProportionalLoading::stop() const {

@@ -7,9 +7,7 @@
 #include <chord/core/initial_loads.hpp>
 #include <chord/core/time_history.hpp>
 #include <cmath>
-#include <iomanip>
 #include <memory>
-#include <sstream>
 
 namespace chord {
 namespace {
@@ -53,11 +51,20 @@ class TimeStepping final : public StepStrategy {
     row.has_load_factor = false;
   }
   std::string step_line(const HistoryRow& row) const override {
-    std::ostringstream line;
-    line << "step " << std::setw(6) << row.step << "  stage " << row.phase << "  level "
-         << row.level << "  time " << std::setw(12) << log_number(row.time, 8) << "  iterations "
-         << std::setw(2) << row.iterations << "  norm " << log_number(row.norm, 3);
-    return line.str();
+    // step      7  stage 1  level 0  time         0.07  iterations  2  norm 1.23e-09
+    std::string line = "step ";
+    append_field(line, row.step, 6);
+    line += "  stage ";
+    append_field(line, row.phase);
+    line += "  level ";
+    append_field(line, row.level);
+    line += "  time ";
+    append_field(line, log_number(row.time, 8), 12);
+    line += "  iterations ";
+    append_field(line, row.iterations, 2);
+    line += "  norm ";
+    line += log_number(row.norm, 3);
+    return line;
   }
   std::optional<std::string> stop() const override {
     if (integrator_ || loop_.newton().front().negative_pivots <= 0) return std::nullopt;
@@ -96,6 +103,13 @@ class TimeStepping final : public StepStrategy {
   double time_ = 0.0;  // committed time
   double dt_ = 0.0;    // the stage's step
   double h_ = 0.0;     // the step of the last attempt
+  /// prepare_step()'s work vectors, kept between steps.
+  struct StepWork {
+    Vector force_t, force_h, displacement_t, displacement_h, scale_t, scale_h;
+    Vector zero, ones, v0, a0, v1, a1, target;
+    std::vector<char> accelerated;
+  };
+  StepWork work_;
 };
 
 void TimeStepping::member_load_scales_at(double t, Vector& scale) const {
@@ -119,44 +133,43 @@ void TimeStepping::loads_at(double t, Vector& force, Vector& displacement) const
 void TimeStepping::prepare_step(double t, double h) {
   StructureState& state = loop_.state();
   LoadPattern& load = state.load;
-  Vector force_t, force_h, displacement_t, displacement_h;
-  loads_at(t, force_t, displacement_t);
-  loads_at(t + h, force_h, displacement_h);
+  // Work vectors kept between steps (no allocation once sized; the same values).
+  StepWork& w = work_;
+  loads_at(t, w.force_t, w.displacement_t);
+  loads_at(t + h, w.force_h, w.displacement_h);
   const Vector& U = state.Uc;
-  load.base_force = force_t;
-  load.nominal_force = force_h - force_t;
-  Vector scale_t, scale_h;
-  member_load_scales_at(t, scale_t);
-  member_load_scales_at(t + h, scale_h);
-  load.base_scale = scale_t;
-  load.nominal_scale = scale_h - scale_t;
+  load.base_force = w.force_t;
+  load.nominal_force = w.force_h - w.force_t;
+  member_load_scales_at(t, w.scale_t);
+  member_load_scales_at(t + h, w.scale_h);
+  load.base_scale = w.scale_t;
+  load.nominal_scale = w.scale_h - w.scale_t;
   // Restrained freedoms: move from where they are to their target at t + h.
   load.base_displacement = U;
-  load.nominal_displacement = Vector::Zero(U.size());
+  load.nominal_displacement.setZero(U.size());
   for (int g = 0; g < model_.num_freedoms(); ++g)
     if (model_.restrained()[static_cast<std::size_t>(g)])
-      load.nominal_displacement[g] = displacement_h[g] - displacement_t[g];
+      load.nominal_displacement[g] = w.displacement_h[g] - w.displacement_t[g];
   if (!integrator_) return;
   // Support accelerations (ground motion): the displacement increment that gives the target
   // acceleration at t + h, from the integrator's (affine) kinematic map.
   NewtonIteration& newton = loop_.newton();
   newton.start_dynamic_step(state, h);
-  const Vector zero = Vector::Zero(U.size());
-  const Vector ones = Vector::Ones(U.size());
-  Vector v0, a0, v1, a1;
-  newton.kinematics_for(zero, v0, a0);
-  newton.kinematics_for(ones, v1, a1);
-  Vector target = Vector::Zero(U.size());
-  std::vector<bool> accelerated(static_cast<std::size_t>(U.size()), false);
+  w.zero.setZero(U.size());
+  w.ones.setOnes(U.size());
+  newton.kinematics_for(w.zero, w.v0, w.a0);
+  newton.kinematics_for(w.ones, w.v1, w.a1);
+  w.target.setZero(U.size());
+  w.accelerated.assign(static_cast<std::size_t>(U.size()), 0);
   for (const VaryingLoad& l : model_.varying_loads())
     if (l.kind == VaryingLoad::Kind::acceleration) {
-      target[l.freedom] += l.value * settings_.curves.at(l.curve).value(t + h);
-      accelerated[static_cast<std::size_t>(l.freedom)] = true;
+      w.target[l.freedom] += l.value * settings_.curves.at(l.curve).value(t + h);
+      w.accelerated[static_cast<std::size_t>(l.freedom)] = 1;
     }
   for (int g = 0; g < model_.num_freedoms(); ++g)
-    if (accelerated[static_cast<std::size_t>(g)]) {
-      const double slope = a1[g] - a0[g];
-      load.nominal_displacement[g] += (target[g] - a0[g]) / slope;
+    if (w.accelerated[static_cast<std::size_t>(g)]) {
+      const double slope = w.a1[g] - w.a0[g];
+      load.nominal_displacement[g] += (w.target[g] - w.a0[g]) / slope;
     }
 }
 
@@ -200,8 +213,10 @@ void run_time_history(Model& model, const AnalysisSettings& settings, AnalysisOb
       state.set_kinematics(velocity, acceleration);
       observer.log("dynamic analysis, integrator " + settings.integrator.entry->name);
     }
-  } else if (!checkpoint) {
-    observer.log("static time-history analysis");
+  } else {
+    // stop(): a static time history ends where the tangent has a negative pivot.
+    loop.newton().count_negative_pivots_in_steps(true);
+    if (!checkpoint) observer.log("static time-history analysis");
   }
   TimeStepping stepping(model, settings, loop, integrator.get());
   stepping.set_time(settings.start_time);

@@ -69,6 +69,12 @@ class LinearSolver {
   virtual bool factorized() const = 0;
   /// Of the last factorize() (the front: of the last set_topology()).
   virtual const SolverStatistics& statistics() const = 0;
+
+  /// Whether the following factorize() calls count statistics().negative_pivots (true until
+  /// told otherwise). The kernel asks for the count only where it reads it (the stability
+  /// sign of static analysis), so a solver may skip its cost otherwise; one that always
+  /// counts ignores this. Not asked for, negative_pivots is unspecified.
+  virtual void count_negative_pivots(bool wanted) { (void)wanted; }
 };
 
 }  // namespace chord

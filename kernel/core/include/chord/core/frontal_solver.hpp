@@ -44,6 +44,8 @@ class FrontalSolver final : public LinearSolver {
 
   bool factorized() const override { return factorized_; }
   const FrontalStatistics& statistics() const override { return statistics_; }
+  /// Not wanted: the pivot blocks' inertia is not computed (negative_pivots stays 0).
+  void count_negative_pivots(bool wanted) override { count_negative_pivots_ = wanted; }
 
  private:
   struct EliminatedBlock;  // one node's pivot block with its rows/columns over the front
@@ -56,6 +58,7 @@ class FrontalSolver final : public LinearSolver {
   FrontalTopology topology_;
   std::vector<EliminatedBlock> blocks_;
   std::vector<bool> fixed_;
+  std::vector<char> fixed_mask_;  // fixed_ a byte a freedom, for the inner loops
   FrontalStatistics statistics_;
   bool factorized_ = false;
 
@@ -90,6 +93,9 @@ class FrontalSolver final : public LinearSolver {
   std::vector<double> elimination_cols_;  // narrow fronts: one node's columns over the front
   std::vector<double> elimination_rows_;  // and its free rows
   bool symmetric_ = false;  // this factorization keeps the front by its lower triangle
+  bool count_negative_pivots_ = true;
+  // Narrow symmetric fronts: the front's fixed freedoms at one elimination.
+  std::vector<Eigen::Index> elimination_fixed_;
   // solve()'s workspaces (so solve() on one solver object is not for concurrent use).
   mutable Eigen::MatrixXd solve_pivot_rows_;
   mutable Eigen::MatrixXd solve_front_rows_;

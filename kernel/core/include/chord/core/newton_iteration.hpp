@@ -71,8 +71,12 @@ class NewtonIteration {
   /// The reference values of the norms (kept in checkpoints).
   SolutionSettings& references() { return settings_; }
 
-  /// Statistics of the linear solver's last factorization (front, negative pivots).
+  /// Statistics of the linear solver's last factorization (front, negative pivots: those of
+  /// try_step()'s factorizations only when asked for by count_negative_pivots_in_steps()).
   const SolverStatistics& front() const { return solver_->statistics(); }
+  /// Whether try_step()'s factorizations count the tangent's negative pivots (default no:
+  /// only nominal_response() needs them, and a static time history's limit-point stop).
+  void count_negative_pivots_in_steps(bool wanted) { pivots_in_steps_ = wanted; }
   /// The assembly order of the elements (model indices).
   const std::vector<std::size_t>& order() const { return topology_.order; }
   /// "element 7 (quartic)", for messages.
@@ -86,7 +90,8 @@ class NewtonIteration {
   double displacement_norm(const Vector& du) const;
   /// The element tangents the solver factorizes (the assembler's, element by element).
   LinearSolver::ElementMatrix tangents() const;
-  void factorize();
+  /// Factorize the assembler's tangents, counting the negative pivots when `count`.
+  void factorize(bool count);
   /// Solve with the factors, each column of `rhs` in place; refined (refine_solves).
   void solve(Eigen::Ref<Eigen::MatrixXd> rhs);
   /// Freedom flags and work space for the model's current freedoms.
@@ -105,6 +110,7 @@ class NewtonIteration {
   std::vector<bool> fixed_;
   std::vector<bool> rotation_;
   TimeIntegrator* integrator_ = nullptr;
+  bool pivots_in_steps_ = false;
   Eigen::MatrixXd rhs_;
   Vector residual_, du_, step_increment_;  // try_step()'s work vectors
   Vector scale_value_, scale_rate_;        // member-load scales of the current trial

@@ -7,6 +7,7 @@
 #include <chord/element.hpp>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -85,5 +86,10 @@ struct DrawnState {
 
 /// A number as the progress log prints it: `precision` significant digits.
 std::string log_number(double x, int precision = 6);
+
+/// Append to a progress-log line `text`, or an integer, right-aligned in `width` characters
+/// (as a stream writes it after `std::setw(width)`; 0: as it is), without a stream.
+void append_field(std::string& line, std::string_view text, int width = 0);
+void append_field(std::string& line, long value, int width = 0);
 
 }  // namespace chord
