@@ -35,8 +35,25 @@ Matrix6d Chord2dState::second_derivative(int k) const {
 Vector6d Chord2dState::global_force(const Eigen::Vector3d& f) const { return T * f; }
 
 Matrix6d Chord2dState::geometric_stiffness(const Eigen::Vector3d& f) const {
-  // θ1 and θ2 share the same second derivative (eq. 2.3.b).
-  return (f(0) + f(1)) * second_derivative(0) + f(2) * second_derivative(2);
+  // θ1 and θ2 share the same second derivative (eq. 2.3.b):
+  //   (f1 + f2) ∂²θ/∂u² + F ∂²L'/∂u²,
+  // formed entry by entry as (f1 + f2)·S0 + F·S2 with the two scattered matrices of
+  // second_derivative(0) and (2) not built (the same operations on the same numbers; the
+  // entries outside their pattern are (f1 + f2)·0 + F·0).
+  const double l2 = length * length;
+  const double h0[2][2] = {{-2.0 * c * s / l2, (c * c - s * s) / l2},
+                           {(c * c - s * s) / l2, 2.0 * c * s / l2}};
+  const double h2[2][2] = {{s * s / length, -c * s / length}, {-c * s / length, c * c / length}};
+  const double a = f(0) + f(1), b = f(2);
+  Matrix6d g = Matrix6d::Constant(a * 0.0 + b * 0.0);
+  for (int row = 0; row < 2; ++row)
+    for (int col = 0; col < 2; ++col)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          const double sign = kSign[i] * kSign[j];
+          g(kRow[row][i], kRow[col][j]) = a * (sign * h0[row][col]) + b * (sign * h2[row][col]);
+        }
+  return g;
 }
 
 Matrix6d Chord2dState::global_tangent(const Eigen::Vector3d& f, const Eigen::Matrix3d& k) const {

@@ -51,6 +51,8 @@ Quartic2d::Quartic2d(BeamSection2d section, double L, QuarticShape2d imperfectio
     : section_(section), length_(L), imperfection_(imperfection) {
   if (!(section.EA > 0.0) || !(section.EI > 0.0) || !(L > 0.0))
     throw std::invalid_argument("quartic element: EA, EI and L must be > 0");
+  bending_stiffness_ = make_bending_stiffness();
+  strain_hessian_ = make_strain_hessian();
 }
 
 double Quartic2d::axial_strain(const Vector4d& q4) const {
@@ -72,7 +74,7 @@ Quartic2d::Vector4d Quartic2d::strain_gradient(const Vector4d& q4) const {
   return {g[0], g[1], 1.0 / length_, g[2] / length_};
 }
 
-Quartic2d::Matrix4d Quartic2d::strain_hessian() const {
+Quartic2d::Matrix4d Quartic2d::make_strain_hessian() const {
   const int idx[3] = {0, 1, 3};
   const double scale[3] = {1.0, 1.0, 1.0 / length_};
   Matrix4d h = Matrix4d::Zero();
@@ -81,7 +83,7 @@ Quartic2d::Matrix4d Quartic2d::strain_hessian() const {
   return h;
 }
 
-Quartic2d::Matrix4d Quartic2d::bending_stiffness() const {
+Quartic2d::Matrix4d Quartic2d::make_bending_stiffness() const {
   // EI/L [[7.2, −1.2, −25.6/L], [−1.2, 7.2, 25.6/L], [−25.6/L, 25.6/L, 204.8/L²]] (eq. 2.28.b).
   const double k = section_.EI / length_, l = length_;
   Matrix4d kb = Matrix4d::Zero();
@@ -111,8 +113,8 @@ Quartic2d::Matrix4d Quartic2d::tangent(const Vector4d& q4) const {
 
 double Quartic2d::solve_t(const Eigen::Vector3d& q) const {
   // Newton on T(t) = 0 (eq. 2.26) from the committed t, halving steps that grow |T|.
-  const Matrix4d kb = bending_stiffness();
-  const Matrix4d h = strain_hessian();
+  const Matrix4d& kb = bending_stiffness();
+  const Matrix4d& h = strain_hessian();
   Vector4d q4(q(0), q(1), q(2), committed_t_);
   auto residual = [&](const Vector4d& x, double* slope) {
     const double F = section_.EA * axial_strain(x);

@@ -123,9 +123,9 @@ class Quartic2d {
   /// ∂ε/∂q4 (eq. 2.28.c up to the factor L).
   Vector4d strain_gradient(const Vector4d& q4) const;
   /// Hessian of ½EI∫v''² over q4 (zero Δ row/column; eq. 2.28.b, EI part).
-  Matrix4d bending_stiffness() const;
+  const Matrix4d& bending_stiffness() const { return bending_stiffness_; }
   /// Constant ∂²ε/∂q4² (eq. 2.28.b, F part divided by F·L).
-  Matrix4d strain_hessian() const;
+  const Matrix4d& strain_hessian() const { return strain_hessian_; }
 
  private:
   double solve_t(const Eigen::Vector3d& q) const;
@@ -135,6 +135,11 @@ class Quartic2d {
   BeamSection2d section_;
   double length_;
   QuarticShape2d imperfection_;
+  // Constant for the element: computed once (the same numbers as at every call).
+  Matrix4d bending_stiffness_;
+  Matrix4d strain_hessian_;
+  Matrix4d make_bending_stiffness() const;
+  Matrix4d make_strain_hessian() const;
   double trial_t_ = 0.0;
   double committed_t_ = 0.0;
 };
