@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
+#include <sstream>
 
 #include "run_chord.hpp"
 #include "vtk_files.hpp"
@@ -34,12 +36,33 @@ TEST(VtkOutput, LeeFrameFilesAreWellFormedAndEqualTheHistory) {
   const std::string dir = run_config(source_path("configs/lee_frame_5.yaml"), "vtk_lee");
   const auto history = read_history(dir);
   const auto entries = read_pvd(dir + "/steps.pvd");
-  // Every written step and the initial state, in order of increasing (pseudo-)time.
-  ASSERT_EQ(entries.size(), history.at("step").size() + 1);
+  // The initial state and the thinned steps (vtk_thinning.hpp), in order of increasing
+  // (pseudo-)time: phase 2 (automatic control to a stop condition) has no known length,
+  // so every step to 24, every 2nd to 74, every 4th on; and the steps that must be there.
+  ASSERT_LT(entries.size(), history.at("step").size() + 1);
   for (std::size_t i = 1; i < entries.size(); ++i)
     EXPECT_GT(entries[i].first, entries[i - 1].first);
-  // 4 tracked columns, 3 of them nodal displacements, in each of the 87 steps.
-  EXPECT_EQ(compare_with_history(dir, 2), 3 * static_cast<long>(history.at("step").size()));
+  std::set<long> steps;
+  for (const auto& entry : entries)
+    steps.insert(static_cast<long>(read_vtu(entry.second).field_data.at("step").at(0)));
+  const auto& phase = history.at("phase");
+  const auto& lambda = history.at("load_factor");
+  const auto& step = history.at("step");
+  for (std::size_t r = 0; r < step.size(); ++r) {
+    const long s = static_cast<long>(step[r]);
+    const bool last = r + 1 == step.size();
+    if (last || phase[r + 1] != phase[r]) {
+      EXPECT_TRUE(steps.count(s)) << "phase end, step " << s;
+    }
+    if (!last && r > 0 && (lambda[r] - lambda[r - 1]) * (lambda[r + 1] - lambda[r]) < 0) {
+      EXPECT_TRUE(steps.count(s + 1)) << "the step after the load factor turned at " << s;
+    }
+    if (s < 25) {
+      EXPECT_TRUE(steps.count(s)) << s;
+    }
+  }
+  // 4 tracked columns, 3 of them nodal displacements, in each written step.
+  EXPECT_EQ(compare_with_history(dir, 2), 3 * static_cast<long>(entries.size() - 1));
 
   const VtuFile last = read_vtu(entries.back().second);
   EXPECT_EQ(last.cells, 5);
@@ -135,6 +158,44 @@ TEST(VtkOutput, SwitchedOffWritesNoParaviewFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/steps.pvd"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/vtk"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/history.csv"));
+}
+
+TEST(VtkOutput, UnknownLengthSeriesKeepsSubdivisionsAndTheLastStep) {
+  // Automatic control to a stop condition (no known length) with spread-plasticity
+  // subdivisions along the way: the series is thinned as the run goes, but the step of
+  // every subdivision (the first "step N" line after it in progress.log) is in it.
+  const std::string dir = run_config(source_path("configs/spread/k_frame.yaml"), "vtk_unknown");
+  const auto history = read_history(dir);
+  std::set<long> steps;
+  for (const auto& entry : read_pvd(dir + "/steps.pvd"))
+    steps.insert(static_cast<long>(read_vtu(entry.second).field_data.at("step").at(0)));
+  const std::size_t rows = history.at("step").size();
+  EXPECT_LT(steps.size(), rows / 3);
+  EXPECT_TRUE(steps.count(static_cast<long>(history.at("step").back())));
+  std::istringstream log(read_text(dir + "/progress.log"));
+  std::string line;
+  bool subdivided = false;
+  int subdivisions = 0;
+  while (std::getline(log, line)) {
+    if (line.rfind("  subdivision of element", 0) == 0) subdivided = true;
+    if (subdivided && line.rfind("step ", 0) == 0) {
+      const long s = std::stol(line.substr(5));
+      EXPECT_TRUE(steps.count(s)) << "subdivided at step " << s;
+      subdivided = false;
+      ++subdivisions;
+    }
+  }
+  EXPECT_GT(subdivisions, 5);
+  EXPECT_GT(compare_with_history(dir, 2), 0);
+}
+
+TEST(VtkOutput, VtkEveryOneWritesEveryStep) {
+  const std::string run = write_file(
+      "vtk_every_1.yaml", read_text(source_path("configs/lee_frame_5.yaml")) + "  vtk_every: 1\n");
+  const std::string dir = run_config(run, "vtk_every_1");
+  const auto history = read_history(dir);
+  ASSERT_EQ(read_pvd(dir + "/steps.pvd").size(), history.at("step").size() + 1);
+  EXPECT_EQ(compare_with_history(dir, 2), 3 * static_cast<long>(history.at("step").size()));
 }
 
 TEST(VtkOutput, VtkEveryThinsTheSeries) {

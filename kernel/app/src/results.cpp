@@ -152,22 +152,51 @@ void ResultsWriter::write_step(const HistoryRow& row) {
   history_.write(line);
 }
 
-void ResultsWriter::enable_vtk(int every, int segments) {
-  vtk_every_ = std::max(1, every);
+void ResultsWriter::enable_vtk(const VtkThinning& thinning, int segments) {
+  vtk_thinning_ = thinning;
   vtk_segments_ = segments;
   vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd", segments,
                                      !resumed_.has_value());
   if (resumed_) vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
 }
 
+bool ResultsWriter::load_factor_turned(const HistoryRow& row) {
+  if (!row.has_load_factor || !last_seen_.has_load_factor || row.step == 0) return false;
+  const double increment = row.load_factor - last_seen_.load_factor;
+  largest_increment_ = std::max(largest_increment_, std::abs(increment));
+  // Changes within round-off of the largest increment have no direction (a plateau).
+  if (std::abs(increment) <= 1e-6 * largest_increment_) return false;
+  const bool turned = last_increment_ != 0.0 && (increment > 0) != (last_increment_ > 0);
+  last_increment_ = increment;
+  return turned;
+}
+
 void ResultsWriter::write_state(const HistoryRow& row, const Model& model,
                                 const DrawnState& state) {
-  if (!vtk_ || row.step % vtk_every_ != 0) return;
-  std::vector<std::pair<std::string, double>> globals{{"step", static_cast<double>(row.step)},
-                                                      {"phase", static_cast<double>(row.phase)},
-                                                      {"time", row.time}};
-  if (row.has_load_factor) globals.emplace_back("load_factor", row.load_factor);
-  vtk_->write(model, row.step, row.time, globals, state);
+  if (!vtk_) return;
+  bool wanted = vtk_thinning_.due(row.step);
+  if (vtk_thinning_.keeps_notable()) {
+    const bool turned = vtk_thinning_.load_turns() && load_factor_turned(row);
+    wanted = wanted || row.notable || turned;
+  }
+  last_seen_ = SeenStep{row.step, row.phase, row.time, row.load_factor, row.has_load_factor};
+  if (wanted) write_vtk(last_seen_, model, state);
+}
+
+void ResultsWriter::end_segment(const Model& model, const DrawnState& state) {
+  if (!vtk_ || !vtk_thinning_.keeps_notable() || last_seen_.step < 0 ||
+      last_written_ == last_seen_.step)
+    return;
+  write_vtk(last_seen_, model, state);
+}
+
+void ResultsWriter::write_vtk(const SeenStep& s, const Model& model, const DrawnState& state) {
+  std::vector<std::pair<std::string, double>> globals{{"step", static_cast<double>(s.step)},
+                                                      {"phase", static_cast<double>(s.phase)},
+                                                      {"time", s.time}};
+  if (s.has_load_factor) globals.emplace_back("load_factor", s.load_factor);
+  vtk_->write(model, s.step, s.time, globals, state);
+  last_written_ = s.step;
 }
 
 void ResultsWriter::log(const std::string& line) {

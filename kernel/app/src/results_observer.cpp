@@ -50,4 +50,8 @@ void ResultsObserver::converged_step(HistoryRow& row, const Model& model,
   results_.write_state(row, model, drawn(state, dynamic));
 }
 
+void ResultsObserver::segment_ended(const Model& model, const StructureState& state, bool dynamic) {
+  results_.end_segment(model, drawn(state, dynamic));
+}
+
 }  // namespace chord

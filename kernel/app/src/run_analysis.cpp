@@ -23,21 +23,21 @@
 namespace chord {
 namespace {
 
-/// Without `vtk_every`: every `every`-th step, thinned (by a multiple of `every`) so that a
-/// run of known length writes at most about kMaxVtkStates ParaView files. A file costs about
-/// 40 µs of CPU whatever its size (creating it, mostly in the kernel), more than a step of a
-/// small model: 100 keep the series under about a fifth of such a run (issue 23).
-constexpr long kMaxVtkStates = 100;
-int default_vtk_every(const RunSettings& settings) {
+/// The ParaView series' thinning (vtk_thinning.hpp): `vtk_every` exactly, else thinned by
+/// the run's length when every phase or stage gives its steps, as it goes when not.
+VtkThinning vtk_thinning(const RunSettings& settings) {
+  if (settings.output.vtk_every > 0) return VtkThinning::exactly_every(settings.output.vtk_every);
   long planned = 0;
   for (const Phase& phase : settings.phases) {
-    if (!phase.steps_given) return settings.output.every;  // length unknown
+    if (!phase.steps_given) {
+      planned = 0;
+      break;
+    }
     planned += phase.steps;
   }
-  for (const Stage& stage : settings.stages) planned += stage.steps;
-  const long every = settings.output.every;
-  const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
-  return static_cast<int>(std::max(1L, (steps_per_state + every - 1) / every) * every);
+  if (planned > 0 || settings.phases.empty())
+    for (const Stage& stage : settings.stages) planned += stage.steps;
+  return VtkThinning::thinned(settings.output.every, planned, settings.type == "static");
 }
 
 void write_plots_and_report(const std::string& file, const RunSettings& settings,
@@ -98,6 +98,9 @@ class ListenedObserver final : public AnalysisObserver {
                       bool dynamic) override {
     results_.converged_step(row, model, state, dynamic);
     listener_.converged_step(row, row.step % every_ == 0, model, state);
+  }
+  void segment_ended(const Model& model, const StructureState& state, bool dynamic) override {
+    results_.segment_ended(model, state, dynamic);
   }
   void progress(const ProgressState& state) override { results_.progress(state); }
   bool checkpoint_due(long step) const override { return results_.checkpoint_due(step); }
@@ -201,9 +204,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
   Checkpoints checkpoints(directory, header);
   if (resume) checkpoints.set_resume(*resume);
   if (settings.output.vtk && look)
-    results.enable_vtk(
-        settings.output.vtk_every > 0 ? settings.output.vtk_every : default_vtk_every(settings),
-        settings.output.vtk_segments);
+    results.enable_vtk(vtk_thinning(settings), settings.output.vtk_segments);
   RunSummary summary;
   summary.title = settings.title;
   for (const ModelElement& e : model.elements()) ++summary.elements[e.type];

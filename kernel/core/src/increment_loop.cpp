@@ -20,6 +20,13 @@ IncrementLoop::IncrementLoop(Model& model, const AnalysisSettings& settings,
 }
 
 IncrementLoop::End IncrementLoop::run(StepStrategy& strategy, int steps, LoopPosition& position) {
+  const End end = take_steps(strategy, steps, position);
+  observer_.segment_ended(model_, state_, dynamic_);  // state_ is the last committed state
+  return end;
+}
+
+IncrementLoop::End IncrementLoop::take_steps(StepStrategy& strategy, int steps,
+                                             LoopPosition& position) {
   ReductionLevels& levels = position.levels;
   int refinements = 0;  // subdivisions re-applying the current step
   while (position.steps_done < steps) {
@@ -52,9 +59,10 @@ IncrementLoop::End IncrementLoop::run(StepStrategy& strategy, int steps, LoopPos
         continue;
       }
     }
+    const std::vector<std::string> events = newton_.commit(state_);
+    for (const std::string& event : events) observer_.note("  " + event);
+    record(strategy, levels, r, !events.empty() || refinements > 0);
     refinements = 0;
-    for (const std::string& event : newton_.commit(state_)) observer_.note("  " + event);
-    record(strategy, levels, r);
     if (const std::optional<std::string> reason = strategy.stop()) {
       observer_.log(*reason);
       return End::stopped;
@@ -70,7 +78,7 @@ IncrementLoop::End IncrementLoop::run(StepStrategy& strategy, int steps, LoopPos
 }
 
 void IncrementLoop::record(StepStrategy& strategy, const ReductionLevels& levels,
-                           const StepResult& step) {
+                           const StepResult& step, bool notable) {
   ++step_;
   summary_.steps = step_;
   summary_.iterations += step.iterations;
@@ -79,6 +87,7 @@ void IncrementLoop::record(StepStrategy& strategy, const ReductionLevels& levels
   row.level = levels.level();
   row.iterations = step.iterations;
   row.norm = step.norm;
+  row.notable = notable;
   strategy.committed(levels, row);
   if (row.has_load_factor) {
     if (!any_step_) {

@@ -8,6 +8,7 @@
 #include <chord/app/output_file.hpp>
 #include <chord/app/progress.hpp>
 #include <chord/app/vtk_output.hpp>
+#include <chord/app/vtk_thinning.hpp>
 #include <chord/core/run_record.hpp>
 #include <chrono>
 #include <cstdint>
@@ -57,8 +58,8 @@ class ResultsWriter {
   void write_step(const HistoryRow& row);
 
   /// ParaView output (steps.pvd and vtk/step_NNNNNN.vtu in the results folder) of the
-  /// initial state (step 0) and every `every`-th step; `segments` per deflected element.
-  void enable_vtk(int every, int segments);
+  /// initial state (step 0) and the steps `thinning` keeps; `segments` per deflected element.
+  void enable_vtk(const VtkThinning& thinning, int segments);
   bool vtk_enabled() const { return vtk_ != nullptr; }
   int vtk_segments() const { return vtk_segments_; }
   /// The committed state of `row`'s step to the ParaView files, when due. The .pvd time
@@ -66,6 +67,9 @@ class ResultsWriter {
   /// the load factor turns back at limit points); the load factor, time and step are
   /// each file's field data.
   void write_state(const HistoryRow& row, const Model& model, const DrawnState& state);
+  /// A phase or stage ended in `state` (its last committed one, the last write_state's
+  /// step): written when the thinning keeps segment ends and that step is not yet written.
+  void end_segment(const Model& model, const DrawnState& state);
   /// The progress display on the terminal (progress.hpp): a bar when stdout is a terminal,
   /// plain lines otherwise, nothing when quiet.
   void show_progress(const ProgressState& state) { display_.update(state); }
@@ -85,8 +89,23 @@ class ResultsWriter {
   OutputFile progress_;
   bool quiet_;
   ProgressDisplay display_;
+  /// The last step given to write_state: what end_segment writes.
+  struct SeenStep {
+    long step = -1;
+    int phase = 0;
+    double time = 0.0;
+    double load_factor = 0.0;
+    bool has_load_factor = false;
+  };
+  bool load_factor_turned(const HistoryRow& row);
+  void write_vtk(const SeenStep& step, const Model& model, const DrawnState& state);
+
   std::unique_ptr<VtkSeries> vtk_;
-  int vtk_every_ = 1;
+  VtkThinning vtk_thinning_ = VtkThinning::exactly_every(1);
+  SeenStep last_seen_;
+  long last_written_ = -1;
+  double last_increment_ = 0.0;     ///< the last load factor increment with a direction
+  double largest_increment_ = 0.0;  ///< |Δλ| at most so far (what "no change" is against)
   int vtk_segments_ = 8;
   std::optional<ResultsCheckpoint> resumed_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

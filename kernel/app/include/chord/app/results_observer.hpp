@@ -25,6 +25,7 @@ class ResultsObserver final : public AnalysisObserver {
                      bool dynamic) override;
   void converged_step(HistoryRow& row, const Model& model, const StructureState& state,
                       bool dynamic) override;
+  void segment_ended(const Model& model, const StructureState& state, bool dynamic) override;
   void progress(const ProgressState& state) override { results_.show_progress(state); }
   bool checkpoint_due(long step) const override { return checkpoints_.due(step); }
   void write_checkpoint(long step, std::string body) override {

@@ -26,6 +26,11 @@ class AnalysisObserver {
   /// A converged, committed step.
   virtual void converged_step(HistoryRow& row, const Model& model, const StructureState& state,
                               bool dynamic) = 0;
+  /// A phase (static) or stage (time history) ended — its steps done, a stop condition,
+  /// or no convergence: `state` is its last committed state (after any subdivision since,
+  /// on the new mesh). Called after the segment's last converged_step, if any.
+  virtual void segment_ended(const Model& /*model*/, const StructureState& /*state*/,
+                             bool /*dynamic*/) {}
   /// Where the run stands (at most once per converged step).
   virtual void progress(const ProgressState& state) = 0;
 

@@ -68,7 +68,8 @@ class IncrementLoop {
                 RunSummary& summary, std::vector<std::size_t> order, bool dynamic);
 
   /// Take steps until `steps` level-0 steps are done in `position`'s segment, a stop
-  /// reason or an unrecoverable failure (summary.message says which).
+  /// reason or an unrecoverable failure (summary.message says which); then tell the
+  /// observer the segment ended (AnalysisObserver::segment_ended).
   End run(StepStrategy& strategy, int steps, LoopPosition& position);
 
   /// Checkpoints: the loop's counters, the strategy's, then the structure (mesh journal,
@@ -89,7 +90,10 @@ class IncrementLoop {
   void keep_refinement_journal() { refiner_.keep_journal(); }
 
  private:
-  void record(StepStrategy& strategy, const ReductionLevels& levels, const StepResult& step);
+  End take_steps(StepStrategy& strategy, int steps, LoopPosition& position);
+  /// `notable`: the step's commit gave element events, or the mesh was subdivided in it.
+  void record(StepStrategy& strategy, const ReductionLevels& levels, const StepResult& step,
+              bool notable);
   void read_structure(StateReader& in);
   void read_counters(StateReader& in, LoopPosition& position);
 

@@ -23,6 +23,10 @@ struct HistoryRow {
   int iterations = 0;
   double norm = 0.0;
   std::vector<double> tracked;
+  /// Something happened at this step: an element event at its commit (e.g. a plastic
+  /// hinge formed) or an automatic subdivision. Not a history.csv column; the ParaView
+  /// series keeps such steps when it thins (issue 23).
+  bool notable = false;
 };
 
 /// The run's outcome and counters (summary.json).

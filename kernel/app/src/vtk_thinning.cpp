@@ -1,0 +1,43 @@
+/// \file vtk_thinning.cpp
+#include <algorithm>
+#include <chord/app/vtk_thinning.hpp>
+
+namespace chord {
+
+VtkThinning VtkThinning::exactly_every(long stride) {
+  VtkThinning t;
+  t.stride_ = std::max(1L, stride);
+  return t;
+}
+
+VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
+  VtkThinning t;
+  every = std::max(1L, every);
+  t.keep_notable_ = true;
+  t.load_turns_ = load_turns;
+  if (planned > 0) {
+    const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
+    t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
+  } else {
+    t.stride_ = every;
+    t.doubling_ = true;
+  }
+  return t;
+}
+
+bool VtkThinning::due(long step) const {
+  if (step <= 0) return true;
+  long spacing = stride_;
+  if (doubling_) {
+    // Spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·stride): about K
+    // states each; a function of the step alone (a resumed run continues the same series).
+    long level_end = kStatesPerSpacing * spacing;
+    while (step >= level_end && spacing < (1L << 40)) {
+      spacing *= 2;
+      level_end += kStatesPerSpacing * spacing;
+    }
+  }
+  return step % spacing == 0;
+}
+
+}  // namespace chord
