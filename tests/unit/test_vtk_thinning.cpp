@@ -24,32 +24,36 @@ TEST(VtkThinning, ExactlyEveryIsAFixedStrideWithoutExtras) {
   EXPECT_EQ(states(VtkThinning::exactly_every(1), 87), 88);
 }
 
-TEST(VtkThinning, KnownLengthWritesAboutAHundredStatesOnHistoryRows) {
+TEST(VtkThinning, KnownLengthWritesAboutFiftyStatesOnHistoryRows) {
   const VtkThinning t = VtkThinning::thinned(1, 1000, false);
   EXPECT_TRUE(t.keeps_notable());
-  EXPECT_EQ(states(t, 1000), 101);                               // every 10th and the initial state
-  EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 61);  // short runs: every step
-  // With history.csv every 3rd step, only its rows: every 12th of 1000 (a multiple of 3).
+  // Every 20th and the initial state.
+  EXPECT_EQ(states(t, 1000), 51);
+  // Short runs: every step; 60 steps: every 2nd.
+  EXPECT_EQ(states(VtkThinning::thinned(1, 40, true), 40), 41);
+  EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 31);
+  // With history.csv every 3rd step, only its rows: every 21st of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
     if (every3.due(s)) {
-      EXPECT_EQ(s % 12, 0) << s;
+      EXPECT_EQ(s % 21, 0) << s;
     }
 }
 
 TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   const VtkThinning t = VtkThinning::thinned(1, 0, true);
-  // Every step for the first 25, then every 2nd to step 75, every 4th to 175, ...
-  for (long s = 0; s < 25; ++s) EXPECT_TRUE(t.due(s)) << s;
-  EXPECT_FALSE(t.due(25));
-  EXPECT_TRUE(t.due(26));
-  EXPECT_FALSE(t.due(77));
-  EXPECT_TRUE(t.due(76));
-  EXPECT_TRUE(t.due(80));
-  // The series grows with the logarithm of the length: 25 states a doubling.
-  EXPECT_EQ(states(t, 24), 25);
-  EXPECT_NEAR(static_cast<double>(states(t, 600)), 25.0 * 4.6, 12.0);
-  EXPECT_LT(states(t, 100000), 300);
+  // Every step for the first 15, then every 2nd to step 45, every 4th to 105, ...
+  for (long s = 0; s < 15; ++s) EXPECT_TRUE(t.due(s)) << s;
+  EXPECT_FALSE(t.due(15));
+  EXPECT_TRUE(t.due(16));
+  EXPECT_TRUE(t.due(44));
+  EXPECT_FALSE(t.due(46));
+  EXPECT_TRUE(t.due(48));
+  EXPECT_FALSE(t.due(50));
+  // The series grows with the logarithm of the length: 15 states a doubling.
+  EXPECT_EQ(states(t, 14), 15);
+  EXPECT_NEAR(static_cast<double>(states(t, 600)), 15.0 * 5.4, 10.0);
+  EXPECT_LT(states(t, 100000), 250);
   // Steps are history rows: multiples of output.every.
   const VtkThinning every5 = VtkThinning::thinned(5, 0, true);
   for (long s = 1; s <= 5000; ++s)

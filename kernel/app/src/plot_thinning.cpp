@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <chord/app/plot_thinning.hpp>
 #include <cmath>
 
@@ -24,20 +25,24 @@ void CurveThinner::add(long row, double x, double y) {
 }
 
 std::vector<std::pair<double, double>> CurveThinner::points() const {
-  std::vector<Kept> kept;
-  if (first_.row >= 0) kept.push_back(first_);
-  for (const Bucket& b : buckets_)
-    for (const Kept& k : {b.min_x, b.max_x, b.min_y, b.max_y})
-      if (k.row >= 0) kept.push_back(k);
-  if (last_.row >= 0) kept.push_back(last_);
-  std::sort(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.row < b.row; });
+  // Buckets hold consecutive rows in order: sorting the (at most 4) kept points of each one
+  // sorts them all; first_ comes before and last_ after every bucket.
   std::vector<std::pair<double, double>> out;
+  out.reserve(4 * buckets_.size() + 2);
   long previous = -1;
-  for (const Kept& k : kept) {
-    if (k.row == previous) continue;
+  const auto keep = [&](const Kept& k) {
+    if (k.row < 0 || k.row == previous) return;
     out.emplace_back(k.x, k.y);
     previous = k.row;
+  };
+  keep(first_);
+  for (const Bucket& b : buckets_) {
+    std::array<Kept, 4> kept{b.min_x, b.max_x, b.min_y, b.max_y};
+    std::sort(kept.begin(), kept.end(), [](const Kept& p, const Kept& q) { return p.row < q.row; });
+    for (const Kept& k : kept)
+      if (k.row > previous) keep(k);
   }
+  if (last_.row > previous) keep(last_);
   return out;
 }
 

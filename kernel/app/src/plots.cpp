@@ -315,15 +315,18 @@ void shape_picture(const std::filesystem::path& folder, const std::string& stem,
   pictures.push_back(Picture{stem, body.str(), {std::move(panel)}});
 }
 
-/// The numbers of a CSV line into `out` (empty or unreadable cells: NaN).
-void csv_numbers(const std::string& line, std::vector<double>& out) {
+/// The numbers of a CSV line into `out` (empty or unreadable cells: NaN). With `wanted`,
+/// only the cells it marks are read (the others are NaN): a long history has many rows.
+void csv_numbers(const std::string& line, std::vector<double>& out,
+                 const std::vector<bool>* wanted = nullptr) {
   out.clear();
   const char* at = line.data();
   const char* const end = at + line.size();
   while (true) {
     const char* comma = std::find(at, end, ',');
     double v = std::nan("");
-    if (comma > at && std::from_chars(at, comma, v).ec != std::errc()) v = std::nan("");
+    const bool read = !wanted || (out.size() < wanted->size() && (*wanted)[out.size()]);
+    if (read && comma > at && std::from_chars(at, comma, v).ec != std::errc()) v = std::nan("");
     out.push_back(v);
     if (comma == end) break;
     at = comma + 1;
@@ -369,9 +372,11 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
   std::getline(in, line);
   long row = 0;
   std::vector<double> cells;
+  std::vector<bool> wanted(header.size(), false);
+  for (const Curve& c : curves) wanted[c.x] = wanted[c.y] = true;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    csv_numbers(line, cells);
+    csv_numbers(line, cells, &wanted);
     auto cell = [&](std::size_t i) { return i < cells.size() ? cells[i] : std::nan(""); };
     for (std::size_t k = 0; k < curves.size(); ++k)
       thinned[k].add(row, cell(curves[k].x), cell(curves[k].y));

@@ -83,6 +83,11 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   if (std::ifstream log(directory / "progress.log"); log) {
     std::string line;
     while (std::getline(log, line)) {
+      // A converged step's line ("step     1  phase 1 ..." or "step 1  time ..."): numbers
+      // only, most of the log; the events and warnings are the other lines.
+      if (line.size() > 5 && line.compare(0, 5, "step ") == 0 &&
+          (line[5] == ' ' || (line[5] >= '0' && line[5] <= '9')))
+        continue;
       if (contains(line, "step terminated at level") || contains(line, "step reduced to level")) {
         ++reductions;
       } else if (contains(line, "warning") || contains(line, "terminated") ||

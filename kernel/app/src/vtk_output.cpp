@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <charconv>
@@ -24,6 +25,9 @@ constexpr int kPolyLine = 4;  // VTK_POLY_LINE
 /// equal to its columns.
 std::string number(double x) {
   if (std::isnan(x)) return "nan";
+  // Whole numbers (step, phase): %.12g writes their digits, no exponent, below 1e12.
+  if (x == std::trunc(x) && std::abs(x) < 1e12 && !(x == 0.0 && std::signbit(x)))
+    return std::to_string(static_cast<long long>(x));
   if (!std::isfinite(x)) return x > 0 ? "inf" : "-inf";
   char buffer[32];  // = printf %.12g = ostream setprecision(12), by the standard
   return std::string(
@@ -53,16 +57,6 @@ struct Text {
     s.append(b, static_cast<std::size_t>(end - b));
     return *this;
   }
-};
-
-/// One drawn point: initial position and the committed values of its fields.
-struct DrawnPoint {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
-  long node_id = -1;
 };
 
 /// Translations (or rotations, `rotations` = true) of node n in a freedom vector, as
@@ -110,17 +104,6 @@ void write_array(Text& os, const char* type, const std::string& name, int compon
   if (!name.empty()) os << " Name=\"" << xml_escaped(name) << "\"";
   if (components > 1) os << " NumberOfComponents=\"" << components << "\"";
   os << " format=\"appended\" offset=\"" << offset << "\"/>\n";
-}
-
-void write_vectors(Text& os, AppendedData& data, const char* name,
-                   const std::vector<DrawnPoint>& points, Eigen::Vector3d DrawnPoint::*field) {
-  std::vector<double> values;
-  values.reserve(3 * points.size());
-  for (const DrawnPoint& p : points) {
-    const Eigen::Vector3d& x = p.*field;
-    values.insert(values.end(), {x.x(), x.y(), x.z()});
-  }
-  write_array(os, "Float64", name, 3, data.add(values));
 }
 
 /// A VTK XML String array: each string as its character codes followed by 0.
@@ -211,132 +194,175 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
                                        const DrawnState& state) {
   static const Vector empty;
   const Vector& U = state.displacements ? *state.displacements : empty;
-  std::vector<DrawnPoint> points(static_cast<std::size_t>(model.num_nodes()));
-  for (int n = 0; n < model.num_nodes(); ++n) {
-    DrawnPoint& p = points[static_cast<std::size_t>(n)];
-    p.position = model.node(n).position;
-    p.node_id = model.node(n).id;
-    p.displacement = node_vector(model, U, n, false);
-    p.rotation = node_vector(model, U, n, true);
-    if (state.velocities) p.velocity = node_vector(model, *state.velocities, n, false);
-    if (state.accelerations) p.acceleration = node_vector(model, *state.accelerations, n, false);
-  }
+  // Points: the model's nodes, then the interior points of the deflected shapes; each array
+  // built as it is written (x y z per point), kept between files.
+  Arrays& a = arrays_;
+  a.clear();
+  const auto push = [](std::vector<double>& v, const Eigen::Vector3d& x) {
+    const std::size_t n = v.size();
+    v.resize(n + 3);
+    v[n] = x.x();
+    v[n + 1] = x.y();
+    v[n + 2] = x.z();
+  };
+  const auto add_node = [&](int n) {
+    const Eigen::Vector3d x = model.node(n).position;
+    const Eigen::Vector3d u = node_vector(model, U, n, false);
+    const Eigen::Vector3d r = node_vector(model, U, n, true);
+    push(a.position, x);
+    push(a.displacement, u);
+    push(a.rotation, r);
+    if (state.velocities) push(a.velocity, node_vector(model, *state.velocities, n, false));
+    if (state.accelerations)
+      push(a.acceleration, node_vector(model, *state.accelerations, n, false));
+    a.node_id.push_back(model.node(n).id);
+  };
+  for (int n = 0; n < model.num_nodes(); ++n) add_node(n);
+  const auto at = [](const std::vector<double>& v, int n) {
+    const std::size_t i = 3 * static_cast<std::size_t>(n);
+    return Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
+  };
 
   // Cells: the deflected shape's interior points between the end nodes, or the nodes.
-  std::vector<std::vector<long>> cells;
-  std::vector<int> cell_types;
   for (const ModelElement& e : model.elements()) {
     const std::vector<int>& nodes = e.element->nodes();
-    std::vector<long> cell(nodes.begin(), nodes.end());
+    bool drawn = false;
     if (nodes.size() == 2 && state.deflected_shapes) {
-      const DrawnPoint a = points[static_cast<std::size_t>(nodes[0])];
-      const DrawnPoint b = points[static_cast<std::size_t>(nodes[1])];
+      const int i = nodes[0], j = nodes[1];
+      const Eigen::Vector3d xa = at(a.position, i), xb = at(a.position, j);
       const std::vector<Eigen::Vector3d> shape =
-          e.element->deflected_shape(a.position + a.displacement, segments_);
+          e.element->deflected_shape(xa + at(a.displacement, i), segments_);
       if (shape.size() > 2) {
-        cell.assign(1, nodes[0]);
+        drawn = true;
+        a.connectivity.push_back(i);
         const double last = static_cast<double>(shape.size() - 1);
-        for (std::size_t i = 1; i + 1 < shape.size(); ++i) {
-          const double xi = static_cast<double>(i) / last;
-          DrawnPoint p;
-          p.position = (1.0 - xi) * a.position + xi * b.position;
-          p.displacement = shape[i] - p.position;
-          p.rotation = (1.0 - xi) * a.rotation + xi * b.rotation;
-          p.velocity = (1.0 - xi) * a.velocity + xi * b.velocity;
-          p.acceleration = (1.0 - xi) * a.acceleration + xi * b.acceleration;
-          cell.push_back(static_cast<long>(points.size()));
-          points.push_back(p);
+        const Eigen::Vector3d ra = at(a.rotation, i), rb = at(a.rotation, j);
+        for (std::size_t k = 1; k + 1 < shape.size(); ++k) {
+          const double xi = static_cast<double>(k) / last;
+          const Eigen::Vector3d x = (1.0 - xi) * xa + xi * xb;
+          a.connectivity.push_back(static_cast<std::int64_t>(a.node_id.size()));
+          push(a.position, x);
+          push(a.displacement, shape[k] - x);
+          push(a.rotation, (1.0 - xi) * ra + xi * rb);
+          if (state.velocities)
+            push(a.velocity, (1.0 - xi) * at(a.velocity, i) + xi * at(a.velocity, j));
+          if (state.accelerations)
+            push(a.acceleration, (1.0 - xi) * at(a.acceleration, i) + xi * at(a.acceleration, j));
+          a.node_id.push_back(-1);
         }
-        cell.push_back(nodes[1]);
+        a.connectivity.push_back(j);
       }
     }
-    cell_types.push_back(cell.size() == 1 ? kVertex : kPolyLine);
-    cells.push_back(std::move(cell));
+    if (!drawn)
+      for (int n : nodes) a.connectivity.push_back(n);
+    const std::int64_t cell_size = static_cast<std::int64_t>(a.connectivity.size()) -
+                                   (a.offsets.empty() ? 0 : a.offsets.back());
+    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
+    a.cell_type.push_back(static_cast<std::uint8_t>(cell_size == 1 ? kVertex : kPolyLine));
+    a.element_id.push_back(e.id);
   }
 
-  // Cell data: element id and type, and every quantity any element reports (NaN where an
-  // element does not report it).
-  std::vector<std::string> report_names;
-  std::map<std::string, std::size_t> column;
-  std::vector<std::vector<double>> table;  // table[c][e]: quantity c of element e
+  // Cell data: every quantity any element reports (NaN where an element does not report
+  // it). Elements of a kind report the same names in the same order: a name is looked for
+  // where the previous element had it first.
   const std::size_t n_elements = model.elements().size();
-  for (std::size_t e = 0; e < n_elements; ++e)
+  std::vector<std::string>& report_names = a.report_names;
+  std::vector<std::vector<double>>& table = a.table;  // table[c][e]: quantity c of element e
+  for (std::size_t e = 0; e < n_elements; ++e) {
+    std::size_t guess = 0;
     for (const auto& [name, value] : model.elements()[e].element->report()) {
-      const auto [it, added] = column.emplace(name, report_names.size());
-      if (added) {
+      std::size_t c =
+          guess < report_names.size() && report_names[guess] == name
+              ? guess
+              : static_cast<std::size_t>(std::find(report_names.begin(), report_names.end(), name) -
+                                         report_names.begin());
+      if (c == report_names.size()) {
         report_names.push_back(name);
-        table.emplace_back(n_elements, std::nan(""));
+        if (table.size() < report_names.size()) table.emplace_back();
+        table[c].assign(n_elements, std::nan(""));
       }
-      table[it->second][e] = value;
+      table[c][e] = value;
+      guess = c + 1;
     }
+  }
 
+  char digits[24];
   const std::string file = name_ + "_" + [&] {
-    std::ostringstream os;
-    os << std::setw(6) << std::setfill('0') << index;
-    return os.str();
+    const char* end = std::to_chars(digits, digits + sizeof digits, index).ptr;
+    const std::string text(digits, static_cast<std::size_t>(end - digits));
+    return std::string(text.size() < 6 ? 6 - text.size() : 0, '0') + text;
   }() + ".vtu";
   const std::filesystem::path path = folder_ / file;
   {
     // Binary (appended raw) arrays: no number formatting, a third of the ASCII size.
     // The field data (a few globals) and the element type strings stay ASCII.
-    Text os;
-    os.s.reserve(4096);
-    AppendedData data(appended_);
-    os << "<?xml version=\"1.0\"?>\n"
-       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
-       << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
-       << "\" header_type=\"UInt64\">\n"
-       << "  <UnstructuredGrid>\n    <FieldData>\n";
+    Text head;
+    head.s.reserve(1024);
+    head << "<?xml version=\"1.0\"?>\n"
+         << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
+         << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
+         << "\" header_type=\"UInt64\">\n"
+         << "  <UnstructuredGrid>\n    <FieldData>\n";
     for (const auto& [name, value] : globals)
-      os << "      <DataArray type=\"Float64\" Name=\"" << xml_escaped(name)
-         << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(value) << "</DataArray>\n";
-    os << "    </FieldData>\n"
-       << "    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << cells.size()
-       << "\">\n"
+      head << "      <DataArray type=\"Float64\" Name=\"" << xml_escaped(name)
+           << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(value) << "</DataArray>\n";
+    head << "    </FieldData>\n";
+
+    AppendedData data(appended_);
+    // The rest of the header depends only on the arrays' names and sizes and the element
+    // types: the same from file to file until the mesh changes (subdivision).
+    const std::size_t points = a.node_id.size();
+    const bool same_layout = !layout_.text.empty() && layout_.points == points &&
+                             layout_.velocities == (state.velocities != nullptr) &&
+                             layout_.accelerations == (state.accelerations != nullptr) &&
+                             layout_.report_names == report_names &&
+                             layout_.connectivity == a.connectivity.size() &&
+                             layout_.types.size() == n_elements && [&] {
+                               for (std::size_t e = 0; e < n_elements; ++e)
+                                 if (layout_.types[e] != model.elements()[e].type) return false;
+                               return true;
+                             }();
+    Text os;
+    if (!same_layout) os.s.reserve(4096);
+    const auto array = [&](const char* type, const std::string& name, int components,
+                           std::size_t offset) {
+      if (!same_layout) write_array(os, type, name, components, offset);
+    };
+    os << "    <Piece NumberOfPoints=\"" << points << "\" NumberOfCells=\"" << n_elements << "\">\n"
        << "      <PointData Vectors=\"displacement\">\n";
-    write_vectors(os, data, "displacement", points, &DrawnPoint::displacement);
-    write_vectors(os, data, "rotation", points, &DrawnPoint::rotation);
-    if (state.velocities) write_vectors(os, data, "velocity", points, &DrawnPoint::velocity);
-    if (state.accelerations)
-      write_vectors(os, data, "acceleration", points, &DrawnPoint::acceleration);
-    {
-      std::vector<std::int64_t> ids;
-      ids.reserve(points.size());
-      for (const DrawnPoint& p : points) ids.push_back(p.node_id);
-      write_array(os, "Int64", "node_id", 1, data.add(ids));
-    }
+    array("Float64", "displacement", 3, data.add(a.displacement));
+    array("Float64", "rotation", 3, data.add(a.rotation));
+    if (state.velocities) array("Float64", "velocity", 3, data.add(a.velocity));
+    if (state.accelerations) array("Float64", "acceleration", 3, data.add(a.acceleration));
+    array("Int64", "node_id", 1, data.add(a.node_id));
     os << "      </PointData>\n      <CellData>\n";
-    {
-      std::vector<std::int64_t> ids;
-      ids.reserve(model.elements().size());
-      for (const ModelElement& e : model.elements()) ids.push_back(e.id);
-      write_array(os, "Int64", "element_id", 1, data.add(ids));
+    array("Int64", "element_id", 1, data.add(a.element_id));
+    if (!same_layout) {
+      std::vector<std::string> types;
+      for (const ModelElement& e : model.elements()) types.push_back(e.type);
+      write_strings(os, "        ", "element_type", types);
+      layout_.types = std::move(types);
     }
-    std::vector<std::string> types;
-    for (const ModelElement& e : model.elements()) types.push_back(e.type);
-    write_strings(os, "        ", "element_type", types);
     for (std::size_t c = 0; c < report_names.size(); ++c)
-      write_array(os, "Float64", report_names[c], 1, data.add(table[c]));
+      array("Float64", report_names[c], 1, data.add(table[c]));
     os << "      </CellData>\n      <Points>\n";
-    write_vectors(os, data, "", points, &DrawnPoint::position);
+    array("Float64", "", 3, data.add(a.position));
     os << "      </Points>\n      <Cells>\n";
-    {
-      std::vector<std::int64_t> connectivity, offsets;
-      std::vector<std::uint8_t> types_code;
-      std::int64_t offset = 0;
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        for (long p : cells[c]) connectivity.push_back(p);
-        offsets.push_back(offset += static_cast<std::int64_t>(cells[c].size()));
-        types_code.push_back(static_cast<std::uint8_t>(cell_types[c]));
-      }
-      write_array(os, "Int64", "connectivity", 1, data.add(connectivity));
-      write_array(os, "Int64", "offsets", 1, data.add(offsets));
-      write_array(os, "UInt8", "types", 1, data.add(types_code));
-    }
+    array("Int64", "connectivity", 1, data.add(a.connectivity));
+    array("Int64", "offsets", 1, data.add(a.offsets));
+    array("UInt8", "types", 1, data.add(a.cell_type));
     os << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
        << "  <AppendedData encoding=\"raw\">\n   _";
+    if (!same_layout) {
+      layout_.text = std::move(os.s);
+      layout_.points = points;
+      layout_.velocities = state.velocities != nullptr;
+      layout_.accelerations = state.accelerations != nullptr;
+      layout_.report_names = report_names;
+      layout_.connectivity = a.connectivity.size();
+    }
     OutputFile out(path, OutputFile::Mode::truncate);
-    out.write({os.s, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
+    out.write({head.s, layout_.text, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
   }
   // The new entry goes over the closing tags, which follow it again: the collection is a
   // complete file after every state.

@@ -13,6 +13,7 @@
 #include <chord/core/model.hpp>
 #include <chord/core/run_record.hpp>
 #include <chord/element.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -53,8 +54,29 @@ class VtkSeries {
   std::string name_;
   std::filesystem::path collection_;
   int segments_;
-  std::string relative_folder_;    ///< folder_ relative to the collection's folder
-  std::string appended_;           ///< a file's binary arrays (kept: no reallocation a file)
+  std::string relative_folder_;  ///< folder_ relative to the collection's folder
+  std::string appended_;         ///< a file's binary arrays (kept: no reallocation a file)
+  /// A state's arrays (kept between files: no allocation once grown).
+  struct Arrays {
+    std::vector<double> position, displacement, rotation, velocity, acceleration;
+    std::vector<std::int64_t> node_id, element_id, connectivity, offsets;
+    std::vector<std::uint8_t> cell_type;
+    std::vector<std::string> report_names;
+    std::vector<std::vector<double>> table;  ///< table[c][e]: quantity c of element e
+    void clear() {
+      for (auto* v : {&position, &displacement, &rotation, &velocity, &acceleration}) v->clear();
+      for (auto* v : {&node_id, &element_id, &connectivity, &offsets}) v->clear();
+      cell_type.clear();
+      report_names.clear();
+    }
+  } arrays_;
+  /// The header after the field data, as the last file wrote it, and what it depends on.
+  struct Layout {
+    std::string text;
+    std::size_t points = 0, connectivity = 0;
+    bool velocities = false, accelerations = false;
+    std::vector<std::string> report_names, types;
+  } layout_;
   std::ofstream collection_file_;  ///< kept open; entries overwrite the closing tags
   std::streampos closing_at_ = 0;
   int files_ = 0;

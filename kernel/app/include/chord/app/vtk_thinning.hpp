@@ -3,15 +3,16 @@
 /// Which committed steps go to the ParaView series (issue 23). Creating a file costs about
 /// 15–40 µs of CPU on a small machine whatever its size, and drawing a state (deflected
 /// shapes, every element's report) more than a step of a small model: a series of every
-/// step can cost more than the analysis. By default it is thinned:
+/// step can cost more than the analysis, and on runs of 10–20 ms (most of them start-up)
+/// 50 files are already a fifth of it. By default it is thinned:
 ///
 /// - a run of known length (every phase or stage gives its steps): every `every`-th step
 ///   (history.csv's), by a multiple of it so that about kMaxVtkStates files are written;
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
-///   logarithm of the run's length (about 100 files for 600 steps, 140 for 1500) and the
-///   decision needs no knowledge of the end;
+///   logarithm of the run's length (about 80 files for 600 steps, 100 for 1500, 140 for
+///   10⁴) and the decision needs no knowledge of the end;
 /// - either way, also the steps where something happened (HistoryRow::notable: an element
 ///   event such as a plastic hinge, a subdivision), the steps after which a static run's load
 ///   factor turns (limit points, load reversals), and the last committed step of every phase
@@ -22,9 +23,9 @@
 namespace chord {
 
 /// Known length: about this many states.
-inline constexpr long kMaxVtkStates = 100;
+inline constexpr long kMaxVtkStates = 50;
 /// Unknown length: states written at each spacing before it doubles.
-inline constexpr long kStatesPerSpacing = 25;
+inline constexpr long kStatesPerSpacing = 15;
 
 class VtkThinning {
  public:
