@@ -7,11 +7,20 @@ namespace chord {
 
 CurveThinner::CurveThinner(long rows, long points)
     : per_bucket_(std::max(1L, (4 * std::max(rows, 1L) + points - 1) / std::max(points, 4L))) {
-  buckets_.resize(static_cast<std::size_t>(std::max(rows, 1L) / per_bucket_ + 1));
+  // Buckets of one row keep every point: then the points themselves are kept (16 bytes a
+  // row, not a bucket of 96: a picture of a short run costs no page of memory more).
+  if (per_bucket_ == 1)
+    all_.reserve(static_cast<std::size_t>(std::max(rows, 1L)));
+  else
+    buckets_.resize(static_cast<std::size_t>(std::max(rows, 1L) / per_bucket_ + 1));
 }
 
 void CurveThinner::add(long row, double x, double y) {
   if (!std::isfinite(x) || !std::isfinite(y) || row < 0) return;
+  if (per_bucket_ == 1) {
+    all_.emplace_back(x, y);
+    return;
+  }
   const Kept k{row, x, y};
   if (first_.row < 0) first_ = k;
   last_ = k;
@@ -25,6 +34,7 @@ void CurveThinner::add(long row, double x, double y) {
 }
 
 std::vector<std::pair<double, double>> CurveThinner::points() const {
+  if (per_bucket_ == 1) return all_;
   // Buckets hold consecutive rows in order: sorting the (at most 4) kept points of each one
   // sorts them all; first_ comes before and last_ after every bucket.
   std::vector<std::pair<double, double>> out;

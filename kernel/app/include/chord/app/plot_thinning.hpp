@@ -37,6 +37,7 @@ class CurveThinner {
   long per_bucket_;
   Kept first_, last_;
   std::vector<Bucket> buckets_;
+  std::vector<std::pair<double, double>> all_;  ///< every point, when none is thinned out
 };
 
 }  // namespace chord
