@@ -4,14 +4,15 @@
 /// 15–40 µs of CPU on a small machine whatever its size, and drawing a state (deflected
 /// shapes, every element's report) more than a step of a small model: a series of every
 /// step can cost more than the analysis, and on runs of 10–20 ms (most of them start-up)
-/// 50 files are already a fifth of it. By default it is thinned:
+/// 50 files are already a fifth of it (measured: tools/bench/output_overhead.py). By
+/// default it is thinned:
 ///
 /// - a run of known length (every phase or stage gives its steps): every `every`-th step
 ///   (history.csv's), by a multiple of it so that about kMaxVtkStates files are written;
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
-///   logarithm of the run's length (about 80 files for 600 steps, 100 for 1500, 140 for
+///   logarithm of the run's length (about 40 files for 100 steps, 70 for 600, 110 for
 ///   10⁴) and the decision needs no knowledge of the end;
 /// - either way, also the steps where something happened (HistoryRow::notable: an element
 ///   event such as a plastic hinge, a subdivision), the steps after which a static run's load
@@ -23,9 +24,9 @@
 namespace chord {
 
 /// Known length: about this many states.
-inline constexpr long kMaxVtkStates = 50;
+inline constexpr long kMaxVtkStates = 40;
 /// Unknown length: states written at each spacing before it doubles.
-inline constexpr long kStatesPerSpacing = 15;
+inline constexpr long kStatesPerSpacing = 12;
 
 class VtkThinning {
  public:
