@@ -24,36 +24,36 @@ TEST(VtkThinning, ExactlyEveryIsAFixedStrideWithoutExtras) {
   EXPECT_EQ(states(VtkThinning::exactly_every(1), 87), 88);
 }
 
-TEST(VtkThinning, KnownLengthWritesAboutFortyStatesOnHistoryRows) {
+TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
   const VtkThinning t = VtkThinning::thinned(1, 1000, false);
   EXPECT_TRUE(t.keeps_notable());
-  // Every 25th and the initial state.
-  EXPECT_EQ(states(t, 1000), 41);
+  // Every 34th and the initial state.
+  EXPECT_EQ(states(t, 1000), 30);
   // Short runs: every step; 60 steps: every 2nd.
-  EXPECT_EQ(states(VtkThinning::thinned(1, 40, true), 40), 41);
+  EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 31);
   EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 31);
-  // With history.csv every 3rd step, only its rows: every 27th of 1000 (a multiple of 3).
+  // With history.csv every 3rd step, only its rows: every 36th of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
     if (every3.due(s)) {
-      EXPECT_EQ(s % 27, 0) << s;
+      EXPECT_EQ(s % 36, 0) << s;
     }
 }
 
 TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   const VtkThinning t = VtkThinning::thinned(1, 0, true);
-  // Every step for the first 12, then every 2nd to step 36, every 4th to 84, ...
-  for (long s = 0; s < 12; ++s) EXPECT_TRUE(t.due(s)) << s;
-  EXPECT_FALSE(t.due(13));
-  EXPECT_TRUE(t.due(14));
-  EXPECT_TRUE(t.due(34));
-  EXPECT_FALSE(t.due(38));
-  EXPECT_TRUE(t.due(40));
-  EXPECT_FALSE(t.due(42));
-  // The series grows with the logarithm of the length: 12 states a doubling.
-  EXPECT_EQ(states(t, 11), 12);
-  EXPECT_NEAR(static_cast<double>(states(t, 600)), 12.0 * 5.7, 8.0);
-  EXPECT_LT(states(t, 100000), 200);
+  // Every step for the first 10, then every 2nd to step 30, every 4th to 70, ...
+  for (long s = 0; s < 10; ++s) EXPECT_TRUE(t.due(s)) << s;
+  EXPECT_FALSE(t.due(11));
+  EXPECT_TRUE(t.due(12));
+  EXPECT_TRUE(t.due(28));
+  EXPECT_FALSE(t.due(30));
+  EXPECT_TRUE(t.due(32));
+  EXPECT_FALSE(t.due(34));
+  // The series grows with the logarithm of the length: 10 states a doubling.
+  EXPECT_EQ(states(t, 9), 10);
+  EXPECT_NEAR(static_cast<double>(states(t, 600)), 10.0 * 5.9, 7.0);
+  EXPECT_LT(states(t, 100000), 170);
   // Steps are history rows: multiples of output.every.
   const VtkThinning every5 = VtkThinning::thinned(5, 0, true);
   for (long s = 1; s <= 5000; ++s)

@@ -18,7 +18,7 @@ and its ratio are printed too (stderr and the table). Prints a Markdown table an
 above --limit (default 1.2).
 
     tools/bench/output_overhead.py [--chord build/bin/chord] [--runs 5] [--short-runs 21]
-        [--only SUBSTRING] [--no-genframe] [--extra "plot_formats: [svg, png]"]
+        [--only SUBSTRING] [--below SECONDS] [--no-genframe] [--extra "plot_formats: [svg, png]"]
 
 --extra adds output keys to the default run (e.g. the PNG plots), to measure them too.
 """
@@ -68,6 +68,8 @@ def main():
     p.add_argument("--short-runs", type=int, default=21)
     p.add_argument("--only", default="")
     p.add_argument("--limit", type=float, default=1.2)
+    p.add_argument("--below", type=float, default=0.0,
+                   help="only the runs whose first run with outputs off takes less CPU (s)")
     p.add_argument("--no-genframe", action="store_true")
     p.add_argument("--extra", action="append", default=[], help="output key for the default run")
     a = p.parse_args()
@@ -110,6 +112,8 @@ def main():
             cpus[label].append(cpu)
 
         once("off", off)
+        if a.below > 0 and cpus["off"][0] >= a.below:
+            continue
         runs = a.short_runs if cpus["off"][0] < 0.1 else a.runs
         for i in range(runs):
             for label, run in (("on", on), ("off", off)) if i % 2 == 0 else (("off", off), ("on", on)):

@@ -107,9 +107,12 @@ const ParamSchema& output_schema() {
                "ParaView files: steps.pvd (eigen: modes.pvd) in the results folder, one "
                "vtk/*.vtu per written state with displacements and element forces");
     s.optional_no_default("vtk_every", ParamType::integer,
-                          "write every n-th converged step to the ParaView files (default: "
-                          "'every', thinned by a multiple of it to at most about 100 "
-                          "files when the number of steps is known)")
+                          "write exactly every n-th converged step to the ParaView files (1: "
+                          "every step). Default: 'every', thinned by a multiple of it to "
+                          "about 30 files when the number of steps is known, as the run goes "
+                          "when not (the spacing doubles every 10 files); the steps with an "
+                          "element event or a subdivision, after a load factor turn, and the "
+                          "last of each phase are kept")
         .range(1, max_steps);
     s.optional("vtk_segments", ParamType::integer, "8",
                "segments of the polyline drawing each beam along its deflected shape")

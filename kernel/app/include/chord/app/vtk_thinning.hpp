@@ -12,7 +12,7 @@
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
-///   logarithm of the run's length (about 40 files for 100 steps, 70 for 600, 110 for
+///   logarithm of the run's length (about 35 files for 100 steps, 60 for 600, 100 for
 ///   10⁴) and the decision needs no knowledge of the end;
 /// - either way, also the steps where something happened (HistoryRow::notable: an element
 ///   event such as a plastic hinge, a subdivision), the steps after which a static run's load
@@ -24,9 +24,9 @@
 namespace chord {
 
 /// Known length: about this many states.
-inline constexpr long kMaxVtkStates = 40;
+inline constexpr long kMaxVtkStates = 30;
 /// Unknown length: states written at each spacing before it doubles.
-inline constexpr long kStatesPerSpacing = 12;
+inline constexpr long kStatesPerSpacing = 10;
 
 class VtkThinning {
  public:
