@@ -32,6 +32,12 @@ TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
   // Short runs: every step; 60 steps: every 2nd.
   EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 31);
   EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 31);
+  // Step reductions add steps past the planned 25 (all written): then every 2nd.
+  const VtkThinning reduced = VtkThinning::thinned(1, 25, true);
+  EXPECT_TRUE(reduced.due(25));
+  EXPECT_FALSE(reduced.due(27));
+  EXPECT_TRUE(reduced.due(28));
+  EXPECT_EQ(states(reduced, 49), 26 + 10 + 1);  // 0-25, 26-44 by 2, 48
   // With history.csv every 3rd step, only its rows: every 36th of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)

@@ -15,12 +15,16 @@ VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
   every = std::max(1L, every);
   t.keep_notable_ = true;
   t.load_turns_ = load_turns;
+  t.doubling_ = true;
   if (planned > 0) {
     const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
     t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
+    // Step reductions add steps (history rows) to the planned ones: past the planned length
+    // the spacing doubles as for a run of unknown length.
+    t.first_level_end_ = planned + 1;
   } else {
     t.stride_ = every;
-    t.doubling_ = true;
+    t.first_level_end_ = kStatesPerSpacing * every;
   }
   return t;
 }
@@ -29,9 +33,10 @@ bool VtkThinning::due(long step) const {
   if (step <= 0) return true;
   long spacing = stride_;
   if (doubling_) {
-    // Spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·stride): about K
-    // states each; a function of the step alone (a resumed run continues the same series).
-    long level_end = kStatesPerSpacing * spacing;
+    // Unknown length: spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·
+    // stride), about K states each (known length: the first level is the planned steps); a
+    // function of the step alone (a resumed run continues the same series).
+    long level_end = first_level_end_;
     while (step >= level_end && spacing < (1L << 40)) {
       spacing *= 2;
       level_end += kStatesPerSpacing * spacing;

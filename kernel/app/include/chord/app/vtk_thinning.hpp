@@ -8,7 +8,8 @@
 /// default it is thinned:
 ///
 /// - a run of known length (every phase or stage gives its steps): every `every`-th step
-///   (history.csv's), by a multiple of it so that about kMaxVtkStates files are written;
+///   (history.csv's), by a multiple of it so that about kMaxVtkStates files are written
+///   (past the planned steps — step reductions add steps — the spacing doubles as below);
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
@@ -44,7 +45,8 @@ class VtkThinning {
 
  private:
   long stride_ = 1;        ///< the fixed spacing, or the first of the doubling ones
-  bool doubling_ = false;  ///< unknown length: the spacing doubles
+  bool doubling_ = false;  ///< the spacing doubles after first_level_end_
+  long first_level_end_ = 0;
   bool keep_notable_ = false;
   bool load_turns_ = false;
 };
