@@ -29,6 +29,21 @@ std::string run_config(const std::string& config, const std::string& name) {
   return out;
 }
 
+/// A run file of `quartic` elements as `type` (quartic_hinge, quartic_spread) elements that
+/// never yield: its section `bar` and material `{type: elastic, E: 720, nu: 0.3}` (Lee's).
+std::string as_elastic(std::string text, const std::string& type) {
+  for (std::size_t at = 0; (at = text.find("type: quartic,", at)) != std::string::npos;
+       at += type.size())
+    text.replace(at, 14, "type: " + type + ",");
+  if (type == "quartic_hinge")
+    for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
+      text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
+  else if (type == "quartic_spread")
+    text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
+                 "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+  return text;
+}
+
 TEST(GeometricRefinement, LeesFrameFromOneElementPerMemberReachesTheConvergedLimitLoad) {
   // 1.8557: 8 and 16 elements per member give 1.85566 (docs/geometric-refinement.md); one
   // element per member 1.8952 (+2.1 %). Acceptance: within 0.1 %.
@@ -113,15 +128,7 @@ TEST(GeometricRefinement, TheHingeAndSpreadElementsRefineAsTheQuarticWhileElasti
   // splits and limit load as configs/geometric/lee_frame_adaptive.yaml's quartics.
   const std::string quartic = read_text(source_path("configs/geometric/lee_frame_adaptive.yaml"));
   for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
-    std::string text = quartic;
-    for (std::size_t at; (at = text.find("type: quartic,")) != std::string::npos;)
-      text.replace(at, 14, "type: " + type + ",");
-    if (type == "quartic_hinge")
-      for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
-        text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
-    else
-      text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
-                   "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+    const std::string text = as_elastic(quartic, type);
     const std::string out = output_path("geo_lee_" + type);
     const RunResult r = run_chord("run '" + write_file("geo_lee_" + type + ".yaml", text) +
                                   "' --out '" + out + "' --quiet");
@@ -153,16 +160,7 @@ TEST(GeometricRefinement, TheThreeDimensionalHingeAndSpreadElementsRefineAsTheQu
   std::string histories[3];
   int k = 0;
   for (const std::string type : {"quartic", "quartic_hinge", "quartic_spread"}) {
-    std::string text = quartic;
-    if (type != "quartic")
-      for (std::size_t at; (at = text.find("type: quartic,")) != std::string::npos;)
-        text.replace(at, 14, "type: " + type + ",");
-    if (type == "quartic_hinge")
-      for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
-        text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
-    if (type == "quartic_spread")
-      text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
-                   "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+    const std::string text = as_elastic(quartic, type);
     const std::string out = output_path("geo_lee_3d_" + type);
     const RunResult r = run_chord("run '" + write_file("geo_lee_3d_" + type + ".yaml", text) +
                                   "' --out '" + out + "' --quiet");
@@ -460,15 +458,7 @@ TEST(GeometricRefinement, LeesFrameWithTheLimitLoadGoalEndsWithFewerElementsThan
   // quartic_hinge and quartic_spread elements that never yield refine the same way.
   const std::string quartic = read_text(source_path("configs/geometric/lee_frame_goal.yaml"));
   for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
-    std::string text = quartic;
-    for (std::size_t at; (at = text.find("type: quartic,")) != std::string::npos;)
-      text.replace(at, 14, "type: " + type + ",");
-    if (type == "quartic_hinge")
-      for (std::size_t at = 0; (at = text.find("section: bar,", at)) != std::string::npos; at += 30)
-        text.replace(at, 13, "section: bar, yield_stress: 1.0e9,");
-    else
-      text.replace(text.find("{type: elastic, E: 720, nu: 0.3}"), 32,
-                   "{type: bilinear, E: 720, fy: 1.0e9, hardening: 0.001, nu: 0.3}");
+    const std::string text = as_elastic(quartic, type);
     const std::string run = output_path("geo_lee_goal_" + type);
     const RunResult r = run_chord("run '" + write_file("geo_lee_goal_" + type + ".yaml", text) +
                                   "' --out '" + run + "' --quiet");
