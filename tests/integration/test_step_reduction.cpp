@@ -2,13 +2,13 @@
 // down to three levels; after n_R good sub-steps the solution returns to the level above. Read
 // back from history.csv (level, time and load factor of every converged step) and progress.log.
 
-#include "run_chord.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 #include <sstream>
+
+#include "run_chord.hpp"
 
 using namespace chord_test;
 
@@ -16,10 +16,11 @@ namespace {
 
 /// The levels of the converged steps in progress.log, and the level each reduction announced.
 struct LogLevels {
-  std::vector<int> converged;      // "step N  phase P  level L ..." lines, in order
-  std::vector<int> reduced_to;     // "step reduced to level L"
-  std::vector<int> next_after_reduction;  // level of the first converged step after each run of reductions
-  int terminated = 0;              // "step terminated at level L" lines
+  std::vector<int> converged;   // "step N  phase P  level L ..." lines, in order
+  std::vector<int> reduced_to;  // "step reduced to level L"
+  std::vector<int>
+      next_after_reduction;  // level of the first converged step after each run of reductions
+  int terminated = 0;        // "step terminated at level L" lines
 };
 
 LogLevels parse_log(const std::string& text) {
@@ -54,7 +55,8 @@ TEST(StepReduction, FailedStepsDeepenToLevelThreeAndReturnToLevelZero) {
   // a large increment (p = 4 per step) and only 3 full-Newton iterations: the first steps, where
   // the frame is most nonlinear, fail down to level 3; as the members straighten the response
   // stiffens, the sub-steps converge and the levels climb back to 0.
-  const std::string config = write_file("step_reduction_diamond.yaml", R"(title: diamond frame, forced step reduction
+  const std::string config =
+      write_file("step_reduction_diamond.yaml", R"(title: diamond frame, forced step reduction
 dimension: 2
 sections:
   bar: {type: elastic, E: 2.1e11, A: 1.0e-3, I: 8.3333333333333e-8}
@@ -96,14 +98,16 @@ output:
   // Every level 1, 2 and 3 is reached, never a fourth (thesis 7.3.1.2: three levels).
   std::set<int> levels;
   for (const double l : level) levels.insert(static_cast<int>(l));
-  EXPECT_TRUE(levels.count(1) && levels.count(2) && levels.count(3)) << "levels reached: " << levels.size();
+  EXPECT_TRUE(levels.count(1) && levels.count(2) && levels.count(3))
+      << "levels reached: " << levels.size();
   EXPECT_LE(*levels.rbegin(), 3);
   // ... and the solution comes back to level 0 after the deepest level.
   std::size_t last_level3 = 0;
   for (std::size_t i = 0; i < level.size(); ++i)
     if (level[i] == 3.0) last_level3 = i;
   bool back_to_zero = false;
-  for (std::size_t i = last_level3; i < level.size(); ++i) back_to_zero = back_to_zero || level[i] == 0.0;
+  for (std::size_t i = last_level3; i < level.size(); ++i)
+    back_to_zero = back_to_zero || level[i] == 0.0;
   EXPECT_TRUE(back_to_zero) << "no level-0 step after the last level-3 step";
   EXPECT_EQ(level.back(), 0.0);
 
@@ -116,7 +120,8 @@ output:
     // A level-k step starts where a level-k step of the level above's subdivision starts:
     // the return to a level happens only after n_R good sub-steps completed its step.
     const double position = t / scale;
-    EXPECT_NEAR(position, std::round(position), 1e-6) << "row " << i << " at level " << level[i] << " starts at " << t;
+    EXPECT_NEAR(position, std::round(position), 1e-6)
+        << "row " << i << " at level " << level[i] << " starts at " << t;
     EXPECT_NEAR(time[i] - t, scale, 1e-9);
     lambda = lf[i];
     t = time[i];
@@ -143,7 +148,8 @@ TEST(StepReduction, LoadControlEndsAtTheLimitAfterLevelThreeFails) {
   // phase terminates and automatic control takes over at level 0 (thesis B.3.2.2: load control
   // ends at level 3 at 1.8568).
   const std::string out = output_path("step_reduction_lee");
-  const RunResult r = run_chord("run '" + source_path("configs/lee_frame_5.yaml") + "' --out '" + out + "' --quiet");
+  const RunResult r = run_chord("run '" + source_path("configs/lee_frame_5.yaml") + "' --out '" +
+                                out + "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto h = read_history(out);
   const auto& lf = h.at("load_factor");
@@ -164,15 +170,18 @@ TEST(StepReduction, LoadControlEndsAtTheLimitAfterLevelThreeFails) {
   EXPECT_EQ(phase[last1 + 1], 2.0);
   EXPECT_EQ(level[last1 + 1], 0.0);  // the next phase starts afresh at level 0
   const std::string log = read_text(out + "/progress.log");
-  EXPECT_NE(log.find("phase 1 (load control) terminated at reduction level 3"), std::string::npos) << log;
-  EXPECT_NE(log.find("phase 1 (load control) cut short: the next phase starts"), std::string::npos)
+  EXPECT_NE(log.find("phase 1 (load control) terminated at reduction level 3"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("phase 1 (load control) ended early: the next phase starts"),
+            std::string::npos)
       << log;
   // The run goes on and completes, but summary.json says a phase was cut short (not "all
   // phases completed") and which one, with its message.
   const std::string summary = read_text(out + "/summary.json");
   EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"message\": \"last phase completed; 1 of 2 phases cut short, first: "
-                         "phase 1 (load control) terminated at reduction level 3"),
+  EXPECT_NE(summary.find("\"message\": \"all phases run; 1 of 2 ended early and handed over to "
+                         "the next (thesis 7.3.1.2), the first: phase 1 (load control) "
+                         "terminated at reduction level 3"),
             std::string::npos)
       << summary;
   EXPECT_NE(summary.find("\"phases_cut_short\": [\"phase 1 (load control) terminated at "

@@ -281,7 +281,8 @@ void ProportionalLoading::level0_done(const StepResult& last, int level) {
 void hand_over(const Phase& phase, RunSummary& summary, AnalysisObserver& observer) {
   summary.phases_cut_short.push_back(summary.message.empty() ? phase.label + " could not begin"
                                                              : summary.message);
-  observer.log(phase.label + " cut short: the next phase starts from its last equilibrium "
+  observer.log(phase.label +
+               " ended early: the next phase starts from its last equilibrium "
                "(thesis 7.3.1.2)");
   summary.message.clear();
 }
@@ -359,9 +360,10 @@ void run_static_analysis(Model& model, const AnalysisSettings& settings, Analysi
     summary.status = "completed";
     const std::size_t cut = summary.phases_cut_short.size();
     summary.message = cut == 0 ? "all phases completed"
-                               : "last phase completed; " + std::to_string(cut) + " of " +
+                               : "all phases run; " + std::to_string(cut) + " of " +
                                      std::to_string(settings.phases.size()) +
-                                     " phases cut short, first: " +
+                                     " ended early and handed over to the next (thesis "
+                                     "7.3.1.2), the first: " +
                                      summary.phases_cut_short.front();
   }
 }
