@@ -481,6 +481,18 @@ int count_negative_eigenvalues(const double* lu, int d, int first) {
   return static_cast<int>((eig.eigenvalues().real().array() < 0.0).count());
 }
 
+/// f.template operator()<D>(args...) with D = d for the usual freedoms a node (3 in 2D, 6 in
+/// 3D: the per-node loops unroll), D = 0 (the size at run time) otherwise.
+template <class F, class... Args>
+void for_node_freedoms(int d, const F& f, Args&&... args) {
+  if (d == 3)
+    f.template operator()<3>(std::forward<Args>(args)...);
+  else if (d == 6)
+    f.template operator()<6>(std::forward<Args>(args)...);
+  else
+    f.template operator()<0>(std::forward<Args>(args)...);
+}
+
 }  // namespace
 
 /// One eliminated node. Offsets into the solver's pools:
@@ -853,13 +865,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
     if (narrow) {  // one node at a time, each where it is
       for (int i = 0; i < q; ++i) {
         const int v = ready_[static_cast<std::size_t>(i)];
-        const double pivot_scale = ready_scale_[static_cast<std::size_t>(i)];
-        if (d == 3)
-          eliminate_in_place.template operator()<3>(v, pivot_scale);
-        else if (d == 6)
-          eliminate_in_place.template operator()<6>(v, pivot_scale);
-        else
-          eliminate_in_place.template operator()<0>(v, pivot_scale);
+        for_node_freedoms(d, eliminate_in_place, v, ready_scale_[static_cast<std::size_t>(i)]);
       }
       ready_.clear();
       ready_scale_.clear();
@@ -1058,12 +1064,7 @@ void FrontalSolver::factorize(const ElementMatrix& element_matrix, const std::ve
                                     std::to_string(ke.rows()) + "x" + std::to_string(ke.cols()) +
                                     ", expected " + std::to_string(ne) + "x" + std::to_string(ne));
       }
-      if (d == 3)
-        assemble_element.template operator()<3>(nodes, ke);
-      else if (d == 6)
-        assemble_element.template operator()<6>(nodes, ke);
-      else
-        assemble_element.template operator()<0>(nodes, ke);
+      for_node_freedoms(d, assemble_element, nodes, ke);
       for (const int v : nodes) {
         const auto u = static_cast<std::size_t>(v);
         if (last_step_[u] == static_cast<int>(t) && slot_of_[u] >= 0 && !is_ready_[u]) {
