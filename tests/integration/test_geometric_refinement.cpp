@@ -44,6 +44,24 @@ std::string as_elastic(std::string text, const std::string& type) {
   return text;
 }
 
+/// `config`'s quartics as quartic_hinge and as quartic_spread elements that never yield
+/// (as_elastic): each run reaches the converged limit load, 1.8557 within the 0.1 %,
+/// after `subdivisions` splits, as the quartics do.
+void expect_hinge_and_spread_refine_as_the_quartic(const std::string& config,
+                                                   const std::string& name,
+                                                   const std::string& subdivisions) {
+  const std::string quartic = read_text(source_path(config));
+  for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
+    const std::string out = output_path(name + type);
+    const RunResult r =
+        run_chord("run '" + write_file(name + type + ".yaml", as_elastic(quartic, type)) +
+                  "' --out '" + out + "' --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NEAR(limit_load(read_history(out)), 1.8557, 0.001 * 1.8557) << type;
+    EXPECT_EQ(summary_field(out, "subdivisions"), subdivisions) << type;
+  }
+}
+
 TEST(GeometricRefinement, LeesFrameFromOneElementPerMemberReachesTheConvergedLimitLoad) {
   // 1.8557: 8 and 16 elements per member give 1.85566 (docs/geometric-refinement.md); one
   // element per member 1.8952 (+2.1 %). Acceptance: within 0.1 %.
@@ -126,16 +144,8 @@ output:
 TEST(GeometricRefinement, TheHingeAndSpreadElementsRefineAsTheQuarticWhileElastic) {
   // Lee's frame of quartic_hinge and quartic_spread elements that never yield: the same
   // splits and limit load as configs/geometric/lee_frame_adaptive.yaml's quartics.
-  const std::string quartic = read_text(source_path("configs/geometric/lee_frame_adaptive.yaml"));
-  for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
-    const std::string text = as_elastic(quartic, type);
-    const std::string out = output_path("geo_lee_" + type);
-    const RunResult r = run_chord("run '" + write_file("geo_lee_" + type + ".yaml", text) +
-                                  "' --out '" + out + "' --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NEAR(limit_load(read_history(out)), 1.8557, 0.001 * 1.8557) << type;
-    EXPECT_EQ(summary_field(out, "subdivisions"), "9") << type;
-  }
+  expect_hinge_and_spread_refine_as_the_quartic("configs/geometric/lee_frame_adaptive.yaml",
+                                                "geo_lee_", "9");
 }
 
 TEST(GeometricRefinement, TheThreeDimensionalHingeAndSpreadElementsRefineAsTheQuartic) {
@@ -456,16 +466,8 @@ TEST(GeometricRefinement, LeesFrameWithTheLimitLoadGoalEndsWithFewerElementsThan
   EXPECT_NEAR(h.at("node3.uy").back(), h5.at("node3.uy").back(), 0.01 * 120.0);
   EXPECT_NEAR(h.at("node3.ux").back(), h5.at("node3.ux").back(), 0.01 * 120.0);
   // quartic_hinge and quartic_spread elements that never yield refine the same way.
-  const std::string quartic = read_text(source_path("configs/geometric/lee_frame_goal.yaml"));
-  for (const std::string type : {"quartic_hinge", "quartic_spread"}) {
-    const std::string text = as_elastic(quartic, type);
-    const std::string run = output_path("geo_lee_goal_" + type);
-    const RunResult r = run_chord("run '" + write_file("geo_lee_goal_" + type + ".yaml", text) +
-                                  "' --out '" + run + "' --quiet");
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NEAR(limit_load(read_history(run)), 1.8557, 0.001 * 1.8557) << type;
-    EXPECT_EQ(summary_field(run, "subdivisions"), "2") << type;
-  }
+  expect_hinge_and_spread_refine_as_the_quartic("configs/geometric/lee_frame_goal.yaml",
+                                                "geo_lee_goal_", "2");
 }
 
 TEST(GeometricRefinement, TheLimitLoadGoalOnTheElasticaAndTheArch) {
