@@ -13,9 +13,8 @@ VtkThinning VtkThinning::exactly_every(long stride) {
 VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
   VtkThinning t;
   every = std::max(1L, every);
-  t.keep_notable_ = true;
+  t.thinned_ = true;
   t.load_turns_ = load_turns;
-  t.doubling_ = true;
   if (planned > 0) {
     const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
     t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
@@ -32,7 +31,7 @@ VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
 bool VtkThinning::due(long step) const {
   if (step <= 0) return true;
   long spacing = stride_;
-  if (doubling_) {
+  if (thinned_) {
     // Unknown length: spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·
     // stride), about K states each (known length: the first level is the planned steps); a
     // function of the step alone (a resumed run continues the same series).

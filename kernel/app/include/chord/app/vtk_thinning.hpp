@@ -40,14 +40,14 @@ class VtkThinning {
   /// Whether `step` is due by its spacing (step 0, the initial state, always is).
   bool due(long step) const;
   /// Whether notable steps, load factor turns and segment ends are kept beside due ones.
-  bool keeps_notable() const { return keep_notable_; }
+  bool keeps_notable() const { return thinned_; }
   bool load_turns() const { return load_turns_; }
 
  private:
-  long stride_ = 1;        ///< the fixed spacing, or the first of the doubling ones
-  bool doubling_ = false;  ///< the spacing doubles after first_level_end_
+  long stride_ = 1;  ///< the fixed spacing, or the first of the doubling ones
+  /// The default thinning: the spacing doubles after first_level_end_, notable steps kept.
+  bool thinned_ = false;
   long first_level_end_ = 0;
-  bool keep_notable_ = false;
   bool load_turns_ = false;
 };
 
