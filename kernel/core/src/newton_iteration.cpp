@@ -182,16 +182,26 @@ void NewtonIteration::kinematics_for(const Vector& du, Vector& velocity,
   integrator_->kinematics(du, velocity, acceleration);
 }
 
+Vector NewtonIteration::nominal_load(const StructureState& state,
+                                     const ForceFamilies& forces) const {
+  // Eq. 7.4's nominal load vector: the nodal nominal loads plus the member loads' rate
+  // ∂f/∂λ at the evaluated state, at free freedoms (zero at fixed ones).
+  const Eigen::Index n = model_.num_freedoms();
+  Vector p = Vector::Zero(n);
+  for (Eigen::Index g = 0; g < n; ++g)
+    if (!fixed_[static_cast<std::size_t>(g)])
+      p[g] = state.load.nominal_force[g] + forces.load_rate[g];
+  return p;
+}
+
 Vector NewtonIteration::nominal_response(StructureState& state, int& negative_pivots) {
   set_load_scales(state, state.lambda_c);
   assembler_.evaluate(state.Uc, state.Uc, nullptr, true, state.forces);
   factorize(true);
   negative_pivots = solver_->statistics().negative_pivots;
-  for (Eigen::Index g = 0; g < rhs_.rows(); ++g)
-    rhs_(g, 0) = fixed_[static_cast<std::size_t>(g)]
-                     ? state.load.nominal_displacement[g]
-                     : state.load.nominal_force[g] + state.forces.load_rate[g];
-  Eigen::MatrixXd column = rhs_.col(0);
+  Eigen::MatrixXd column = nominal_load(state, state.forces);
+  for (Eigen::Index g = 0; g < column.rows(); ++g)
+    if (fixed_[static_cast<std::size_t>(g)]) column(g, 0) = state.load.nominal_displacement[g];
   solve(column);
   assembler_.revert();
   return column.col(0);
@@ -209,11 +219,7 @@ Vector NewtonIteration::limit_mode(StructureState& state, int& negative_pivots) 
     return {};
   }
   negative_pivots = solver_->statistics().negative_pivots;
-  const Eigen::Index n = model_.num_freedoms();
-  Vector p = Vector::Zero(n);
-  for (Eigen::Index g = 0; g < n; ++g)
-    if (!fixed_[static_cast<std::size_t>(g)])
-      p[g] = state.load.nominal_force[g] + mode_forces_.load_rate[g];
+  const Vector p = nominal_load(state, mode_forces_);
   // Inverse iteration: the factors' eigenvector of smallest |eigenvalue| (fixed freedoms
   // carry zero right-hand sides, so the iterates stay zero there).
   constexpr int kInverseIterations = 6;

@@ -108,6 +108,8 @@ class NewtonIteration {
   /// Member-load scales at load factor λ of `state` (base + λ·nominal), given to the
   /// assembler; nothing when the model has no member loads.
   void set_load_scales(const StructureState& state, double lambda);
+  /// Nominal loads plus the member-load rate of `forces` at free freedoms (0 at fixed ones).
+  Vector nominal_load(const StructureState& state, const ForceFamilies& forces) const;
 
   Model& model_;
   SolutionSettings settings_;
