@@ -216,19 +216,35 @@ std::string shared_section_key(const char* dim, const chord::ParamSet& params) {
          std::to_string(params.integer("monitoring_points")) + "/" + params.string("section");
 }
 
-std::vector<chord::cubic::PotentialCubic> spread_pattern(const chord::ParamSet& params) {
+/// The subdivision pattern of a member and the smallest cell toward a yield front, as a
+/// fraction of the member's length (0: no splitting; spread_pattern.hpp).
+struct SpreadPattern {
+  std::vector<chord::cubic::PotentialCubic> cells;
+  double front_fraction = 0.0;
+};
+
+SpreadPattern spread_pattern(const chord::ParamSet& params) {
   const std::vector<double> ratios = params.reals("subdivision_pattern");
   if (ratios.empty() || ratios.size() > 1000)
     params.fail("subdivision_pattern", "give between 1 and 1000 length ratios");
   for (double v : ratios)
     if (!(v > 0.0) || !std::isfinite(v))
       params.fail("subdivision_pattern", "the length ratios must be > 0");
-  return chord::cubic::potential_cubics(ratios);
+  SpreadPattern out{chord::cubic::potential_cubics(ratios), 0.0};
+  if (params.boolean("split_yield_front")) {
+    double total = 0.0;
+    for (double v : ratios) total += v;
+    const double cell = params.has("yield_front_cell")
+                            ? params.real("yield_front_cell")
+                            : *std::min_element(ratios.begin(), ratios.end());
+    out.front_fraction = cell / total;
+  }
+  return out;
 }
 
 std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
                                                const chord::ParamSet& params) {
-  const auto cells = spread_pattern(params);
+  const SpreadPattern pattern = spread_pattern(params);
   const chord::beam::Chord3d chord = chord::beam::chord_3d(ctx, params);
   const double L = chord.initial_length();
   const auto imperfection = chord::beam::quartic_imperfection_3d(params, L);
@@ -237,8 +253,9 @@ std::unique_ptr<chord::Element> make_spread_3d(const chord::ElementContext& ctx,
                  [&] { return std::shared_ptr<const void>(spread_section_3d(ctx, params)); }));
   return std::make_unique<chord::cubic::SpreadElement3d>(
       ctx.nodes(), chord, chord::beam::Quartic3d(section->elastic, L, imperfection),
-      ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section, cells,
-      params.boolean("subdivide"), chord::beam::geometric_refinement_3d(params, L));
+      ctx.coordinates(ctx.nodes()[0]), chord::beam::orientation_3d(ctx, params), section,
+      pattern.cells, params.boolean("subdivide"), chord::beam::geometric_refinement_3d(params, L),
+      pattern.front_fraction * L);
 }
 
 std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
@@ -248,7 +265,7 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
   if (ctx.nodes().size() != 2) params.fail("", "a quartic_spread element needs exactly 2 nodes");
   if (ctx.dimension() == 3) return make_spread_3d(ctx, params);
   chord::beam::reject_orientation_in_2d(params, "quartic_spread");
-  const auto cells = spread_pattern(params);
+  const SpreadPattern pattern = spread_pattern(params);
   const chord::beam::Chord2d chord = chord::beam::chord_2d(ctx, params);
   const auto imperfection = chord::beam::quartic_imperfection_2d(params, chord.length());
   const auto section = std::static_pointer_cast<const chord::cubic::SpreadSection>(
@@ -257,8 +274,9 @@ std::unique_ptr<chord::Element> make_spread(const chord::ElementContext& ctx,
   const Eigen::Vector3d x1 = ctx.coordinates(ctx.nodes()[0]);
   return std::make_unique<chord::cubic::SpreadElement2d>(
       ctx.nodes(), chord, chord::beam::Quartic2d(section->elastic, chord.length(), imperfection),
-      Eigen::Vector2d(x1.x(), x1.y()), section, cells, params.boolean("subdivide"),
-      chord::beam::geometric_refinement(params, chord.length()));
+      Eigen::Vector2d(x1.x(), x1.y()), section, pattern.cells, params.boolean("subdivide"),
+      chord::beam::geometric_refinement(params, chord.length()),
+      pattern.front_fraction * chord.length());
 }
 
 chord::ParamSchema spread_schema() {
@@ -280,6 +298,19 @@ chord::ParamSchema spread_schema() {
                   "diagonals' pattern of Appendix B.5.2.1) is fine at both ends and at "
                   "mid-length, where frame members yield first (end moments, buckling, mid-span "
                   "loads)");
+  schema.optional("split_yield_front", chord::ParamType::boolean, "false",
+                  "split a potential cubic that holds the front of a plastic zone (one of its "
+                  "Gauss sections yields, the other not) into halves, recursively down to "
+                  "`yield_front_cell`, before inserting cubic elements: the halves that yield "
+                  "become cubic elements, the others stay potential cubics checked as the zone "
+                  "spreads (beyond thesis 3.4.2, which converts the whole cell; docs/"
+                  "verification.md \"Splitting toward the yield front\"). false: the thesis's "
+                  "conversion");
+  schema
+      .optional_no_default("yield_front_cell", chord::ParamType::real,
+                           "smallest cell of split_yield_front, in the length-ratio units of "
+                           "subdivision_pattern (default: the pattern's smallest ratio)")
+      .positive();
   schema.optional("subdivide", chord::ParamType::boolean, "true",
                   "automatic mesh refinement (thesis 3.4.2); false: an elastic quartic throughout");
   schema.optional_no_default("imperfection", chord::ParamType::any,

@@ -5,26 +5,23 @@
 
 #include <gtest/gtest.h>
 
-#include <chord_test/fake_refinement_context.hpp>
-
 #include <Eigen/Dense>
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
+#include <chord_cubic/spread_element2d.hpp>
+#include <chord_materials/bilinear_material.hpp>
+#include <chord_sections/section_types.hpp>
+#include <chord_test/fake_refinement_context.hpp>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <vector>
-
-#include <chord_cubic/spread_element2d.hpp>
-#include <chord_materials/bilinear_material.hpp>
-#include <chord_sections/section_types.hpp>
 
 namespace {
 
 using chord::Vector;
 using chord::cubic::SpreadElement2d;
 using chord::cubic::SpreadSection;
-
 
 // A 100 x 200 mm rectangle, E = 210000, fy = 300 N/mm², 0.1 % hardening; L = 4000 mm.
 constexpr double kE = 210000.0, kFy = 300.0, kB = 100.0, kD = 200.0, kL = 4000.0;
@@ -46,14 +43,16 @@ std::shared_ptr<const SpreadSection> rectangle_section(int layers = 20) {
 }
 
 std::unique_ptr<SpreadElement2d> member(const std::vector<double>& ratios,
-                                        std::array<double, 3> imperfection = {0, 0, 0}) {
+                                        std::array<double, 3> imperfection = {0, 0, 0},
+                                        double front_cell = 0.0) {
   const chord::beam::Chord2d chord({0.0, 0.0}, {kL, 0.0});
   const auto section = rectangle_section();
   return std::make_unique<SpreadElement2d>(
       std::vector<int>{0, 1}, chord,
       chord::beam::Quartic2d(section->elastic, kL,
                              chord::beam::quartic2d_imperfection(kL, imperfection)),
-      Eigen::Vector2d(0.0, 0.0), section, chord::cubic::potential_cubics(ratios), true);
+      Eigen::Vector2d(0.0, 0.0), section, chord::cubic::potential_cubics(ratios), true,
+      chord::beam::GeometricRefinement{}, front_cell);
 }
 
 Vector total(const chord::beam::Vector6d& u) { return u; }
@@ -72,6 +71,73 @@ TEST(SpreadElement, PotentialCubicsFollowTheLengthRatios) {
   EXPECT_NEAR(cells[4].b, 0.5, 1e-15);
   EXPECT_DOUBLE_EQ(cells[9].b, 1.0);
   for (std::size_t k = 1; k < cells.size(); ++k) EXPECT_DOUBLE_EQ(cells[k].a, cells[k - 1].b);
+}
+
+// Splitting toward the yield front (spread_pattern.hpp): a utilisation falling linearly from
+// 1.6 at end 1 to 0 at mid-length (the front at x = 0.1875). The first potential cubic [0, 0.5]
+// yields at its first Gauss section (x = 0.106, u = 1.26) and not at its second (0.394, 0.34).
+// Down to 0.125: [0, 0.25] still holds the front (Gauss sections 0.053 and 0.197: 1.43, 0.97)
+// and splits into [0, 0.125] (both yield) and [0.125, 0.25] (front again, at the smallest width:
+// yielded); its two parts both yield, so it stays one yielded cell; [0.25, 0.5] (0.303, 0.447:
+// 0.63, 0.17) stays a potential cubic. Without the splitting the whole [0, 0.5] yields
+// (thesis 3.4.2).
+TEST(SpreadPattern, APartlyYieldedCellSplitsTowardTheYieldFront) {
+  const auto cells = chord::cubic::potential_cubics({1, 1});
+  auto section = [](double x) { return std::max(0.0, 1.6 * (1.0 - 2.0 * x)); };
+  const chord::cubic::YieldedCells thesis = chord::cubic::yielded_cells(cells, section);
+  ASSERT_EQ(thesis.cells.size(), 2u);
+  EXPECT_TRUE(thesis.yielded[0]);
+  EXPECT_FALSE(thesis.yielded[1]);
+  EXPECT_NEAR(thesis.worst, 1.6 * (1.0 - (1.0 - 1.0 / std::sqrt(3.0)) * 0.5), 1e-12);
+
+  const chord::cubic::YieldedCells split = chord::cubic::yielded_cells(cells, section, 0.125);
+  ASSERT_EQ(split.cells.size(), 3u);
+  EXPECT_DOUBLE_EQ(split.cells[0].a, 0.0);
+  EXPECT_DOUBLE_EQ(split.cells[0].b, 0.25);
+  EXPECT_DOUBLE_EQ(split.cells[1].a, 0.25);
+  EXPECT_DOUBLE_EQ(split.cells[1].b, 0.5);
+  EXPECT_DOUBLE_EQ(split.cells[2].b, 1.0);
+  EXPECT_EQ(split.yielded, (std::vector<bool>{true, false, false}));
+  EXPECT_DOUBLE_EQ(split.worst, thesis.worst) << "the worst of the pattern's own cells";
+
+  // Finer: [0.125, 0.25] splits too, into [0.125, 0.1875] (its Gauss sections 0.138, 0.174:
+  // 1.16, 1.04) and [0.1875, 0.25] (0.201, 0.237: 0.96, 0.84), the front between them.
+  const chord::cubic::YieldedCells fine = chord::cubic::yielded_cells(cells, section, 0.0625);
+  ASSERT_EQ(fine.cells.size(), 5u);
+  EXPECT_DOUBLE_EQ(fine.cells[0].b, 0.125);
+  EXPECT_DOUBLE_EQ(fine.cells[1].b, 0.1875);
+  EXPECT_DOUBLE_EQ(fine.cells[2].b, 0.25);
+  EXPECT_EQ(fine.yielded, (std::vector<bool>{true, true, false, false, false}));
+
+  // The replacement (fig. 3.15): a cubic over [0, 0.25], one elastic quartic over the rest
+  // that keeps checking [0.25, 0.5] and [0.5, 1] (in fractions of its own length).
+  const auto pieces = chord::cubic::spread_pieces(split.cells, split.yielded);
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_TRUE(pieces[0].cubic);
+  EXPECT_DOUBLE_EQ(pieces[0].b, 0.25);
+  EXPECT_FALSE(pieces[1].cubic);
+  ASSERT_EQ(pieces[1].cells.size(), 2u);
+  EXPECT_NEAR(pieces[1].cells[0].b, 1.0 / 3.0, 1e-15);
+}
+
+// A cell whose two Gauss sections both yield is not split; one that yields only at its own
+// Gauss section (a narrow peak no half's Gauss sections see) yields whole, as without the
+// splitting (no yielded part would be left to insert).
+TEST(SpreadPattern, OnlyACellHoldingTheFrontSplits) {
+  const auto cells = chord::cubic::potential_cubics({1});
+  const double g = 0.5 * (1.0 - 1.0 / std::sqrt(3.0));
+  const chord::cubic::YieldedCells both = chord::cubic::yielded_cells(
+      cells, [](double) { return 1.1; }, 0.01);
+  ASSERT_EQ(both.cells.size(), 1u);
+  EXPECT_TRUE(both.yielded[0]);
+  const chord::cubic::YieldedCells narrow = chord::cubic::yielded_cells(
+      cells, [g](double x) { return std::abs(x - g) < 1e-3 ? 1.1 : 0.5; }, 0.01);
+  ASSERT_EQ(narrow.cells.size(), 1u);
+  EXPECT_DOUBLE_EQ(narrow.cells[0].b, 1.0);
+  EXPECT_TRUE(narrow.yielded[0]);
+  const chord::cubic::YieldedCells none = chord::cubic::yielded_cells(
+      cells, [](double) { return 0.9; }, 0.01);
+  EXPECT_FALSE(none.any());
 }
 
 // Pure uniform bending of a straight member, end rotations ∓θ: M = (EI/L)·2θ exactly (the
@@ -217,6 +283,38 @@ TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
   EXPECT_NEAR(middle->cells().front().a, 0.0, 1e-12);
   EXPECT_NEAR(middle->cells().front().b, 1.0 / 6.0, 1e-12);
   EXPECT_NEAR(middle->cells().back().b, 1.0, 1e-12);
+}
+
+// The element splits a potential cubic toward the yield front when asked (front_cell L/32):
+// the antisymmetric bending above, utilisation 1.2|1 − 2x/L|, front at x = L/12. The end cell
+// [0, L/8] yields at its outer Gauss section only; its half [0, L/16] yields at both (cubic);
+// [L/16, L/8] holds the front and splits into [L/16, 3L/32] (0.0691L, 0.0871L: 1.03, 0.99 —
+// front, smallest width: cubic) and [3L/32, L/8] (elastic: a potential cubic of the quartic
+// between). Symmetric at end 2: cubic, cubic, quartic, cubic, cubic.
+TEST(SpreadElement, PartlyYieldedEndCellsSplitTowardTheFront) {
+  auto e = member({1, 1, 1, 1, 1, 1, 1, 1}, {0, 0, 0}, kL / 32.0);
+  const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
+  chord::beam::Vector6d u;
+  u << 0, 0, 0.4 * theta_y, 0, 0, 0.4 * theta_y;
+  const chord::beam::Vector6d c = u * (0.3 / 0.4);
+  trial(*e, c);
+  e->commit();
+  trial(*e, u);
+  chord_test::FakeRefinementContext ctx;
+  ctx.position = {{0, 0, 0}, {kL, 0, 0}};
+  ctx.displacement = {c.head<3>(), c.tail<3>()};
+  const chord::Refinement r = e->refine(ctx);
+  ASSERT_EQ(r.elements.size(), 5u);
+  const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;
+  ASSERT_EQ(ctx.position.size(), 6u);
+  EXPECT_NEAR(ctx.position[2].x(), kL / 16.0, 1e-9);
+  EXPECT_NEAR(ctx.position[3].x(), 3.0 * kL / 32.0, 1e-9);
+  auto* middle = dynamic_cast<SpreadElement2d*>(r.elements[2].element.get());
+  ASSERT_NE(middle, nullptr);
+  ASSERT_EQ(middle->cells().size(), 8u) << "[3L/32, L/8], the six middle cells, [7L/8, 29L/32]";
+  EXPECT_NEAR(middle->cells().front().b, 1.0 / 26.0, 1e-12);
+  EXPECT_NEAR(middle->cells()[1].b, 5.0 / 26.0, 1e-12);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <chord/element.hpp>
 #include <chord/material.hpp>
 #include <chord/section.hpp>
@@ -65,51 +66,52 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
   static constexpr const char* type = "quartic_spread";
 
   /// `x1` initial position of end 1; `cells` the potential cubics still to be checked, as
-  /// fractions of this element's length (ascending, not overlapping).
+  /// fractions of this element's length (ascending, not overlapping); `front_cell` the
+  /// smallest cell when splitting toward a yield front (a length; 0: no splitting).
   SpreadElement2d(std::vector<int> nodes, const beam::Chord2d& chord, beam::Quartic2d quartic,
                   Eigen::Vector2d x1, std::shared_ptr<const SpreadSection> section,
                   std::vector<PotentialCubic> cells, bool subdivide,
-                  beam::GeometricRefinement geometric = {})
+                  beam::GeometricRefinement geometric = {}, double front_cell = 0.0)
       : Base(std::move(nodes), chord, std::move(quartic)),
         x1_(x1),
         section_(std::move(section)),
         cells_(std::move(cells)),
         subdivide_(subdivide),
-        geometric_(geometric) {}
+        geometric_(geometric),
+        front_cell_(front_cell) {}
 
   const std::vector<PotentialCubic>& cells() const { return cells_; }
 
-  /// Largest extreme-fibre stress over the yield stress at the two Gauss sections
-  /// x = (L_i/2)(1 ∓ 1/√3) of potential cubic i, at the trial (eq. 3.49).
-  double utilisation(const PotentialCubic& cell) const {
+  /// Extreme-fibre stress over the yield stress at fraction `at` of the length, at the trial
+  /// (eq. 3.49).
+  double section_utilisation(double at) const {
     const auto& quartic = local();
     const double L = quartic.length();
     const Eigen::Vector3d& f = trial_chord_force();
     const Eigen::Vector3d& q = trial_chord_displacement();
     const beam::QuarticShape2d v{q(0), q(1), quartic.trial_t()};
     const SpreadSection& s = *section_;
-    double worst = 0.0;
-    for (const double g : {1.0 - 1.0 / std::sqrt(3.0), 1.0 + 1.0 / std::sqrt(3.0)}) {
-      const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
-      // eq. 3.49 plus the member loads' span moment (it peaks inside the member).
-      const double M = beam::quartic2d_moment(L, f, v, quartic.imperfection(), x) + span_moment(x);
-      if (!s.fibre_check.empty()) {
-        worst = std::max(worst, s.fibre_check.utilisation(f(2), M));
-        continue;
-      }
-      const double sigma = std::abs(f(2)) / s.area + std::abs(M) * s.extreme_fibre / s.inertia;
-      worst = std::max(worst, sigma / s.yield_stress);
-    }
-    return worst;
+    const double x = L * at - 0.5 * L;
+    // eq. 3.49 plus the member loads' span moment (it peaks inside the member).
+    const double M = beam::quartic2d_moment(L, f, v, quartic.imperfection(), x) + span_moment(x);
+    if (!s.fibre_check.empty()) return s.fibre_check.utilisation(f(2), M);
+    const double sigma = std::abs(f(2)) / s.area + std::abs(M) * s.extreme_fibre / s.inertia;
+    return sigma / s.yield_stress;
+  }
+
+  /// The larger of section_utilisation at the two Gauss sections x = (L_i/2)(1 ∓ 1/√3) of
+  /// potential cubic i.
+  double utilisation(const PotentialCubic& cell) const {
+    const std::array<double, 2> x = gauss_fractions(cell);
+    return std::max(section_utilisation(x[0]), section_utilisation(x[1]));
   }
 
   Refinement refine(RefinementContext& ctx) override {
     if (subdivide_) {
       Refinement r = refine_where_yielded(
-          cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
-          [&](const std::vector<bool>& yielded, double worst) {
-            return refine_cells(ctx, yielded, worst);
-          });
+          cells_, [this](double x) { return section_utilisation(x); },
+          front_cell_ / local().length(),
+          [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
       if (!r.elements.empty()) return r;
     }
     // Geometric refinement (docs/geometric-refinement.md): the element is the elastic quartic.
@@ -154,7 +156,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
       law.start_from(beam::quartic2d_part_midside(parent, g, xa, xb));
       auto e = std::make_unique<SpreadElement2d>(
           std::vector<int>{at[k], at[k + 1]}, g.chord, std::move(law), g.start, section_,
-          cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_);
+          cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_, front_cell_);
       const Vector da = ctx.displacements(at[k]), db = ctx.displacements(at[k + 1]);
       beam::Vector6d uc;
       uc << da.head<3>(), db.head<3>();
@@ -169,14 +171,14 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
 
   /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,
   /// quartic_spread elements over the stretches between, from the committed state.
-  Refinement refine_cells(RefinementContext& ctx, const std::vector<bool>& yielded, double worst) {
+  Refinement refine_cells(RefinementContext& ctx, const YieldedCells& checked) {
     const auto& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
     const beam::Chord2dState st = beam::committed_chord_state(ctx, *this);
     const beam::Quartic2dSubdivision parent = committed_parent(ctx, st);
 
-    const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);
+    const std::vector<SpreadPiece> pieces = spread_pieces(checked.cells, checked.yielded);
 
     // New nodes at the pieces' boundaries.
     std::vector<int> at{n1};
@@ -213,7 +215,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
         auto e = std::make_unique<SpreadElement2d>(
             std::vector<int>{at[p], at[p + 1]}, geometry.chord,
             beam::Quartic2d(quartic.section(), geometry.chord.length(), geometry.imperfection),
-            geometry.start, section_, piece.cells, true, geometric_);
+            geometry.start, section_, piece.cells, true, geometric_, front_cell_);
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(uc, committed_rotation());
         r.elements.push_back({type, std::move(e)});
@@ -227,7 +229,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
               "fibre_yield.hpp): cubic elements over"
             : "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49): cubic elements "
               "over",
-        worst);
+        checked.worst);
     r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
     return r;
   }
@@ -238,6 +240,7 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
   std::vector<PotentialCubic> cells_;
   bool subdivide_;
   beam::GeometricRefinement geometric_;
+  double front_cell_;  ///< smallest cell toward a yield front (length; 0: none, spread_pattern.hpp)
 };
 
 }  // namespace chord::cubic

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <chord/element.hpp>
 #include <chord/material.hpp>
 #include <chord/section.hpp>
@@ -89,24 +90,26 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   static constexpr const char* type = "quartic_spread";
 
   /// `x1`, `y_initial`: end 1's initial position and the initial local y axis; `cells` the
-  /// potential cubics still to be checked, as fractions of this element's length.
+  /// potential cubics still to be checked, as fractions of this element's length;
+  /// `front_cell` the smallest cell toward a yield front (a length; 0: no splitting).
   SpreadElement3d(std::vector<int> nodes, const beam::Chord3d& chord, beam::Quartic3d quartic,
                   Eigen::Vector3d x1, Eigen::Vector3d y_initial,
                   std::shared_ptr<const SpreadSection3d> section, std::vector<PotentialCubic> cells,
-                  bool subdivide, beam::GeometricRefinement geometric = {})
+                  bool subdivide, beam::GeometricRefinement geometric = {}, double front_cell = 0.0)
       : Base(std::move(nodes), chord, std::move(quartic)),
         x1_(x1),
         y0_(y_initial),
         section_(std::move(section)),
         cells_(std::move(cells)),
         subdivide_(subdivide),
-        geometric_(geometric) {}
+        geometric_(geometric),
+        front_cell_(front_cell) {}
 
   const std::vector<PotentialCubic>& cells() const { return cells_; }
 
-  /// Largest extreme-fibre stress over the yield stress at the two Gauss sections
-  /// x = (L_i/2)(1 ∓ 1/√3) of potential cubic i, at the trial (eq. 3.49 in both planes).
-  double utilisation(const PotentialCubic& cell) const {
+  /// Extreme-fibre stress over the yield stress at fraction `at` of the length, at the trial
+  /// (eq. 3.49 in both planes).
+  double section_utilisation(double at) const {
     const auto& quartic = local();
     const double L = quartic.length();
     const beam::Vector6d& f = trial_chord_force();
@@ -114,29 +117,28 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
     const Eigen::Vector2d& t = quartic.trial_t();
     const beam::QuarticShape2d v{q(0), q(2), t(0)}, w{q(1), q(3), t(1)};
     const auto& imp = quartic.imperfection();
-    double worst = 0.0;
-    for (const double g : {1.0 - 1.0 / std::sqrt(3.0), 1.0 + 1.0 / std::sqrt(3.0)}) {
-      const double x = L * (cell.a + 0.5 * g * (cell.b - cell.a)) - 0.5 * L;
-      // eq. 3.49 per plane plus the member loads' span moments.
-      const Eigen::Vector2d span = span_moment(x);
-      const double Mz = beam::quartic2d_moment(L, {f(0), f(2), f(4)}, v, imp.y, x) + span(0);
-      const double My = beam::quartic2d_moment(L, {f(1), f(3), f(4)}, w, imp.z, x) + span(1);
-      if (!section_->fibre_check.empty())
-        worst = std::max(worst, section_->fibre_check.utilisation(f(4), Mz, My));
-      else
-        worst =
-            std::max(worst, section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress);
-    }
-    return worst;
+    const double x = L * at - 0.5 * L;
+    // eq. 3.49 per plane plus the member loads' span moments.
+    const Eigen::Vector2d span = span_moment(x);
+    const double Mz = beam::quartic2d_moment(L, {f(0), f(2), f(4)}, v, imp.y, x) + span(0);
+    const double My = beam::quartic2d_moment(L, {f(1), f(3), f(4)}, w, imp.z, x) + span(1);
+    if (!section_->fibre_check.empty()) return section_->fibre_check.utilisation(f(4), Mz, My);
+    return section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress;
+  }
+
+  /// The larger of section_utilisation at the two Gauss sections x = (L_i/2)(1 ∓ 1/√3) of
+  /// potential cubic i.
+  double utilisation(const PotentialCubic& cell) const {
+    const std::array<double, 2> x = gauss_fractions(cell);
+    return std::max(section_utilisation(x[0]), section_utilisation(x[1]));
   }
 
   Refinement refine(RefinementContext& ctx) override {
     if (subdivide_) {
       Refinement r = refine_where_yielded(
-          cells_, [this](const PotentialCubic& cell) { return utilisation(cell); },
-          [&](const std::vector<bool>& yielded, double worst) {
-            return refine_cells(ctx, yielded, worst);
-          });
+          cells_, [this](double x) { return section_utilisation(x); },
+          front_cell_ / local().length(),
+          [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
       if (!r.elements.empty()) return r;
     }
     // Geometric refinement: the element is the elastic 3D quartic (not yet under member
@@ -175,7 +177,8 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       law.start_from(parent.part_midside(g, xa, xb));
       auto e = std::make_unique<SpreadElement3d>(
           std::vector<int>{at[k], at[k + 1]}, g.chord, std::move(law), g.start, parent.initial_y(),
-          section_, cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_);
+          section_, cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_,
+          front_cell_);
       const beam::ChildChordState3d st = parent.child_state(
           triads[k], triads[k + 1], ends[k], ends[k + 1], xa, xb, lc, 0.5 * parent.twist());
       e->take_member_loads(member_loads(), 0.5 * k, 0.5 * (k + 1));
@@ -189,14 +192,14 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
 
   /// Replace the element (fig. 3.15): cubic elements over the `yielded` potential cubics,
   /// quartic_spread elements over the stretches between, from the committed state.
-  Refinement refine_cells(RefinementContext& ctx, const std::vector<bool>& yielded, double worst) {
+  Refinement refine_cells(RefinementContext& ctx, const YieldedCells& checked) {
     const auto& quartic = local();
     const double L = quartic.length();
     const int n1 = nodes()[0], n2 = nodes()[1];
     const beam::Quartic3dSubdivision parent(x1_, ctx.coordinates(n2), y0_, chord(), quartic,
                                             chord().committed_q(), quartic.committed_t(),
                                             ctx.displacements(n1), ctx.displacements(n2));
-    const std::vector<SpreadPiece> pieces = spread_pieces(cells_, yielded);
+    const std::vector<SpreadPiece> pieces = spread_pieces(checked.cells, checked.yielded);
 
     // New nodes at the pieces' boundaries, with their deflected positions and triads.
     std::vector<int> at{n1};
@@ -239,7 +242,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       } else {
         auto e = std::make_unique<SpreadElement3d>(
             ends, g.chord, beam::Quartic3d(quartic.section(), lc, g.imperfection), g.start,
-            parent.initial_y(), section_, piece.cells, true, geometric_);
+            parent.initial_y(), section_, piece.cells, true, geometric_, front_cell_);
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(st.chord, st.y, st.q);
         r.elements.push_back({type, std::move(e)});
@@ -253,7 +256,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
               "fibre_yield.hpp): cubic elements over"
             : "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49 biaxial): cubic "
               "elements over",
-        worst);
+        checked.worst);
     r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
     return r;
   }
@@ -267,6 +270,7 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   std::vector<PotentialCubic> cells_;
   bool subdivide_;
   beam::GeometricRefinement geometric_;
+  double front_cell_;  ///< smallest cell toward a yield front (length; 0: none, spread_pattern.hpp)
 };
 
 }  // namespace chord::cubic

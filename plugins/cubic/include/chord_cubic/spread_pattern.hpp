@@ -7,7 +7,9 @@
 /// potential cubics it still has to check).
 
 #include <algorithm>
+#include <array>
 #include <chord/element.hpp>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -91,31 +93,91 @@ inline std::vector<PotentialCubic> cells_within(const std::vector<PotentialCubic
   return out;
 }
 
-/// The potential cubics whose Gauss sections yield at the trial (utilisation ≥ 1, the
-/// extreme-fibre check of 3.4.2.1), and the largest utilisation; no flags set: none yields.
-template <class Utilisation>
-std::vector<bool> yielded_cells(const std::vector<PotentialCubic>& cells,
-                                const Utilisation& utilisation, double& worst) {
-  std::vector<bool> yielded(cells.size(), false);
-  worst = 0.0;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const double u = utilisation(cells[k]);
-    worst = std::max(worst, u);
-    yielded[k] = u >= 1.0;
+/// The fractions of an element's length of the two Gauss sections of potential cubic `cell`,
+/// x = (L_i/2)(1 ∓ 1/√3) along it (where its cubic element would integrate).
+inline std::array<double, 2> gauss_fractions(const PotentialCubic& cell) {
+  const double w = cell.b - cell.a, g = 1.0 / std::sqrt(3.0);
+  return {cell.a + 0.5 * (1.0 - g) * w, cell.a + 0.5 * (1.0 + g) * w};
+}
+
+/// The potential cubics after the yield check, with the cells that yield (`yielded`), ready
+/// for spread_pieces; `worst` the largest utilisation over the cells checked.
+struct YieldedCells {
+  std::vector<PotentialCubic> cells;
+  std::vector<bool> yielded;
+  double worst = 0.0;
+  bool any() const { return std::find(yielded.begin(), yielded.end(), true) != yielded.end(); }
+};
+
+/// Splitting toward the yield front (beyond thesis 3.4.2, which makes every yielded potential
+/// cubic one cubic element): a cell whose one Gauss section yields and the other not holds
+/// the front of a plastic zone; converted whole, its cubic gives a linear curvature over a
+/// stretch mostly elastic (too stiff). It is bisected instead, recursively while its halves
+/// are at least `min_width` long (a fraction of the element's length): the halves whose
+/// Gauss sections both yield are yielded cells, those with none stay potential cubics (of the
+/// quartic_spread between, checked as the zone spreads), those still holding the front are
+/// split again or, at the smallest width, yielded. If no part yields at its own Gauss
+/// sections, the cell yields whole (as without the splitting). `section(x)`: the utilisation
+/// of the section at fraction x of the element's length.
+template <class Section>
+void split_toward_front(const PotentialCubic& cell, const std::array<double, 2>& u,
+                        const Section& section, double min_width, YieldedCells& out) {
+  const bool first = u[0] >= 1.0, second = u[1] >= 1.0;
+  const double half = 0.5 * (cell.b - cell.a);
+  if (first == second || !(min_width > 0.0) || half < min_width * (1.0 - 1e-9)) {
+    out.cells.push_back(cell);
+    out.yielded.push_back(first || second);
+    return;
   }
-  return yielded;
+  const std::size_t start = out.cells.size();
+  for (const PotentialCubic& part :
+       {PotentialCubic{cell.a, cell.a + half}, PotentialCubic{cell.a + half, cell.b}}) {
+    const std::array<double, 2> x = gauss_fractions(part);
+    split_toward_front(part, {section(x[0]), section(x[1])}, section, min_width, out);
+  }
+  const auto from = out.yielded.begin() + static_cast<std::ptrdiff_t>(start);
+  const bool some = std::find(from, out.yielded.end(), true) != out.yielded.end();
+  const bool all = std::find(from, out.yielded.end(), false) == out.yielded.end();
+  if (!some || all) {
+    out.cells.resize(start);
+    out.yielded.resize(start);
+    out.cells.push_back(cell);
+    out.yielded.push_back(true);
+  }
+}
+
+/// The yield check of the potential cubics `cells` at the trial (utilisation ≥ 1 at a Gauss
+/// section: the extreme-fibre check of 3.4.2.1), `section(x)` the utilisation of the section
+/// at fraction x of the element's length; the cells holding a yield front split toward it
+/// down to `min_width` (0: never; split_toward_front).
+template <class Section>
+YieldedCells yielded_cells(const std::vector<PotentialCubic>& cells, const Section& section,
+                           double min_width = 0.0) {
+  YieldedCells out;
+  for (const PotentialCubic& cell : cells) {
+    const std::array<double, 2> x = gauss_fractions(cell);
+    const std::array<double, 2> u{section(x[0]), section(x[1])};
+    out.worst = std::max({out.worst, u[0], u[1]});
+    if (u[0] >= 1.0 || u[1] >= 1.0) {
+      split_toward_front(cell, u, section, min_width, out);
+    } else {
+      out.cells.push_back(cell);
+      out.yielded.push_back(false);
+    }
+  }
+  return out;
 }
 
 /// The subdivision check of both quartic_spread elements (3.4.2.1): where any potential
-/// cubic yields, `replace(yielded, worst)` gives the replacement; otherwise none.
-template <class Utilisation, class Replace>
-Refinement refine_where_yielded(const std::vector<PotentialCubic>& cells,
-                                const Utilisation& utilisation, const Replace& replace) {
+/// cubic yields, `replace(checked)` gives the replacement (checked: a YieldedCells);
+/// otherwise none.
+template <class Section, class Replace>
+Refinement refine_where_yielded(const std::vector<PotentialCubic>& cells, const Section& section,
+                                double min_width, const Replace& replace) {
   if (cells.empty()) return {};
-  double worst = 0.0;
-  const std::vector<bool> yielded = yielded_cells(cells, utilisation, worst);
-  if (std::find(yielded.begin(), yielded.end(), true) == yielded.end()) return {};
-  return replace(yielded, worst);
+  const YieldedCells checked = yielded_cells(cells, section, min_width);
+  if (!checked.any()) return {};
+  return replace(checked);
 }
 
 }  // namespace chord::cubic
