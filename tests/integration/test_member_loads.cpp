@@ -180,7 +180,12 @@ TEST(MemberLoads, PlasticCollapseFromOneHingeQuarticSplittingAtMidSpan) {
 // 0.042 Mp less at collapse (about +2 % on the load), and the mid-span cells of L/10 sample the
 // flat top of the parabola within 0.004 Mp. Measured +2.5 %; issue 21 asks for 3 %. Coarser
 // patterns overshoot more ([1, 1, 2, 4, 12, 12, 4, 2, 1, 1]: +4.75 %, its mid-span cells of
-// 0.3 L miss the peak by 0.03 Mp).
+// 0.3 L miss the peak by 0.03 Mp). The collapse load is the small-displacement one: the largest
+// load while the sliding end has moved in by less than L/1000 (a sag of about L/50; the
+// elastic sag at collapse is L/340). Beyond it the load rises slowly through large
+// displacements, the span it acts across shortening as that end slides in (16 Mp/L'²; the
+// cubics' tangents are consistent at the step's start since the bilinear law's zero-increment
+// fix, so the run follows that branch to the end instead of stopping at the collapse).
 TEST(MemberLoads, PlasticCollapseFromOneSpreadQuarticWithFineEndCells) {
   const double collapse = 16.0 * Mp / (L * L);
   const History h = run_text(
@@ -188,10 +193,13 @@ TEST(MemberLoads, PlasticCollapseFromOneSpreadQuarticWithFineEndCells) {
       fixed_beam(
           1, "quartic_spread",
           ", monitoring_points: 20, subdivision_pattern: [1, 1, 2, 4, 8, 4, 4, 8, 4, 2, 1, 1]",
-          -1.0e5, "    - {control: load, increment: 0.1, steps: 40}\n", ""),
-      1);
+          -1.0e5, "    - {control: load, increment: 0.1, steps: 40}\n",
+          "    - {node: 2, dof: ux}\n"));
   const auto& lf = h.at("load_factor");
-  const double top = *std::max_element(lf.begin(), lf.end()) * 1.0e5;
+  const auto& slide = h.at("node2.ux");
+  double top = 0.0;
+  for (std::size_t i = 0; i < lf.size(); ++i)
+    if (std::abs(slide[i]) < L / 1000.0) top = std::max(top, lf[i] * 1.0e5);
   EXPECT_NEAR(top, collapse, 0.03 * collapse);
 }
 

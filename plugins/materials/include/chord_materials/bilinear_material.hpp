@@ -6,11 +6,12 @@
 /// direction. Class, schema and factory are header-only so unit tests can use them without
 /// loading the plugin.
 
-#include <chord_beam/section_shape.hpp>
 #include <chord/material.hpp>
 #include <chord/params.hpp>
 #include <chord/trial_committed.hpp>
+#include <chord_beam/section_shape.hpp>
 #include <chord_materials/elastic_material.hpp>
+#include <cmath>
 #include <memory>
 
 namespace chord::materials {
@@ -44,12 +45,22 @@ class BilinearMaterial final : public UniaxialMaterial, public YieldingMaterial 
   /// One increment moves monotonically in strain, so it yields on one side at most: a
   /// reversal through the whole elastic range is (4.1.c) from a state on the upper edge.
   /// During plastic flow the centre follows the stress (kinematic rule, a = s -/+ fy).
+  ///
+  /// An increment whose elastic stress is within rounding of zero (`rounding`·fy) is none:
+  /// the committed state, with the tangent mu E on the yield surface. A strain recomputed from
+  /// the committed displacements (a step's predictor) differs from the committed one by
+  /// rounding only, of either sign; on the surface, (4.1.a) would give E for half of such
+  /// points at random, a tangent too stiff for the step's first solve.
   MaterialResponse trial(double strain_increment) override {
     const State& c = state_.committed;
     state_.trial = c;
+    const double lower = c.upper - 2.0 * fy_;
+    if (std::abs(E_ * strain_increment) <= rounding * fy_) {
+      const bool on_surface = c.stress >= c.upper || c.stress <= lower;
+      return {c.stress, on_surface ? mu_ * E_ : E_};
+    }
     state_.trial.strain = c.strain + strain_increment;
     const double predictor = c.stress + E_ * strain_increment;
-    const double lower = c.upper - 2.0 * fy_;
     if (predictor > lower && predictor < c.upper) {  // strictly inside: (4.1.a), tangent E
       state_.trial.stress = predictor;
       return {predictor, E_};
@@ -75,6 +86,9 @@ class BilinearMaterial final : public UniaxialMaterial, public YieldingMaterial 
 
   double yield_stress() const override { return fy_; }
   double hardening() const { return mu_; }
+  /// Elastic stress increments up to this fraction of fy are rounding (trial()); strains
+  /// recomputed from the same displacements differ by about 1e-14 of themselves.
+  static constexpr double rounding = 1e-12;
   double committed_strain() const { return state_.committed.strain; }
   double committed_stress() const { return state_.committed.stress; }
   /// Centre of the elastic range (the back stress, alpha in eq. 4.1).
