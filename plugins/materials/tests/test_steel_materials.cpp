@@ -7,6 +7,9 @@
 #include <chord/errors.hpp>
 #include <chord/params.hpp>
 #include <chord/value.hpp>
+#include <chord_materials/bilinear_material.hpp>
+#include <chord_materials/multisurface_material.hpp>
+#include <chord_materials/piecewise_cubic_curve.hpp>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -14,10 +17,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <chord_materials/bilinear_material.hpp>
-#include <chord_materials/multisurface_material.hpp>
-#include <chord_materials/piecewise_cubic_curve.hpp>
 
 namespace {
 
@@ -234,6 +233,31 @@ TEST(BilinearMaterial, CommitSemantics) {
   EXPECT_NEAR(copy->trial(0.01).stress, bilinear_curve(0.01), 1e-12 * fy);
   EXPECT_EQ(copy->young_modulus(), E);
   EXPECT_EQ(copy->shear_modulus(), 81000.0);
+}
+
+// A point on the yield surface given a strain increment of rounding size (a step's predictor
+// recomputes the committed strain to about 1e-14 of itself, of either sign) keeps its
+// committed state and the tangent mu E, on both edges; a real unloading (1e-9 of the strain)
+// is elastic; inside the elastic range a rounding increment gives E.
+TEST(BilinearMaterial, RoundingIncrementKeepsTheCommittedTangent) {
+  for (const double sign : {1.0, -1.0}) {
+    BilinearMaterial m(E, fy, mu, 81000.0);
+    const double strain = sign * 0.01;
+    const double stress = m.trial(strain).stress;
+    m.commit();
+    for (const double noise : {1e-14 * strain, -1e-14 * strain, 0.0}) {
+      const MaterialResponse r = m.trial(noise);
+      EXPECT_EQ(r.stress, stress) << sign << " " << noise;
+      EXPECT_EQ(r.tangent, mu * E) << sign << " " << noise;
+    }
+    const MaterialResponse unload = m.trial(-1e-9 * strain);
+    EXPECT_EQ(unload.tangent, E);
+    EXPECT_NEAR(unload.stress, stress - E * 1e-9 * strain, 1e-9 * fy);
+  }
+  BilinearMaterial elastic(E, fy, mu, 81000.0);
+  elastic.trial(0.5 * ey);
+  elastic.commit();
+  EXPECT_EQ(elastic.trial(-1e-14 * ey).tangent, E);
 }
 
 TEST(BilinearMaterial, FactoryParameters) {
