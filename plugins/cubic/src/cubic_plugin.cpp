@@ -231,6 +231,9 @@ SpreadPattern spread_pattern(const chord::ParamSet& params) {
     if (!(v > 0.0) || !std::isfinite(v))
       params.fail("subdivision_pattern", "the length ratios must be > 0");
   SpreadPattern out{chord::cubic::potential_cubics(ratios), 0.0};
+  if (params.has("yield_front_cell") && !params.boolean("split_yield_front"))
+    params.fail("yield_front_cell",
+                "is the smallest cell of split_yield_front: give split_yield_front: true too");
   if (params.boolean("split_yield_front")) {
     double total = 0.0;
     for (double v : ratios) total += v;

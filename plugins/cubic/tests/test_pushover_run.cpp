@@ -85,4 +85,20 @@ TEST(SpreadPushover, SplittingTowardTheYieldFrontMatchesAFineUniformPattern) {
   EXPECT_LT(std::abs(split - fine), std::abs(thesis - fine));
 }
 
+// Bad input (exit code 2, the key's file position): a smallest cell without the splitting,
+// and a cell that is not > 0.
+TEST(SpreadPushover, YieldFrontCellWithoutTheSplittingIsAnInputError) {
+  const std::string lone =
+      write_file("pushover_lone_cell.yaml", pushover("yield_front_cell: 0.5,"));
+  RunResult r = run_chord("check '" + lone + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("pushover_lone_cell.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("give split_yield_front: true too"), std::string::npos) << r.output;
+  const std::string negative = write_file(
+      "pushover_negative_cell.yaml", pushover("split_yield_front: true, yield_front_cell: -1,"));
+  r = run_chord("check '" + negative + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'yield_front_cell' must be > 0"), std::string::npos) << r.output;
+}
+
 }  // namespace

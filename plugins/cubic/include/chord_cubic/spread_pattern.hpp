@@ -4,7 +4,8 @@
 /// fig. 3.14–3.15), shared by 2D and 3D: potential cubic sub-elements from length ratios, and
 /// the pieces that replace an element once some of them have yielded (a cubic element per
 /// yielded potential cubic, one elastic quartic over each stretch between, which keeps the
-/// potential cubics it still has to check).
+/// potential cubics it still has to check), and, beyond the thesis, the splitting of a
+/// potential cubic toward the yield front inside it (split_toward_front).
 
 #include <algorithm>
 #include <array>
@@ -116,9 +117,10 @@ struct YieldedCells {
 /// are at least `min_width` long (a fraction of the element's length): the halves whose
 /// Gauss sections both yield are yielded cells, those with none stay potential cubics (of the
 /// quartic_spread between, checked as the zone spreads), those still holding the front are
-/// split again or, at the smallest width, yielded. If no part yields at its own Gauss
-/// sections, the cell yields whole (as without the splitting). `section(x)`: the utilisation
-/// of the section at fraction x of the element's length.
+/// split again or, at the smallest width, yielded. If all its parts yield, or none at its own
+/// Gauss sections, the cell yields whole (as without the splitting): a split is kept only
+/// where it parts yielded from elastic. `section(x)`: the utilisation of the section at
+/// fraction x of the element's length.
 template <class Section>
 void split_toward_front(const PotentialCubic& cell, const std::array<double, 2>& u,
                         const Section& section, double min_width, YieldedCells& out) {
