@@ -10,15 +10,14 @@
 #include <chord_beam/beam_element3d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_beam/quartic3d.hpp>
-#include <cmath>
-#include <map>
-#include <memory>
-#include <vector>
-
 #include <chord_cubic/spread_element3d.hpp>
 #include <chord_materials/bilinear_material.hpp>
 #include <chord_sections/section_types.hpp>
 #include <chord_test/fake_refinement_context.hpp>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <vector>
 
 namespace {
 
@@ -56,7 +55,8 @@ struct Member {
 
 Member member(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
               const Eigen::Vector3d& orientation, const std::vector<double>& ratios,
-              std::array<double, 3> imp_y = {0, 0, 0}, std::array<double, 3> imp_z = {0, 0, 0}) {
+              std::array<double, 3> imp_y = {0, 0, 0}, std::array<double, 3> imp_z = {0, 0, 0},
+              double front_cell = 0.0) {
   const chord::beam::Chord3d chord(x1, x2, orientation);
   const double L = chord.initial_length();
   const auto section = rectangle_section();
@@ -65,7 +65,8 @@ Member member(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2,
               std::vector<int>{0, 1}, chord,
               chord::beam::Quartic3d(section->elastic, L,
                                      chord::beam::quartic3d_imperfection(L, imp_y, imp_z)),
-              x1, orientation, section, chord::cubic::potential_cubics(ratios), true)};
+              x1, orientation, section, chord::cubic::potential_cubics(ratios), true,
+              chord::beam::GeometricRefinement{}, front_cell)};
 }
 
 // A trial at global displacement increments u from the committed state.
@@ -256,6 +257,39 @@ TEST(SpreadElement3d, QuarticChildrenRememberTheirSections) {
   EXPECT_NEAR(middle->cells().front().a, 0.0, 1e-12);
   EXPECT_NEAR(middle->cells().front().b, 1.0 / 6.0, 1e-12);
   EXPECT_NEAR(middle->cells().back().b, 1.0, 1e-12);
+}
+
+// The same bending with the splitting toward the yield front (front cell L/32, as the 2D
+// SpreadElement.PartlyYieldedEndCellsSplitTowardTheFront), the trial at 0.38θy: utilisation
+// 1.16 at x = 0.013L, 1.02 at 0.069L, 0.98 at 0.087L (with the bowing's tension), the front
+// near 0.08L. The end cells [0, L/8] split into a cubic [0, L/16], a cubic [L/16, 3L/32] (it
+// holds the front at the smallest width) and a potential cubic left to the quartic between.
+TEST(SpreadElement3d, PartlyYieldedEndCellsSplitTowardTheFront) {
+  const double L = 4000.0;
+  Member m = member({0, 0, 0}, {L, 0, 0}, {0, 1, 0}, {1, 1, 1, 1, 1, 1, 1, 1}, {0, 0, 0}, {0, 0, 0},
+                    L / 32.0);
+  SpreadElement3d& e = *m.element;
+  const double theta_y = kFy * L / (kE * kB);
+  Vector12d u = Vector12d::Zero();
+  u(4) = u(10) = -0.3 * theta_y;
+  trial(e, u);
+  e.commit();
+  chord_test::FakeRefinementContext ctx;
+  ctx.dim = 3;
+  ctx.position = {{0, 0, 0}, {L, 0, 0}};
+  ctx.displacement = {u.head<6>(), u.tail<6>()};
+  trial(e, u * (0.08 / 0.3));
+  const chord::Refinement r = e.refine(ctx);
+  ASSERT_EQ(r.elements.size(), 5u);
+  const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;
+  ASSERT_EQ(ctx.position.size(), 6u);
+  EXPECT_NEAR(ctx.position[2].x(), L / 16.0, 1e-6);
+  EXPECT_NEAR(ctx.position[3].x(), 3.0 * L / 32.0, 1e-6);
+  auto* middle = dynamic_cast<SpreadElement3d*>(r.elements[2].element.get());
+  ASSERT_NE(middle, nullptr);
+  ASSERT_EQ(middle->cells().size(), 8u);
+  EXPECT_NEAR(middle->cells().front().b, 1.0 / 26.0, 1e-12);
 }
 
 }  // namespace
