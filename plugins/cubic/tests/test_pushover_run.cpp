@@ -70,11 +70,11 @@ std::string uniform_pattern(int cells) {
 
 // The reference is chord's converged answer: potential cubics of L/54 everywhere (the uniform
 // patterns of 27, 36 and 54 cells give 700.35, 700.37, 700.36 kN: within 0.004 %; OpenSees's
-// force-based fibre elements converge to 700.43 at 32 per member). Splitting toward the front
-// down to half the default pattern's smallest cell (L/36) gives 700.29 kN, −0.009 %; the
-// tolerance, 0.03 %, is the accuracy the issue asks of this case (OpenSees at 16 per member is
-// +0.034 % from its converged value). The whole-cell conversion is +0.2 %: the splitting must
-// also be the closer of the two.
+// force-based fibre elements converge to the same 700.36 at 128 per member, 700.43 at 32).
+// Splitting toward the front down to half the default pattern's smallest cell (L/36) gives
+// 700.29 kN, −0.009 %; the tolerance, 0.03 %, is the accuracy the issue asked of this case
+// (OpenSees at 16 per member was +0.034 % from its then reference, 32 per member). The
+// whole-cell conversion is +0.2 %: the splitting must also be the closer of the two.
 TEST(SpreadPushover, SplittingTowardTheYieldFrontMatchesAFineUniformPattern) {
   const double fine = base_shear("pushover_uniform54", uniform_pattern(54));
   EXPECT_NEAR(fine, 700.36e3, 0.0001 * 700.36e3) << "chord's converged base shear";
