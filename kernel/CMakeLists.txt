@@ -114,8 +114,11 @@ add_executable(chord app/src/main.cpp $<TARGET_OBJECTS:chord_app_objects>
 target_include_directories(chord PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include
   ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(chord PRIVATE chord_sdk chord_warnings Threads::Threads ${CMAKE_DL_LIBS})
+# The core's objects are compiled with OpenMP; the executable is not linked with libgomp
+# but gets the OpenMP entry points they call from openmp_on_demand.cpp, which opens libgomp
+# when a run asks for more than one thread (issue 23: a serial run does not map it).
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(chord PRIVATE OpenMP::OpenMP_CXX)
+  target_sources(chord PRIVATE app/openmp/openmp_on_demand.cpp)
 endif()
 if(MPI_CXX_FOUND)
   target_link_libraries(chord PRIVATE MPI::MPI_CXX)

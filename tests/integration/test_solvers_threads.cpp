@@ -108,6 +108,28 @@ TEST(Threads, CatalogueRunsAreBitwiseTheSame) {
     expect_same_bytes(config);
 }
 
+// The executable opens libgomp only when a run asks for threads (openmp_on_demand.cpp): a
+// serial run does not map it, a threaded one does and shares its elements among the threads
+// (the dynamic loader's own account, LD_DEBUG=libs, names each library it initializes).
+TEST(Threads, TheThreadLibraryIsLoadedOnlyForThreads) {
+  const std::string portal = source_path("configs/linear/portal_2d.yaml");
+  RunResult r = run_chord("run '" + portal + "' --quiet --out '" +
+                              output_path("solvers_threads/portal_libs") + "'",
+                          "LD_DEBUG=libs");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("calling init:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("libgomp"), std::string::npos) << r.output;
+  const std::string frame = generated("threads_libs.yaml",
+                                      "--dim 2 --storeys 10 --bays 26 --elements quartic_hinge "
+                                      "--analysis pushover --drift 0.005 --steps 1");
+  r = run_chord("run '" + frame + "' --quiet --threads 2 --out '" +
+                    output_path("solvers_threads/threads_libs") + "'",
+                "LD_DEBUG=libs");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("calling init: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("libgomp.so"), std::string::npos) << r.output;
+}
+
 TEST(Threads, RunFileKeyIsReadAndChecked) {
   const std::string base = read_text(source_path("configs/linear/portal_2d.yaml"));
   ASSERT_NE(base.find("analysis:"), std::string::npos);
