@@ -81,10 +81,15 @@ endif()
 # (-Bsymbolic-functions: no PLT entry, no symbol lookup by the dynamic loader at start or at
 # the first call; nothing in chord replaces a function of another library by interposition;
 # data keep their default binding, so typeinfo and inline statics stay one per process), and
-# the linker optimizes the hash tables (-O1).
+# the linker optimizes the hash tables (-O1). The read-only data share the code's segment
+# (-z noseparate-code; also for the executable): two mappings a library instead of four, so
+# fewer mmap calls and page faults at every start (a 64 KiB fault-around window no longer
+# stops at a segment's end: 229 -> 212 faults to Lee's frame's first iteration), at the price
+# of headers and constants mapped executable, as before binutils 2.31.
 add_library(chord_shared_linking INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
-  target_link_options(chord_shared_linking INTERFACE -Wl,-O1 -Wl,-Bsymbolic-functions)
+  target_link_options(chord_shared_linking INTERFACE -Wl,-O1 -Wl,-Bsymbolic-functions
+                      -Wl,-z,noseparate-code)
 endif()
 # The UBSan checks null, alignment and vptr are left out: they triple the compile time of the
 # Eigen-heavy files (measured: 96 s -> 40 s for one test file) and ASan reports a null access

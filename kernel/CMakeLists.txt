@@ -113,7 +113,8 @@ add_executable(chord app/src/main.cpp $<TARGET_OBJECTS:chord_app_objects>
   $<TARGET_OBJECTS:chord_core_objects>)
 target_include_directories(chord PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include
   ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-target_link_libraries(chord PRIVATE chord_sdk chord_warnings Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(chord PRIVATE chord_sdk chord_warnings chord_shared_linking Threads::Threads
+  ${CMAKE_DL_LIBS})
 # The core's objects are compiled with OpenMP; the executable is not linked with libgomp
 # but gets the OpenMP entry points they call from openmp_on_demand.cpp, which opens libgomp
 # when a run asks for more than one thread (issue 23: a serial run does not map it).
