@@ -15,6 +15,8 @@
 #include <chord/app/startup_trace.hpp>
 #include <chord/app/yaml_reader.hpp>
 #include <chord/version.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -136,6 +138,27 @@ int run_or_check(const Options& options, PluginLibraries& libraries, Registry& r
   return exit_success;
 }
 
+/// The end of `chord run` and `chord check`, once every result file is written and closed
+/// (run_analysis has returned: its writers, the checkpoint and the results lock are gone):
+/// the standard streams are flushed and the process ends with `code` without tearing down
+/// the registry and the plugin libraries (destructors, dlclose, the libraries' own exit
+/// code), whose memory and mappings the system frees at once (issue 23: 0.2-0.4 ms of CPU of
+/// every short run). When a stream cannot be flushed (a closed pipe) the usual exit is
+/// taken; builds with AddressSanitizer end normally, for its leak check at exit.
+int finished(int code) {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CHORD_SANITIZED_EXIT
+#endif
+#endif
+#if !defined(__SANITIZE_ADDRESS__) && !defined(CHORD_SANITIZED_EXIT)
+  std::cout.flush();
+  std::cerr.flush();
+  if (std::fflush(nullptr) == 0 && std::cout && std::cerr) std::_Exit(code);
+#endif
+  return code;
+}
+
 int list_plugins(const Registry& registry) {
   for (const RegistryEntry* e : registry.entries())
     std::cout << e->name << "\t" << e->kind_name() << "\t" << e->library << "\n";
@@ -248,7 +271,7 @@ int main(int argc, char** argv) {
     if (options.command == "batch")
       return run_batch(BatchOptions{options.file, options.out, options.jobs, options.quiet},
                        libraries, registry);
-    return run_or_check(options, libraries, registry);
+    return finished(run_or_check(options, libraries, registry));
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_bad_input;
