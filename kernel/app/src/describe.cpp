@@ -111,7 +111,7 @@ void reference_markdown(std::ostream& out, const Registry& registry) {
             << (e->shape.nodes == 1 ? " (`node: id`)"
                                     : " (`nodes: [...]` or `connect: [[...], ...]`)")
             << "; also `id`, `type`.\n\n";
-      schema_table(out, e->schema);
+      schema_table(out, e->schema());
     }
   }
 }
@@ -127,7 +127,7 @@ bool describe(std::ostream& out, const Registry& registry, const std::string& na
           << (e->shape.nodes == 1 ? " (node: id)" : " (nodes: [ids], or connect: [[ids], ...])")
           << "; also takes: id, type\n";
     out << "parameters:\n";
-    describe_schema(out, e->schema);
+    describe_schema(out, e->schema());
     out << "\n";
   }
   for (const auto& [block, schema] : kernel_blocks())

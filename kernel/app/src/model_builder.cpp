@@ -76,7 +76,7 @@ std::shared_ptr<void> build_nested(const std::string& kind, const Value& spec,
   const RegistryEntry* e = registry.find_kind(kind, type);
   if (!e) unknown_type(type_value, entity, kind, registry);
   const ParamSet params =
-      validate(e->schema, entity + " " + what + " '" + e->name + "'", spec, {"type"});
+      validate(e->schema(), entity + " " + what + " '" + e->name + "'", spec, {"type"});
   std::shared_ptr<void> made;
   std::string made_as;  // typeid name of the class the factory made
   try {
@@ -214,7 +214,7 @@ void read_materials(const Value& root, const Registry& registry, Model& model) {
   for (const auto& [name, spec] : materials->entries()) {
     const std::string entity = "material '" + name + "'";
     const RegistryEntry& e = entry_for(spec, PluginKind::material, entity, registry);
-    const ParamSet params = validate(e.schema, entity, spec, {"type"});
+    const ParamSet params = validate(e.schema(), entity, spec, {"type"});
     model.materials()[name] = std::get<MaterialFactory>(e.factory)(params);
     if (model.materials()[name]) model.materials()[name]->set_density(params.real("density"));
   }
@@ -229,8 +229,8 @@ void read_sections(const Value& root, const Registry& registry, Model& model) {
   for (const auto& [name, spec] : sections->entries()) {
     const std::string entity = "section '" + name + "'";
     const RegistryEntry& e = entry_for(spec, PluginKind::section, entity, registry);
-    const ParamSet params = validate(e.schema, entity, spec, {"type"});
-    check_references(e.schema, params, model, registry);
+    const ParamSet params = validate(e.schema(), entity, spec, {"type"});
+    check_references(e.schema(), params, model, registry);
     model.sections()[name] = std::get<SectionFactory>(e.factory)(context, params);
   }
 }
@@ -338,8 +338,8 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     const RegistryEntry& e = entry_for(item, PluginKind::element, entity, registry);
     entity += " (" + e.name + ")";
     const ParamSet params =
-        validate(e.schema, entity, item, {"id", "type", "nodes", "node", "connect"});
-    check_references(e.schema, params, model, registry);
+        validate(e.schema(), entity, item, {"id", "type", "nodes", "node", "connect"});
+    check_references(e.schema(), params, model, registry);
 
     auto read_list = [&](const Value& list, const std::string& what) {
       std::vector<int> nodes;
@@ -372,7 +372,7 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     }
     // Re-stamped below with each element's entity, so plugin messages name that element.
     std::vector<std::pair<std::string, Value>> values;
-    for (const ParamSpec& spec : e.schema.specs())
+    for (const ParamSpec& spec : e.schema().specs())
       if (params.has(spec.name)) values.emplace_back(spec.name, params.value(spec.name));
     item_values.push_back(std::move(values));
     for (auto& [where, nodes] : connectivity) {
@@ -421,7 +421,7 @@ void read_elements(const Value& root, const Registry& registry, Model& model) {
     if (!element)
       throw InputError(p.item->mark(), params.entity(), "the plugin created no element");
     ModelElement built{p.id, p.entry->name, p.item->mark(), std::move(element), 0.0};
-    for (const ParamSpec& spec : p.entry->schema.specs())
+    for (const ParamSpec& spec : p.entry->schema().specs())
       if (spec.type == ParamType::section_ref && params.has(spec.name))
         built.mass_per_length = model.sections().at(params.string(spec.name))->mass_per_length();
     model.add_element(std::move(built));
@@ -625,7 +625,7 @@ void read_member_load(const Value& item, const std::string& group, int source, M
 const RegistryEntry& member_mass_element(const Value& mass, const Registry& registry) {
   auto qualifies = [](const RegistryEntry& e) {
     if (e.kind != PluginKind::element || e.shape.nodes != 2 || !e.shape.carries_mass) return false;
-    for (const ParamSpec& spec : e.schema.specs())
+    for (const ParamSpec& spec : e.schema().specs())
       if (spec.name == "mass_per_length") return true;
     return false;
   };
@@ -681,7 +681,7 @@ void add_mass_from_density(const Value& root, const Registry& registry, Model& m
         Value::map({{"mass_per_length", Value::scalar(text, mass->mark())}}, mass->mark());
     const std::string entity = "element " + id_text(id) + " (" + entry.name + ", mass of element " +
                                id_text(member.id) + ")";
-    const ParamSet params = validate(entry.schema, entity, spec);
+    const ParamSet params = validate(entry.schema(), entity, spec);
     const BuilderElementContext context(model, registry, member.element->nodes(), id, connections,
                                         shared);
     std::unique_ptr<Element> element = std::get<ElementFactory>(entry.factory)(context, params);

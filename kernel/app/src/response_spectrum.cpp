@@ -23,7 +23,8 @@ std::unique_ptr<TimeIntegrator> default_integrator(const Registry& registry, con
     throw InputError(mark, entity,
                      "spectral accelerations need a time integrator, and no integrator plugin "
                      "declares itself the default");
-  const ParamSet params = validate(e->schema, "integrator '" + e->name + "'", Value::map({}, mark));
+  const ParamSet params =
+      validate(e->schema(), "integrator '" + e->name + "'", Value::map({}, mark));
   return std::get<IntegratorFactory>(e->factory)(params);
 }
 

@@ -151,7 +151,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
     settings.solution.solver.params =
-        validate(settings.solution.solver.entry->schema, "solver '" + options.solver + "'",
+        validate(settings.solution.solver.entry->schema(), "solver '" + options.solver + "'",
                  Value::map({}, root.mark()));
   }
   if (settings.type == "eigen") require_mass_for_eigen(model, root, registry);  // before any file

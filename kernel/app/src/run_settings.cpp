@@ -558,7 +558,7 @@ void read_time_history(const Value& analysis, const Model& model, const Registry
                            (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
     }
     s.integrator.params =
-        validate(s.integrator.entry->schema, "integrator '" + name + "'", spec, {"type"});
+        validate(s.integrator.entry->schema(), "integrator '" + name + "'", spec, {"type"});
   } else if (const Value* integrator = analysis.find("integrator")) {
     throw InputError(integrator->mark(), "analysis",
                      "'integrator' is used by dynamic analysis only");
@@ -573,7 +573,7 @@ SolverChoice read_solver(const Value& analysis, const Registry& registry) {
   if (!spec) {
     choice.entry = registry.default_of(PluginKind::solver);
     if (choice.entry)
-      choice.params = validate(choice.entry->schema, "solver '" + choice.entry->name + "'",
+      choice.params = validate(choice.entry->schema(), "solver '" + choice.entry->name + "'",
                                Value::map({}, analysis.mark()));
     return choice;
   }
@@ -588,7 +588,7 @@ SolverChoice read_solver(const Value& analysis, const Registry& registry) {
         type->mark(), "analysis.solver",
         "unknown solver '" + name + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
   }
-  choice.params = validate(choice.entry->schema, "solver '" + name + "'", *spec, {"type"});
+  choice.params = validate(choice.entry->schema(), "solver '" + name + "'", *spec, {"type"});
   return choice;
 }
 

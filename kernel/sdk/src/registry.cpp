@@ -36,6 +36,23 @@ void ElementResponse::clear() {
   load_rate.resize(0);
 }
 
+SchemaSource::SchemaSource(ParamSchema schema) : state_(std::make_shared<State>()) {
+  state_->schema = std::move(schema);
+  std::call_once(state_->once, [] {});
+  state_->built = true;
+}
+
+const ParamSchema& SchemaSource::get() const {
+  std::call_once(state_->once, [this] {
+    state_->schema = state_->make();
+    state_->make = nullptr;
+    state_->built = true;
+  });
+  return state_->schema;
+}
+
+bool SchemaSource::built() const { return state_->built; }
+
 void Registry::add(RegistryEntry entry) {
   entry.library = current_library_;
   const auto key = std::make_tuple(static_cast<int>(entry.kind), entry.object_kind, entry.name);
@@ -54,51 +71,54 @@ void Registry::add(RegistryEntry entry) {
 
 namespace {
 RegistryEntry make_entry(PluginKind kind, std::string name, std::string description,
-                         ParamSchema schema, decltype(RegistryEntry::factory) factory) {
+                         SchemaSource schema, decltype(RegistryEntry::factory) factory) {
   RegistryEntry e;
   e.name = std::move(name);
   e.kind = kind;
   e.description = std::move(description);
-  e.schema = std::move(schema);
+  e.schema_source = std::move(schema);
   e.factory = std::move(factory);
   return e;
 }
 }  // namespace
 
 void Registry::add_element(std::string name, std::string description, ElementShape shape,
-                           ParamSchema schema, ElementFactory factory) {
+                           SchemaSource schema, ElementFactory factory) {
   RegistryEntry e = make_entry(PluginKind::element, std::move(name), std::move(description),
                                std::move(schema), std::move(factory));
   e.shape = shape;
   add(std::move(e));
 }
 
-void Registry::add_material(std::string name, std::string description, ParamSchema schema,
+void Registry::add_material(std::string name, std::string description, SchemaSource schema,
                             MaterialFactory factory) {
   // Every material takes a density (the kernel keeps it: UniaxialMaterial::set_density).
-  schema
-      .optional("density", ParamType::real, "0",
-                "mass per unit volume, for self_weight loads and mass from density "
-                "(0: none)")
-      .non_negative();
-  add(make_entry(PluginKind::material, std::move(name), std::move(description), std::move(schema),
-                 std::move(factory)));
+  SchemaSource with_density([given = std::move(schema)] {
+    ParamSchema s = given.get();
+    s.optional("density", ParamType::real, "0",
+               "mass per unit volume, for self_weight loads and mass from density "
+               "(0: none)")
+        .non_negative();
+    return s;
+  });
+  add(make_entry(PluginKind::material, std::move(name), std::move(description),
+                 std::move(with_density), std::move(factory)));
 }
 
-void Registry::add_section(std::string name, std::string description, ParamSchema schema,
+void Registry::add_section(std::string name, std::string description, SchemaSource schema,
                            SectionFactory factory) {
   add(make_entry(PluginKind::section, std::move(name), std::move(description), std::move(schema),
                  std::move(factory)));
 }
 
-void Registry::add_integrator(std::string name, std::string description, ParamSchema schema,
+void Registry::add_integrator(std::string name, std::string description, SchemaSource schema,
                               IntegratorFactory factory) {
   add(make_entry(PluginKind::integrator, std::move(name), std::move(description), std::move(schema),
                  std::move(factory)));
 }
 
 void Registry::add_object(std::string kind, std::string interface, std::string name,
-                          std::string description, ParamSchema schema, ObjectFactory factory) {
+                          std::string description, SchemaSource schema, ObjectFactory factory) {
   RegistryEntry e = make_entry(PluginKind::object, std::move(name), std::move(description),
                                std::move(schema), std::move(factory));
   e.object_kind = std::move(kind);
@@ -131,7 +151,7 @@ const RegistryEntry* Registry::default_of(PluginKind kind) const {
   return nullptr;
 }
 
-void Registry::add_solver(std::string name, std::string description, ParamSchema schema,
+void Registry::add_solver(std::string name, std::string description, SchemaSource schema,
                           SolverFactory factory) {
   add(make_entry(PluginKind::solver, std::move(name), std::move(description), std::move(schema),
                  std::move(factory)));

@@ -9,10 +9,10 @@ namespace chord::concrete_steel {
 namespace {
 
 void register_materials(Registry& registry) {
-  registry.add_material("concrete", kConcreteDescription, concrete_schema(), make_concrete);
-  registry.add_material("confined_concrete", kConfinedConcreteDescription,
-                        confined_concrete_schema(), make_confined_concrete);
-  registry.add_material("menegotto_pinto", kMenegottoPintoDescription, menegotto_pinto_schema(),
+  registry.add_material("concrete", kConcreteDescription, concrete_schema, make_concrete);
+  registry.add_material("confined_concrete", kConfinedConcreteDescription, confined_concrete_schema,
+                        make_confined_concrete);
+  registry.add_material("menegotto_pinto", kMenegottoPintoDescription, menegotto_pinto_schema,
                         make_menegotto_pinto);
 }
 

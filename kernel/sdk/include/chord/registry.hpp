@@ -4,6 +4,7 @@
 /// given to them at load time; the kernel never names an element, material, section,
 /// integrator or linear solver itself.
 
+#include <atomic>
 #include <chord/context.hpp>
 #include <chord/element.hpp>
 #include <chord/integrator.hpp>
@@ -14,8 +15,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <typeinfo>
 #include <variant>
 #include <vector>
@@ -46,11 +49,40 @@ struct ElementShape {
   bool carries_mass = false;   ///< gives mass (eigen and dynamic analyses need one such)
 };
 
+/// A name's parameter schema, given as the schema or as a function that builds it (a
+/// plugin registering many names passes its schema functions, so that a run builds the
+/// schemas of the types it names only: issue 23, start-up). A function is called once, at
+/// the first get() — validating a run file's entity, `describe`, `reference` — and its
+/// schema kept; every copy of a SchemaSource shares it.
+class SchemaSource {
+ public:
+  SchemaSource(ParamSchema schema);  // NOLINT(google-explicit-constructor): a schema as given
+  template <class Make, std::enable_if_t<std::is_invocable_r_v<ParamSchema, Make&>, int> = 0>
+  SchemaSource(Make make)  // NOLINT(google-explicit-constructor): a function building it
+      : state_(std::make_shared<State>()) {
+    state_->make = std::move(make);
+  }
+  const ParamSchema& get() const;
+  /// False until the schema is built (a function not called yet).
+  bool built() const;
+
+ private:
+  struct State {
+    std::once_flag once;
+    std::function<ParamSchema()> make;
+    ParamSchema schema;
+    std::atomic<bool> built{false};
+  };
+  std::shared_ptr<State> state_;
+};
+
 struct RegistryEntry {
   std::string name;
   PluginKind kind = PluginKind::element;
   std::string description;
-  ParamSchema schema;
+  SchemaSource schema_source = ParamSchema{};
+  /// The parameters (built at the first call when the plugin registered a schema function).
+  const ParamSchema& schema() const { return schema_source.get(); }
   std::string library;      ///< path of the library that registered it
   ElementShape shape;       ///< elements only
   std::string object_kind;  ///< objects only: the plugin-defined kind ("joint_curve")
@@ -85,19 +117,21 @@ class RegistrySource {
 
 class Registry {
  public:
+  /// `schema`: a ParamSchema, or a function returning one, called when the schema is first
+  /// needed (SchemaSource).
   void add_element(std::string name, std::string description, ElementShape shape,
-                   ParamSchema schema, ElementFactory factory);
-  void add_material(std::string name, std::string description, ParamSchema schema,
+                   SchemaSource schema, ElementFactory factory);
+  void add_material(std::string name, std::string description, SchemaSource schema,
                     MaterialFactory factory);
-  void add_section(std::string name, std::string description, ParamSchema schema,
+  void add_section(std::string name, std::string description, SchemaSource schema,
                    SectionFactory factory);
-  void add_integrator(std::string name, std::string description, ParamSchema schema,
+  void add_integrator(std::string name, std::string description, SchemaSource schema,
                       IntegratorFactory factory);
   /// An object of a plugin-defined kind, made by `factory` as a std::unique_ptr or
   /// std::shared_ptr to `Interface` (the class the kind's users build it as, with
   /// ElementContext::build<Interface>).
   template <class Interface, class Factory>
-  void add_object(std::string kind, std::string name, std::string description, ParamSchema schema,
+  void add_object(std::string kind, std::string name, std::string description, SchemaSource schema,
                   Factory factory) {
     add_object(std::move(kind), typeid(Interface).name(), std::move(name), std::move(description),
                std::move(schema), [factory](const ParamSet& params) -> std::shared_ptr<void> {
@@ -106,12 +140,12 @@ class Registry {
                });
   }
   void add_object(std::string kind, std::string interface, std::string name,
-                  std::string description, ParamSchema schema, ObjectFactory factory);
+                  std::string description, SchemaSource schema, ObjectFactory factory);
   /// Declare `name` (already registered by the caller) the default of its kind: the
   /// integrator of a dynamic analysis without one, the solver without `solver:`. Two
   /// defaults of one kind are refused (PluginError).
   void declare_default(PluginKind kind, const std::string& name);
-  void add_solver(std::string name, std::string description, ParamSchema schema,
+  void add_solver(std::string name, std::string description, SchemaSource schema,
                   SolverFactory factory);
 
   /// nullptr when absent.
