@@ -85,11 +85,16 @@ endif()
 # (-z noseparate-code; also for the executable): two mappings a library instead of four, so
 # fewer mmap calls and page faults at every start (a 64 KiB fault-around window no longer
 # stops at a segment's end: 229 -> 212 faults to Lee's frame's first iteration), at the price
-# of headers and constants mapped executable, as before binutils 2.31.
+# of headers and constants mapped executable, as before binutils 2.31. Functions of other
+# libraries are bound at load (-z now): the executable's lazy binding cost more (the
+# resolver's trampoline saves the vector registers at each first call) than binding all of
+# its PLT entries at once: 0.26 ms less CPU and 9 page faults fewer of Lee's frame's one-step
+# run, 0.3 ms of the portal pushover, though 0.13 M instructions more; the plugins are
+# loaded with RTLD_NOW anyway.
 add_library(chord_shared_linking INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   target_link_options(chord_shared_linking INTERFACE -Wl,-O1 -Wl,-Bsymbolic-functions
-                      -Wl,-z,noseparate-code)
+                      -Wl,-z,noseparate-code -Wl,-z,now)
 endif()
 # The UBSan checks null, alignment and vptr are left out: they triple the compile time of the
 # Eigen-heavy files (measured: 96 s -> 40 s for one test file) and ASan reports a null access
