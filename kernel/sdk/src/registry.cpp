@@ -38,20 +38,21 @@ void ElementResponse::clear() {
 
 SchemaSource::SchemaSource(ParamSchema schema) : state_(std::make_shared<State>()) {
   state_->schema = std::move(schema);
-  std::call_once(state_->once, [] {});
-  state_->built = true;
+  state_->built.store(true, std::memory_order_release);
 }
 
 const ParamSchema& SchemaSource::get() const {
-  std::call_once(state_->once, [this] {
+  if (state_->built.load(std::memory_order_acquire)) return state_->schema;
+  const std::lock_guard<std::mutex> lock(state_->building);
+  if (!state_->built.load(std::memory_order_relaxed)) {  // a throwing `make` is asked again
     state_->schema = state_->make();
     state_->make = nullptr;
-    state_->built = true;
-  });
+    state_->built.store(true, std::memory_order_release);
+  }
   return state_->schema;
 }
 
-bool SchemaSource::built() const { return state_->built; }
+bool SchemaSource::built() const { return state_->built.load(std::memory_order_acquire); }
 
 void Registry::add(RegistryEntry entry) {
   entry.library = current_library_;

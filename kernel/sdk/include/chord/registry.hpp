@@ -68,7 +68,7 @@ class SchemaSource {
 
  private:
   struct State {
-    std::once_flag once;
+    std::mutex building;  ///< held while `make` runs (no system call when uncontended)
     std::function<ParamSchema()> make;
     ParamSchema schema;
     std::atomic<bool> built{false};
