@@ -90,14 +90,14 @@ endif()
 # resolver's trampoline saves the vector registers at each first call) than binding all of
 # its PLT entries at once: 0.26 ms less CPU and 9 page faults fewer of Lee's frame's one-step
 # run, 0.3 ms of the portal pushover, though 0.13 M instructions more; the plugins are
-# loaded with RTLD_NOW anyway. No read-only relocation segment (-z norelro): the data the
-# relocations write are no longer padded to a page of their own nor made read-only after
-# (an mprotect a library): 11 page faults fewer a start, 0.1-0.4 ms of CPU, at the price of
-# a writable GOT (a hardening of the system's libraries, not of a solver's own).
+# loaded with RTLD_NOW anyway. With -z now the relocated data are read-only after loading
+# (full RELRO). Measured and not kept: -z norelro (11 page faults and 0.1-0.4 ms of CPU fewer
+# a start, at the price of a writable GOT: chord reads run files others write, so the
+# hardening stays).
 add_library(chord_shared_linking INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   target_link_options(chord_shared_linking INTERFACE -Wl,-O1 -Wl,-Bsymbolic-functions
-                      -Wl,-z,noseparate-code -Wl,-z,now -Wl,-z,norelro)
+                      -Wl,-z,noseparate-code -Wl,-z,now)
 endif()
 # The UBSan checks null, alignment and vptr are left out: they triple the compile time of the
 # Eigen-heavy files (measured: 96 s -> 40 s for one test file) and ASan reports a null access
