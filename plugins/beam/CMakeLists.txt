@@ -40,6 +40,6 @@ install(DIRECTORY include/chord_beam DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 chord_plugin_tests(chord_beam
   SOURCES tests/test_beam_element3d.cpp tests/test_chord2d.cpp tests/test_chord3d.cpp
           tests/test_cubic2d.cpp tests/test_interaction_surface.cpp tests/test_local_axes.cpp
-          tests/test_member_loads.cpp tests/test_quartic2d.cpp tests/test_quartic3d.cpp
-          tests/test_quartic3d_geometric.cpp
+          tests/test_member_loads.cpp tests/test_quartic2d.cpp tests/test_quartic2d_subdivision.cpp
+          tests/test_quartic3d.cpp tests/test_quartic3d_geometric.cpp
   LIBRARIES chord_beam)

@@ -16,21 +16,44 @@
 
 namespace chord::beam {
 
-/// Slope v'(x) of the quartic of eq. 2.16.b (x ∈ [−L/2, L/2]).
+/// The slope v'(x) of the quartic of eq. 2.16.b as a cubic in ξ = x/L, its coefficients
+/// computed once for a shape (a Simpson sum asks for 401 slopes of the same one). at(ξ)
+/// does the operations of the formula in its order: the same bits.
+struct QuarticSlope2d {
+  double c0, c1, c2, c3;
+  QuarticSlope2d(double L, const QuarticShape2d& s) {
+    const double sum = s.theta1 + s.theta2, diff = s.theta1 - s.theta2;
+    c0 = -0.25 * sum;
+    c1 = 2.0 * (0.5 * diff - 8.0 * s.t / L);
+    c2 = 3.0 * sum;
+    c3 = 4.0 * (-2.0 * diff + 16.0 * s.t / L);
+  }
+  double at(double xi) const { return c0 + c1 * xi + c2 * xi * xi + c3 * xi * xi * xi; }
+};
+
+/// Slope v'(x) of the quartic of eq. 2.16.b (x ∈ [−L/2, L/2]):
+/// −(θ1+θ2)/4 + 2((θ1−θ2)/2 − 8t/L)ξ + 3(θ1+θ2)ξ² + 4(16t/L − 2(θ1−θ2))ξ³.
 inline double quartic2d_slope(double L, const QuarticShape2d& s, double x) {
-  const double xi = x / L, sum = s.theta1 + s.theta2, diff = s.theta1 - s.theta2;
-  return -0.25 * sum + 2.0 * (0.5 * diff - 8.0 * s.t / L) * xi + 3.0 * sum * xi * xi +
-         4.0 * (-2.0 * diff + 16.0 * s.t / L) * xi * xi * xi;
+  return QuarticSlope2d(L, s).at(x / L);
 }
 
 /// ∫ g over [a, b] by Simpson's rule on 400 intervals (the axial displacement of eq. 2.19
-/// along a quartic: a polynomial of degree 6, integrated to rounding).
+/// along a quartic: a polynomial of degree 6, within Simpson's (b − a)h⁴·max|g⁗|/180, about
+/// 1e-11 of it). The 401 values are taken first (a loop the compiler vectorizes), then
+/// summed in order: the sum of one loop taking and weighting each value, to the bit.
+/// Over an empty interval (b = a) the sum is 0 without its 401 evaluations: the same zero
+/// but for its sign, which no caller's next addition keeps (a NaN or infinite g(a) still
+/// gives NaN, as the sum times h = 0 did).
 template <class G>
 double simpson(double a, double b, const G& g) {
+  if (b == a) return g(a) * 0.0;
   constexpr int m = 400;
   const double h = (b - a) / m;
+  std::array<double, m + 1> values;
+  for (int k = 0; k <= m; ++k) values[static_cast<std::size_t>(k)] = g(a + h * k);
   double sum = 0.0;
-  for (int k = 0; k <= m; ++k) sum += g(a + h * k) * (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0));
+  for (int k = 0; k <= m; ++k)
+    sum += values[static_cast<std::size_t>(k)] * (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0));
   return sum * h / 3.0;
 }
 
@@ -84,13 +107,21 @@ class Quartic2dSubdivision {
   }
 
   /// Axial displacement along the chord from end 1 (eq. 2.19): u' = ε − ½v'² − v'v0',
-  /// integrated by Simpson's rule, plus the plastic elongation spread uniformly.
+  /// integrated by Simpson's rule, plus the plastic elongation spread uniformly. The last
+  /// few points asked for are kept: a split and the indicator ask for the same points of
+  /// one parent several times (the new node's, each half's ends and middle).
   double axial_displacement(double x) const {
+    for (const AxialAt& m : axial_memo_)
+      if (m.valid && m.x == x) return m.u;
+    const QuarticSlope2d slope(L_, v_), slope0(L_, v0_);
     const double strain = simpson(-0.5 * L_, x, [&](double s) {
-      const double dv = quartic2d_slope(L_, v_, s), dv0 = quartic2d_slope(L_, v0_, s);
+      const double xi = s / L_, dv = slope.at(xi), dv0 = slope0.at(xi);
       return eps_ - 0.5 * dv * dv - dv * dv0;
     });
-    return strain + elongation_ * (x + 0.5 * L_) / L_;
+    const double u = strain + elongation_ * (x + 0.5 * L_) / L_;
+    axial_memo_[next_memo_] = {x, u, true};
+    next_memo_ = (next_memo_ + 1) % axial_memo_.size();
+    return u;
   }
 
   /// Point of the deflected shape at the last equilibrium at x.
@@ -130,6 +161,13 @@ class Quartic2dSubdivision {
   Eigen::Vector2d e0_, n0_, x1c_, ec_, nc_;
   double eps_;
   double elongation_;
+  /// axial_displacement(x) of the last points asked for (a cache of this state's values).
+  struct AxialAt {
+    double x = 0.0, u = 0.0;
+    bool valid = false;
+  };
+  mutable std::array<AxialAt, 6> axial_memo_{};
+  mutable std::size_t next_memo_ = 0;
 };
 
 /// The chord of a 2D two-node element (`element`: nodes(), chord(), committed_rotation()) at
