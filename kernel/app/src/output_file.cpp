@@ -2,6 +2,7 @@
 #include <sys/uio.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <chord/app/output_file.hpp>
 #include <cstdio>
@@ -50,21 +51,38 @@ void OutputFile::write(const std::string& bytes) {
 
 void OutputFile::write(std::initializer_list<std::string_view> parts) {
   if (fd_ < 0) throw OutputError(write_failure(path_, EBADF));
-  std::vector<iovec> pieces;
+  // A few parts (every caller's) need no allocation.
+  constexpr std::size_t kFew = 8;
+  std::array<iovec, kFew> few{};
+  std::vector<iovec> many(parts.size() > kFew ? parts.size() : 0);
+  iovec* const pieces = parts.size() > kFew ? many.data() : few.data();
+  std::size_t count = 0;
   for (std::string_view p : parts)
-    if (!p.empty()) pieces.push_back(iovec{const_cast<char*>(p.data()), p.size()});
+    if (!p.empty()) pieces[count++] = iovec{const_cast<char*>(p.data()), p.size()};
   std::size_t first = 0;
-  while (first < pieces.size()) {
-    const ssize_t n = ::writev(fd_, pieces.data() + first, static_cast<int>(pieces.size() - first));
+  while (first < count) {
+    const ssize_t n = ::writev(fd_, pieces + first, static_cast<int>(count - first));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw OutputError(write_failure(path_, n < 0 ? errno : ENOSPC));
     // A short write: drop what went, go on from the rest.
     auto done = static_cast<std::size_t>(n);
-    while (first < pieces.size() && done >= pieces[first].iov_len) done -= pieces[first++].iov_len;
-    if (first < pieces.size()) {
+    while (first < count && done >= pieces[first].iov_len) done -= pieces[first++].iov_len;
+    if (first < count) {
       pieces[first].iov_base = static_cast<char*>(pieces[first].iov_base) + done;
       pieces[first].iov_len -= done;
     }
+  }
+}
+
+void OutputFile::write_at(std::uint64_t offset, std::string_view bytes) {
+  if (fd_ < 0) throw OutputError(write_failure(path_, EBADF));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n =
+        ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw OutputError(write_failure(path_, n < 0 ? errno : ENOSPC));
+    done += static_cast<std::size_t>(n);
   }
 }
 

@@ -22,17 +22,30 @@ constexpr int kVertex = 1;    // VTK_VERTEX
 constexpr int kPolyLine = 4;  // VTK_POLY_LINE
 
 /// Numbers as history.csv writes them (12 significant digits), so arrays read back compare
-/// equal to its columns.
-std::string number(double x) {
-  if (std::isnan(x)) return "nan";
+/// equal to its columns; appended to `out`.
+void append_number(std::string& out, double x) {
+  if (std::isnan(x)) {
+    out += "nan";
+    return;
+  }
+  char buffer[32];
   // Whole numbers (step, phase): %.12g writes their digits, no exponent, below 1e12.
-  if (x == std::trunc(x) && std::abs(x) < 1e12 && !(x == 0.0 && std::signbit(x)))
-    return std::to_string(static_cast<long long>(x));
-  if (!std::isfinite(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[32];  // = printf %.12g = ostream setprecision(12), by the standard
-  return std::string(
-      buffer, std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 12).ptr);
+  if (x == std::trunc(x) && std::abs(x) < 1e12 && !(x == 0.0 && std::signbit(x))) {
+    out.append(buffer,
+               std::to_chars(buffer, buffer + sizeof buffer, static_cast<long long>(x)).ptr);
+    return;
+  }
+  if (!std::isfinite(x)) {
+    out += x > 0 ? "inf" : "-inf";
+    return;
+  }
+  // = printf %.12g = ostream setprecision(12), by the standard
+  out.append(buffer,
+             std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 12).ptr);
 }
+
+/// The closing tags of a collection: each entry is written over them, and they after it.
+constexpr std::string_view kCollectionClosing = "  </Collection>\n</VTKFile>\n";
 
 /// Text written like an ostream, without one: an ostringstream per file and its locale-aware
 /// insertions cost more than the file's own numbers.
@@ -134,36 +147,40 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
       collection_(std::move(collection)),
       segments_(std::max(1, segments)) {
   std::error_code ec;
-  std::filesystem::create_directories(folder_, ec);
+  const bool made = std::filesystem::create_directories(folder_, ec);
   if (ec) throw OutputError("cannot create VTK folder '" + folder_.string() + "': " + ec.message());
-  // Files of an earlier run with the same name would look like part of this series.
-  if (remove_old)
+  // Files of an earlier run with the same name would look like part of this series (a
+  // folder just made has none).
+  if (remove_old && !made)
     for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
       const std::string file = entry.path().filename().string();
       if (file.rfind(name_ + "_", 0) == 0 && entry.path().extension() == ".vtu")
         std::filesystem::remove(entry.path(), ec);
     }
   const std::filesystem::path base = collection_.parent_path();
-  relative_folder_ =
-      std::filesystem::relative(folder_, base.empty() ? std::filesystem::current_path() : base, ec)
-          .generic_string();
-  if (ec || relative_folder_.empty()) relative_folder_ = folder_.generic_string();
+  const std::filesystem::path leaf = folder_.filename();
+  if (folder_.parent_path() == base && !leaf.empty() && leaf != "." && leaf != "..") {
+    relative_folder_ = leaf.generic_string();  // a folder beside the collection (the usual)
+  } else {
+    relative_folder_ = std::filesystem::relative(
+                           folder_, base.empty() ? std::filesystem::current_path() : base, ec)
+                           .generic_string();
+    if (ec || relative_folder_.empty()) relative_folder_ = folder_.generic_string();
+  }
+  file_prefix_ = xml_escaped(relative_folder_ + "/" + name_ + "_");
   if (remove_old) std::filesystem::remove(collection_, ec);  // made by the first write()
 }
 
 void VtkSeries::restore(const std::string& text, int files) {
   files_ = files;
   if (text.empty()) return;
-  const std::string closing = "  </Collection>\n</VTKFile>\n";
-  if (text.size() < closing.size() ||
-      text.compare(text.size() - closing.size(), closing.size(), closing) != 0)
+  if (text.size() < kCollectionClosing.size() ||
+      text.compare(text.size() - kCollectionClosing.size(), kCollectionClosing.size(),
+                   kCollectionClosing) != 0)
     throw std::runtime_error("checkpoint: the saved ParaView collection is not complete");
-  collection_file_.open(collection_, std::ios::out | std::ios::trunc);
-  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
-  collection_file_ << text;
-  collection_file_.flush();
-  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
-  closing_at_ = static_cast<std::streamoff>(text.size() - closing.size());
+  collection_file_ = OutputFile(collection_, OutputFile::Mode::truncate);
+  collection_file_.write(text);
+  closing_at_ = text.size() - kCollectionClosing.size();
 }
 
 std::string VtkSeries::collection_text() const {
@@ -172,21 +189,6 @@ std::string VtkSeries::collection_text() const {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
-}
-
-void VtkSeries::open_collection() {
-  collection_file_.open(collection_, std::ios::out | std::ios::trunc);
-  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
-  collection_file_ << "<?xml version=\"1.0\"?>\n"
-                   << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-                   << "  <Collection>\n";
-  closing_at_ = collection_file_.tellp();
-}
-
-void VtkSeries::write_closing() {
-  collection_file_ << "  </Collection>\n</VTKFile>\n";
-  collection_file_.flush();
-  if (!collection_file_) throw OutputError(write_failure(collection_, errno));
 }
 
 std::filesystem::path VtkSeries::write(const Model& model, long index, double time_value,
@@ -286,27 +288,30 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
     }
   }
 
+  // The file's number, six digits at least: step_000012.vtu.
   char digits[24];
-  const std::string file = name_ + "_" + [&] {
-    const char* end = std::to_chars(digits, digits + sizeof digits, index).ptr;
-    const std::string text(digits, static_cast<std::size_t>(end - digits));
-    return std::string(text.size() < 6 ? 6 - text.size() : 0, '0') + text;
-  }() + ".vtu";
-  const std::filesystem::path path = folder_ / file;
+  const char* const digits_end = std::to_chars(digits, digits + sizeof digits, index).ptr;
+  const auto n_digits = static_cast<std::size_t>(digits_end - digits);
+  std::string number_text(n_digits < 6 ? 6 - n_digits : 0, '0');
+  number_text.append(digits, n_digits);
+  const std::filesystem::path path = folder_ / (name_ + "_" + number_text + ".vtu");
   {
     // Binary (appended raw) arrays: no number formatting, a third of the ASCII size.
     // The field data (a few globals) and the element type strings stay ASCII.
-    Text head;
-    head.s.reserve(1024);
-    head << "<?xml version=\"1.0\"?>\n"
-         << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
-         << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
-         << "\" header_type=\"UInt64\">\n"
-         << "  <UnstructuredGrid>\n    <FieldData>\n";
-    for (const auto& [name, value] : globals)
-      head << "      <DataArray type=\"Float64\" Name=\"" << xml_escaped(name)
-           << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(value) << "</DataArray>\n";
-    head << "    </FieldData>\n";
+    std::string& head = head_;
+    head.clear();
+    head +=
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
+    head += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+    head += "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <FieldData>\n";
+    for (const auto& [name, value] : globals) {
+      head += "      <DataArray type=\"Float64\" Name=\"";
+      head += xml_escaped(name);
+      head += "\" NumberOfTuples=\"1\" format=\"ascii\">";
+      append_number(head, value);
+      head += "</DataArray>\n";
+    }
+    head += "    </FieldData>\n";
 
     AppendedData data(appended_);
     // The rest of the header depends only on the arrays' names and sizes and the element
@@ -322,20 +327,26 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
                                  if (layout_.types[e] != model.elements()[e].type) return false;
                                return true;
                              }();
+    // The arrays in the file's order; their elements (offsets) only for a new layout.
     Text os;
     if (!same_layout) os.s.reserve(4096);
     const auto array = [&](const char* type, const std::string& name, int components,
                            std::size_t offset) {
       if (!same_layout) write_array(os, type, name, components, offset);
     };
-    os << "    <Piece NumberOfPoints=\"" << points << "\" NumberOfCells=\"" << n_elements << "\">\n"
-       << "      <PointData Vectors=\"displacement\">\n";
+    const auto text = [&](const char* t) {
+      if (!same_layout) os << t;
+    };
+    if (!same_layout)
+      os << "    <Piece NumberOfPoints=\"" << points << "\" NumberOfCells=\"" << n_elements
+         << "\">\n";
+    text("      <PointData Vectors=\"displacement\">\n");
     array("Float64", "displacement", 3, data.add(a.displacement));
     array("Float64", "rotation", 3, data.add(a.rotation));
     if (state.velocities) array("Float64", "velocity", 3, data.add(a.velocity));
     if (state.accelerations) array("Float64", "acceleration", 3, data.add(a.acceleration));
     array("Int64", "node_id", 1, data.add(a.node_id));
-    os << "      </PointData>\n      <CellData>\n";
+    text("      </PointData>\n      <CellData>\n");
     array("Int64", "element_id", 1, data.add(a.element_id));
     if (!same_layout) {
       std::vector<std::string> types;
@@ -345,14 +356,15 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
     }
     for (std::size_t c = 0; c < report_names.size(); ++c)
       array("Float64", report_names[c], 1, data.add(table[c]));
-    os << "      </CellData>\n      <Points>\n";
+    text("      </CellData>\n      <Points>\n");
     array("Float64", "", 3, data.add(a.position));
-    os << "      </Points>\n      <Cells>\n";
+    text("      </Points>\n      <Cells>\n");
     array("Int64", "connectivity", 1, data.add(a.connectivity));
     array("Int64", "offsets", 1, data.add(a.offsets));
     array("UInt8", "types", 1, data.add(a.cell_type));
-    os << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
-       << "  <AppendedData encoding=\"raw\">\n   _";
+    text(
+        "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n  "
+        " _");
     if (!same_layout) {
       layout_.text = std::move(os.s);
       layout_.points = points;
@@ -362,16 +374,31 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
       layout_.connectivity = a.connectivity.size();
     }
     OutputFile out(path, OutputFile::Mode::truncate);
-    out.write({head.s, layout_.text, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
+    out.write({head, layout_.text, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
   }
   // The new entry goes over the closing tags, which follow it again: the collection is a
-  // complete file after every state.
-  if (!collection_file_.is_open()) open_collection();
-  collection_file_.seekp(closing_at_);
-  collection_file_ << "    <DataSet timestep=\"" << number(time_value) << "\" part=\"0\" file=\""
-                   << xml_escaped(relative_folder_ + "/" + file) << "\"/>\n";
-  closing_at_ = collection_file_.tellp();
-  write_closing();
+  // complete file after every state, in one write.
+  if (!collection_file_.is_open()) {
+    collection_file_ = OutputFile(collection_, OutputFile::Mode::truncate);
+    const std::string_view opening =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+        "  <Collection>\n";
+    collection_file_.write_at(0, opening);
+    closing_at_ = opening.size();
+  }
+  std::string& entry = entry_;
+  entry.clear();
+  entry += "    <DataSet timestep=\"";
+  append_number(entry, time_value);
+  entry += "\" part=\"0\" file=\"";
+  entry += file_prefix_;
+  entry += number_text;
+  entry += ".vtu\"/>\n";
+  const std::size_t entry_size = entry.size();
+  entry += kCollectionClosing;
+  collection_file_.write_at(closing_at_, entry);
+  closing_at_ += entry_size;
   ++files_;
   return path;
 }

@@ -4,6 +4,7 @@
 /// size limit or a folder that vanished ends the run with the file and the operating system's
 /// reason, never a truncated file under status "completed".
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <stdexcept>
@@ -53,6 +54,9 @@ class OutputFile {
   void write(const std::string& bytes);
   /// The parts one after the other, in one system call when it can.
   void write(std::initializer_list<std::string_view> parts);
+  /// All of `bytes` at byte `offset` of the file (one pwrite when it can; the file position
+  /// does not move), or OutputError naming the file and the reason.
+  void write_at(std::uint64_t offset, std::string_view bytes);
   /// Flush to the disk (fsync; not when `sync` is false) and close; OutputError when that
   /// fails.
   void close(bool sync = true);

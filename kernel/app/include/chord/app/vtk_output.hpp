@@ -10,12 +10,12 @@
 /// (Element::deflected_shape). Points are the initial coordinates and `displacement` moves
 /// them to the committed state (ParaView: Warp By Vector, scale 1 = true shape).
 
+#include <chord/app/output_file.hpp>
 #include <chord/core/model.hpp>
 #include <chord/core/run_record.hpp>
 #include <chord/element.hpp>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,7 +55,10 @@ class VtkSeries {
   std::filesystem::path collection_;
   int segments_;
   std::string relative_folder_;  ///< folder_ relative to the collection's folder
+  std::string file_prefix_;      ///< "relative_folder_/name_" escaped for the collection's entries
   std::string appended_;         ///< a file's binary arrays (kept: no reallocation a file)
+  std::string head_;             ///< a file's XML up to its field data (kept likewise)
+  std::string entry_;            ///< a collection entry and the closing tags (kept likewise)
   /// A state's arrays (kept between files: no allocation once grown).
   struct Arrays {
     std::vector<double> position, displacement, rotation, velocity, acceleration;
@@ -77,8 +80,8 @@ class VtkSeries {
     bool velocities = false, accelerations = false;
     std::vector<std::string> report_names, types;
   } layout_;
-  std::ofstream collection_file_;  ///< kept open; entries overwrite the closing tags
-  std::streampos closing_at_ = 0;
+  OutputFile collection_file_;    ///< kept open; each entry overwrites the closing tags
+  std::uint64_t closing_at_ = 0;  ///< where the closing tags start
   int files_ = 0;
 };
 
