@@ -143,9 +143,11 @@ class BeamElement2d : public Element {
   /// Committed chord forces "M1", "M2", "F", the local law's own entries (quartic: "t"),
   /// and the global end forces "Fx1", "Fy1", "Mz1", "Fx2", "Fy2", "Mz2".
   ElementReport report() const override {
-    ElementReport out{{"M1", committed_.chord_force(0)},
-                      {"M2", committed_.chord_force(1)},
-                      {"F", committed_.chord_force(2)}};
+    ElementReport out;
+    out.reserve(16);  // one allocation: these, the law's and a derived element's few
+    out.emplace_back("M1", committed_.chord_force(0));
+    out.emplace_back("M2", committed_.chord_force(1));
+    out.emplace_back("F", committed_.chord_force(2));
     if constexpr (requires(const Local& l, ElementReport& r) { l.append_report(r); })
       local_.append_report(out);
     const char* names[6] = {"Fx1", "Fy1", "Mz1", "Fx2", "Fy2", "Mz2"};
@@ -193,6 +195,7 @@ class BeamElement2d : public Element {
       const Eigen::Vector3d along(std::cos(angle), std::sin(angle), 0.0);
       const Eigen::Vector3d normal(-along.y(), along.x(), 0.0);
       std::vector<Eigen::Vector3d> points;
+      points.reserve(static_cast<std::size_t>(segments) + 1);
       for (int i = 0; i <= segments; ++i) {
         const double xi = static_cast<double>(i) / segments;
         points.push_back(first_end + xi * current * along +

@@ -142,6 +142,7 @@ class BeamElement3d : public Element {
     static constexpr const char* global_names[12] = {"Fx1", "Fy1", "Fz1", "Mx1", "My1", "Mz1",
                                                      "Fx2", "Fy2", "Fz2", "Mx2", "My2", "Mz2"};
     ElementReport out;
+    out.reserve(24);  // one allocation: these, the law's and a derived element's few
     for (int i = 0; i < 6; ++i) out.emplace_back(chord_names[i], committed_.chord_force(i));
     if constexpr (requires(const Local& l, ElementReport& r) { l.append_report(r); })
       local_.append_report(out);
@@ -165,6 +166,7 @@ class BeamElement3d : public Element {
       y = y.norm() > 1e-6 ? y.normalized() : chord_.committed_y(0);
       const Eigen::Vector3d z = x.cross(y);
       std::vector<Eigen::Vector3d> points;
+      points.reserve(static_cast<std::size_t>(segments) + 1);
       for (int i = 0; i <= segments; ++i) {
         const double xi = static_cast<double>(i) / segments;
         const Eigen::Vector2d vw = local_.deflection(committed_.q, (xi - 0.5) * L);

@@ -51,7 +51,8 @@ class DynamicElement : public Element {
         dimension_(dimension),
         prefix_(std::move(prefix)),
         trial_force_(Vector::Zero(size())),
-        committed_force_(Vector::Zero(size())) {}
+        committed_force_(Vector::Zero(size())),
+        report_names_(make_report_names()) {}
 
   const std::vector<int>& nodes() const override { return nodes_; }
   bool is_structural() const override { return false; }
@@ -67,16 +68,10 @@ class DynamicElement : public Element {
   /// Committed inertia (fi) or damping (fd) forces on the element's freedoms (global axes):
   /// one node fi_ux, fi_uy, …; two nodes fi1_ux, …, fi2_rz.
   ElementReport report() const override {
-    static constexpr const char* names2d[] = {"ux", "uy", "rz"};
-    static constexpr const char* names3d[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
-    const int m = freedoms_per_node(dimension_);
     ElementReport out;
-    for (std::size_t n = 0; n < nodes_.size(); ++n)
-      for (int k = 0; k < m; ++k) {
-        const std::string node = nodes_.size() == 1 ? "" : std::to_string(n + 1);
-        out.emplace_back(prefix_ + node + "_" + (dimension_ == 2 ? names2d[k] : names3d[k]),
-                         committed_force_[static_cast<Eigen::Index>(n) * m + k]);
-      }
+    out.reserve(report_names_.size());
+    for (std::size_t i = 0; i < report_names_.size(); ++i)
+      out.emplace_back(report_names_[i], committed_force_[static_cast<Eigen::Index>(i)]);
     return out;
   }
 
@@ -85,6 +80,19 @@ class DynamicElement : public Element {
  protected:
   Eigen::Index size() const {
     return static_cast<Eigen::Index>(nodes_.size()) * freedoms_per_node(dimension_);
+  }
+  /// The report's names in the order of the element's freedoms.
+  std::vector<std::string> make_report_names() const {
+    static constexpr const char* names2d[] = {"ux", "uy", "rz"};
+    static constexpr const char* names3d[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+    const int m = freedoms_per_node(dimension_);
+    std::vector<std::string> names;
+    for (std::size_t n = 0; n < nodes_.size(); ++n)
+      for (int k = 0; k < m; ++k) {
+        const std::string node = nodes_.size() == 1 ? "" : std::to_string(n + 1);
+        names.push_back(prefix_ + node + "_" + (dimension_ == 2 ? names2d[k] : names3d[k]));
+      }
+    return names;
   }
   void check_size(Eigen::Index found, const char* what) const {
     if (found != size())
@@ -97,6 +105,7 @@ class DynamicElement : public Element {
   std::string prefix_;
   Vector trial_force_;
   Vector committed_force_;
+  std::vector<std::string> report_names_;  ///< report()'s, in the order of the freedoms
 };
 
 /// One-node diagonal mass (eq. 6.7, plus optional rotary inertia): f = M·a.

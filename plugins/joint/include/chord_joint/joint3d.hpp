@@ -129,10 +129,12 @@ class Joint3d final : public Element {
   }
 
   ElementReport report() const override {
-    static const char* names[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+    static constexpr const char* d[6] = {"d_ux", "d_uy", "d_uz", "d_rx", "d_ry", "d_rz"};
+    static constexpr const char* f[6] = {"f_ux", "f_uy", "f_uz", "f_rx", "f_ry", "f_rz"};
     ElementReport r;
-    for (int i = 0; i < 6; ++i) r.emplace_back(std::string("d_") + names[i], committed_.local[i]);
-    for (int i = 0; i < 6; ++i) r.emplace_back(std::string("f_") + names[i], committed_force_[i]);
+    r.reserve(12);
+    for (int i = 0; i < 6; ++i) r.emplace_back(d[i], committed_.local[i]);
+    for (int i = 0; i < 6; ++i) r.emplace_back(f[i], committed_force_[i]);
     return r;
   }
 

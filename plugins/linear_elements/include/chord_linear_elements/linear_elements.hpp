@@ -169,6 +169,7 @@ class ElasticBeam final : public LinearElement {
     Vector f = local_end_forces(state_.committed);
     if (committed_load_.size() == f.size()) f -= committed_load_;  // member loads
     ElementReport out;
+    out.reserve(static_cast<std::size_t>(f.size()));
     for (Eigen::Index i = 0; i < f.size(); ++i)
       out.emplace_back(dimension_ == 2 ? names2d[i] : names3d[i], f[i]);
     return out;
@@ -212,6 +213,7 @@ class Spring final : public LinearElement {
     static constexpr const char* names3d[] = {"f_ux", "f_uy", "f_uz", "f_rx", "f_ry", "f_rz"};
     const std::size_t m = k_.size();
     ElementReport out;
+    out.reserve(m);
     for (std::size_t i = 0; i < m; ++i) {
       const auto e = static_cast<Eigen::Index>(i);
       out.emplace_back(
