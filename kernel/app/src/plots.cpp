@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <chord/app/file_text.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/app/plot_thinning.hpp>
 #include <chord/app/plots.hpp>
@@ -19,20 +20,40 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 extern char** environ;
 
 namespace chord {
 namespace {
 
-std::vector<std::string> split_csv(const std::string& line) {
+std::vector<std::string> split_csv(std::string_view line) {
   std::vector<std::string> out;
-  std::string field;
-  std::istringstream is(line);
-  while (std::getline(is, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
+  while (!line.empty()) {
+    const auto comma = line.find(',');
+    out.emplace_back(line.substr(0, comma));
+    if (comma == std::string_view::npos) return out;
+    line.remove_prefix(comma + 1);
+    if (line.empty()) out.emplace_back();  // a last empty cell
+  }
   return out;
 }
+
+/// The lines of a text (without their '\n'), one after the other: next() is false at the end.
+class Lines {
+ public:
+  explicit Lines(std::string_view text) : rest_(text) {}
+  bool next(std::string_view& line) {
+    if (rest_.empty()) return false;
+    const auto end = rest_.find('\n');
+    line = rest_.substr(0, end);
+    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+    return true;
+  }
+
+ private:
+  std::string_view rest_;
+};
 
 // No text from a run file or a results folder reaches the script as code (issue 20, defect
 // 4): gnuplot runs in the plots folder on fixed file names (quoted() only ever quotes names
@@ -173,11 +194,9 @@ struct DrawnLines {
 
 DrawnLines read_drawn_lines(const std::filesystem::path& vtu, double scale_of_extent) {
   DrawnLines lines;
-  std::ifstream in(vtu);
-  if (!in) return lines;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string xml = ss.str();
+  const std::optional<std::string> text = file_text(vtu);
+  if (!text) return lines;
+  const std::string& xml = *text;
   const auto field_end = xml.find("</FieldData>");
   for (auto at = xml.find("<DataArray"); at != std::string::npos && at < field_end;
        at = xml.find("<DataArray", at + 1)) {
@@ -229,14 +248,16 @@ DrawnLines read_drawn_lines(const std::filesystem::path& vtu, double scale_of_ex
 
 /// `file` entries of a .pvd collection, in order.
 std::vector<std::string> collection_files(const std::filesystem::path& pvd) {
-  std::ifstream in(pvd);
   std::vector<std::string> out;
-  std::string line;
-  while (std::getline(in, line)) {
+  const std::optional<std::string> text = file_text(pvd);
+  if (!text) return out;
+  Lines lines(*text);
+  std::string_view line;
+  while (lines.next(line)) {
     const auto at = line.find("file=\"");
-    if (at == std::string::npos) continue;
+    if (at == std::string_view::npos) continue;
     const auto end = line.find('"', at + 6);
-    out.push_back(line.substr(at + 6, end - at - 6));
+    out.emplace_back(line.substr(at + 6, end == std::string_view::npos ? end : end - at - 6));
   }
   return out;
 }
@@ -285,16 +306,18 @@ void shape_picture(const std::filesystem::path& folder, const std::string& stem,
     (*data)[folder / before] = blocks(lines.initial);
     (*data)[folder / after] = blocks(lines.moved);
   }
-  std::ostringstream body;
-  body << "set title " << label(title) << "\n";
-  if (lines.planar)
-    body << "set size ratio -1\nset xlabel 'x'\nset ylabel 'y'\nplot " << quoted(before)
-         << " using 1:2 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after)
-         << " using 1:2 with lines linestyle 1\nset size noratio\n";
-  else
-    body << "set view equal xyz\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nsplot "
-         << quoted(before) << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, "
-         << quoted(after) << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
+  std::ostringstream body;  // gnuplot's commands (PNG)
+  if (data) {
+    body << "set title " << label(title) << "\n";
+    if (lines.planar)
+      body << "set size ratio -1\nset xlabel 'x'\nset ylabel 'y'\nplot " << quoted(before)
+           << " using 1:2 with lines linecolor rgb '#a0a0a0' dashtype 2, " << quoted(after)
+           << " using 1:2 with lines linestyle 1\nset size noratio\n";
+    else
+      body << "set view equal xyz\nset xlabel 'x'\nset ylabel 'y'\nset zlabel 'z'\nsplot "
+           << quoted(before) << " using 1:2:3 with lines linecolor rgb '#a0a0a0' dashtype 2, "
+           << quoted(after) << " using 1:2:3 with lines linestyle 1\nset view noequal\n";
+  }
   SvgPanel panel;
   panel.title = title;
   panel.equal_scale = true;
@@ -317,7 +340,7 @@ void shape_picture(const std::filesystem::path& folder, const std::string& stem,
 
 /// The numbers of a CSV line into `out` (empty or unreadable cells: NaN). With `wanted`,
 /// only the cells it marks are read (the others are NaN): a long history has many rows.
-void csv_numbers(const std::string& line, std::vector<double>& out,
+void csv_numbers(std::string_view line, std::vector<double>& out,
                  const std::vector<bool>* wanted = nullptr) {
   out.clear();
   const char* at = line.data();
@@ -338,14 +361,15 @@ void csv_numbers(const std::string& line, std::vector<double>& out,
 void history_pictures(const std::filesystem::path& history, const std::filesystem::path& folder,
                       std::map<std::filesystem::path, std::string>* data,
                       std::vector<Picture>& pictures) {
-  std::ifstream in(history);
-  if (!in) return;
-  std::string header_line, line;
-  std::getline(in, header_line);
+  const std::optional<std::string> csv = file_text(history);
+  if (!csv) return;
+  Lines lines(*csv);
+  std::string_view header_line, line;
+  lines.next(header_line);
   const std::vector<std::string> header = split_csv(header_line);
   std::vector<std::string> first;
   long rows = 0;
-  while (std::getline(in, line))
+  while (lines.next(line))
     if (!line.empty() && rows++ == 0) first = split_csv(line);
   if (rows == 0 || header.size() < 7) return;
   const bool static_run = first.size() > 3 && !first[3].empty();
@@ -367,14 +391,13 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
   // A long run is drawn from thinned copies of its curves (plot_thinning.hpp); a short one
   // keeps every point (the thinner keeps all when there are few).
   std::vector<CurveThinner> thinned(curves.size(), CurveThinner(rows, kMaxPlotPoints));
-  in.clear();
-  in.seekg(0);
-  std::getline(in, line);
+  lines = Lines(*csv);
+  lines.next(line);  // the header
   long row = 0;
   std::vector<double> cells;
   std::vector<bool> wanted(header.size(), false);
   for (const Curve& c : curves) wanted[c.x] = wanted[c.y] = true;
-  while (std::getline(in, line)) {
+  while (lines.next(line)) {
     if (line.empty()) continue;
     csv_numbers(line, cells, &wanted);
     auto cell = [&](std::size_t i) { return i < cells.size() ? cells[i] : std::nan(""); };
@@ -392,14 +415,16 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
       for (const auto& [x, y] : points) text << x << ',' << y << '\n';
       (*data)[folder / (c.stem + "_points.csv")] = text.str();
     }
-    std::ostringstream body;
-    body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label) << "\nset ylabel "
-         << label(c.y_label) << "\nplot ";
-    if (thin)
-      body << quoted(c.stem + "_points.csv") << " using 1:2";
-    else
-      body << quoted("../history.csv") << " skip 1 using " << c.x + 1 << ":" << c.y + 1;
-    body << (static_run ? " with linespoints linestyle 1\n" : " with lines linestyle 1\n");
+    std::ostringstream body;  // gnuplot's commands (PNG)
+    if (data) {
+      body << "set title " << label(c.title) << "\nset xlabel " << label(c.x_label)
+           << "\nset ylabel " << label(c.y_label) << "\nplot ";
+      if (thin)
+        body << quoted(c.stem + "_points.csv") << " using 1:2";
+      else
+        body << quoted("../history.csv") << " skip 1 using " << c.x + 1 << ":" << c.y + 1;
+      body << (static_run ? " with linespoints linestyle 1\n" : " with lines linestyle 1\n");
+    }
     SvgPanel panel;
     panel.title = c.title;
     panel.x_label = c.x_label;
@@ -413,11 +438,12 @@ void history_pictures(const std::filesystem::path& history, const std::filesyste
 }
 
 /// The periods and the frequencies of the modes (modes.csv) as two bar charts.
-void modes_picture(const std::filesystem::path& modes, std::vector<Picture>& pictures) {
-  std::ifstream in(modes);
-  if (!in) return;
-  std::string line;
-  std::getline(in, line);  // mode,omega,frequency,period
+void modes_picture(const std::filesystem::path& modes, bool png, std::vector<Picture>& pictures) {
+  const std::optional<std::string> text = file_text(modes);
+  if (!text) return;
+  Lines lines(*text);
+  std::string_view line;
+  lines.next(line);  // mode,omega,frequency,period
   SvgPanel periods, frequencies;
   periods.title = "periods";
   periods.x_label = frequencies.x_label = "mode";
@@ -425,7 +451,7 @@ void modes_picture(const std::filesystem::path& modes, std::vector<Picture>& pic
   frequencies.title = "frequencies";
   frequencies.y_label = "frequency";
   long rows = 0;
-  while (std::getline(in, line)) {
+  while (lines.next(line)) {
     if (line.empty()) continue;
     ++rows;
     std::vector<double> v;
@@ -436,16 +462,17 @@ void modes_picture(const std::filesystem::path& modes, std::vector<Picture>& pic
   }
   if (rows == 0) return;
   const std::string modes_data = quoted("../modes.csv");
-  std::ostringstream body;
-  body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
-          "set xtics 1\nset xrange [0.4:"
-       << rows + 0.6
-       << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
-          "set title 'periods'\nset ylabel 'period'\nplot "
-       << modes_data << " skip 1 using 1:4 with boxes linestyle 1\n"
-       << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << modes_data
-       << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
-          "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
+  std::ostringstream body;  // gnuplot's commands (PNG)
+  if (png)
+    body << "set multiplot layout 1,2\nset style fill solid 0.6\nset boxwidth 0.6\n"
+            "set xtics 1\nset xrange [0.4:"
+         << rows + 0.6
+         << "]\nset yrange [0:*]\nset xlabel 'mode'\n"
+            "set title 'periods'\nset ylabel 'period'\nplot "
+         << modes_data << " skip 1 using 1:4 with boxes linestyle 1\n"
+         << "set title 'frequencies'\nset ylabel 'frequency'\nplot " << modes_data
+         << " skip 1 using 1:3 with boxes linestyle 1\nunset multiplot\n"
+            "set xrange [*:*]\nset yrange [*:*]\nset xtics autofreq\n";
   pictures.push_back(Picture{"modes", body.str(), {std::move(periods), std::move(frequencies)}});
 }
 
@@ -473,7 +500,7 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
   std::map<std::filesystem::path, std::string>* data = formats.png ? &gnuplot_data : nullptr;
   std::vector<Picture> pictures;
   history_pictures(results / "history.csv", folder, data, pictures);
-  modes_picture(results / "modes.csv", pictures);
+  modes_picture(results / "modes.csv", formats.png, pictures);
   // Shapes: the last written state of steps.pvd over the initial one; the first mode.
   if (const auto files = collection_files(results / "steps.pvd"); !files.empty()) {
     const DrawnLines lines = read_drawn_lines(results / files.back(), 0.0);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <chord/app/file_text.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/app/run_report.hpp>
 #include <fstream>
@@ -6,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace chord {
@@ -13,8 +15,8 @@ namespace {
 
 constexpr std::size_t kMaxListed = 40;  // lines of a kind listed before "... and N more"
 
-bool contains(const std::string& line, const char* word) {
-  return line.find(word) != std::string::npos;
+bool contains(std::string_view line, const char* word) {
+  return line.find(word) != std::string_view::npos;
 }
 
 void list(std::ostream& md, const std::vector<std::string>& lines) {
@@ -80,9 +82,12 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   // Warnings and events from the human log.
   std::vector<std::string> warnings, events;
   long reductions = 0;
-  if (std::ifstream log(directory / "progress.log"); log) {
-    std::string line;
-    while (std::getline(log, line)) {
+  if (const std::optional<std::string> log = file_text(directory / "progress.log")) {
+    std::string_view rest = *log;
+    while (!rest.empty()) {
+      const auto end = rest.find('\n');
+      const std::string_view line = rest.substr(0, end);
+      rest.remove_prefix(end == std::string_view::npos ? rest.size() : end + 1);
       // A converged step's line ("step     1  phase 1 ..." or "step 1  time ..."): numbers
       // only, most of the log; the events and warnings are the other lines.
       if (line.size() > 5 && line.compare(0, 5, "step ") == 0 &&
@@ -93,11 +98,11 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
       } else if (contains(line, "warning") || contains(line, "terminated") ||
                  contains(line, "failed") || contains(line, "not positive definite") ||
                  contains(line, "limit point") || contains(line, "skipped")) {
-        warnings.push_back(line);
+        warnings.emplace_back(line);
       } else if (line.rfind("  element ", 0) == 0 || contains(line, "control switched") ||
                  contains(line, "automatic control:") || contains(line, "stop condition") ||
                  contains(line, "subdivi")) {
-        events.push_back(line.rfind("  ", 0) == 0 ? line.substr(2) : line);
+        events.emplace_back(line.rfind("  ", 0) == 0 ? line.substr(2) : line);
       }
     }
   }
@@ -112,9 +117,9 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   if (!events.empty()) md << "\n";
 
   md << "## Run file\n\n```yaml\n";
-  if (std::ifstream run(in.run_file); run) {
-    std::string line;
-    while (std::getline(run, line)) md << line << "\n";
+  if (const std::optional<std::string> run = file_text(in.run_file)) {
+    md << *run;
+    if (!run->empty() && run->back() != '\n') md << "\n";  // each line ends with one
   }
   md << "```\n";
 
