@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chord/app/svg_chart.hpp>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -64,6 +66,39 @@ TEST(SvgChart, BarsAndPanelsSideBySide) {
   EXPECT_EQ(count(svg, "<clipPath"), 2u);                 // one plot area each
   EXPECT_EQ(count(svg, "Z"), 6u);                         // three boxes each
   EXPECT_NE(svg.find(">0.0</text>"), std::string::npos);  // the bars start at 0
+}
+
+// Tick numbers as printf writes them (%.*f with the step's decimals; %.3g for the very large
+// and the very small): chord formats them with std::to_chars, which the standard defines as
+// printf's text.
+TEST(SvgChart, TickNumbersArePrintfsText) {
+  for (const double scale : {1e-6, 3e-3, 0.07, 1.0, 45.0, 2.5e4, 7e7}) {
+    SvgPanel p;
+    SvgCurve c;
+    for (int i = 0; i <= 8; ++i)
+      c.points.push_back({-scale * i * 0.37, scale * (i * i - 20) * 0.11});
+    p.curves.push_back(c);
+    const std::string svg = chord::svg_document({p}, 800, 560);
+    // Each tick's text, printed again by printf from the number it reads as.
+    std::size_t ticks = 0;
+    for (auto at = svg.find("text-anchor=\"middle\">"); at != std::string::npos;
+         at = svg.find("text-anchor=\"middle\">", at + 1)) {
+      const auto begin = at + 21, end = svg.find("</text>", begin);
+      const std::string text = svg.substr(begin, end - begin);
+      if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text.back())))) continue;
+      const double v = std::stod(text);
+      const auto dot = text.find('.');
+      char printed[64];
+      if (text.find('e') != std::string::npos)
+        std::snprintf(printed, sizeof printed, "%.3g", v);
+      else
+        std::snprintf(printed, sizeof printed, "%.*f",
+                      dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1), v);
+      EXPECT_EQ(text, printed) << scale;
+      ++ticks;
+    }
+    EXPECT_GE(ticks, 3u) << scale;
+  }
 }
 
 }  // namespace

@@ -25,18 +25,22 @@ void coordinate(std::string& out, double v) {
   out.append(text, end);
 }
 
-/// A tick's number: as many decimals as the step needs, no "-0".
-std::string tick_text(double v, double step) {
+/// A tick's number: as many decimals as the step needs, no "-0"; appended to `out`.
+/// (std::to_chars with a precision writes what printf's %.3g and %.*f write, without
+/// printf's format parsing.)
+void append_tick_text(std::string& out, double v, double step) {
   if (std::abs(v) < step * 1e-9) v = 0.0;
-  char text[40];
+  char text[64];  // %.10f of a number below 1e6 (or %.3g of any) fits
   const double magnitude = std::max(std::abs(v), step);
-  if (magnitude >= 1e6 || magnitude < 1e-4) {
-    std::snprintf(text, sizeof text, "%.3g", v);
+  std::to_chars_result r{};
+  if (magnitude >= 1e6 || magnitude < 1e-4 || !std::isfinite(v)) {
+    r = std::to_chars(text, text + sizeof text, v, std::chars_format::general, 3);
   } else {
     const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-    std::snprintf(text, sizeof text, "%.*f", std::min(decimals, 10), v);
+    r = std::to_chars(text, text + sizeof text, v, std::chars_format::fixed,
+                      std::min(decimals, 10));
   }
-  return text;
+  out.append(text, r.ptr);
 }
 
 /// A 1-2-5 step giving about `target` intervals over `range`.
@@ -125,7 +129,9 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
       coordinate(numbers, x);
       numbers += "\" y=\"";
       coordinate(numbers, top + plot_h + 16);
-      numbers += "\" text-anchor=\"middle\">" + tick_text(v, ax.step) + "</text>\n";
+      numbers += "\" text-anchor=\"middle\">";
+      append_tick_text(numbers, v, ax.step);
+      numbers += "</text>\n";
     }
     for (double v : ticks(ay, ay.step)) {
       const double y = py(v);
@@ -139,9 +145,13 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
       coordinate(numbers, left - 6);
       numbers += "\" y=\"";
       coordinate(numbers, y + 4);
-      numbers += "\" text-anchor=\"end\">" + tick_text(v, ay.step) + "</text>\n";
+      numbers += "\" text-anchor=\"end\">";
+      append_tick_text(numbers, v, ay.step);
+      numbers += "</text>\n";
     }
-    out += "<path d=\"" + grid + "\" stroke=\"#d8d8d8\" stroke-width=\"1\" fill=\"none\"/>\n";
+    out += "<path d=\"";
+    out += grid;
+    out += "\" stroke=\"#d8d8d8\" stroke-width=\"1\" fill=\"none\"/>\n";
     out += numbers;
   }
   out += "<rect x=\"";
@@ -181,8 +191,9 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
       coordinate(boxes, py(0.0));
       boxes += "Z";
     }
-    out += "<path d=\"" + boxes +
-           "\" fill=\"#1f5fa8\" fill-opacity=\"0.6\" stroke=\"#1f5fa8\" stroke-width=\"1\"/>\n";
+    out += "<path d=\"";
+    out += boxes;
+    out += "\" fill=\"#1f5fa8\" fill-opacity=\"0.6\" stroke=\"#1f5fa8\" stroke-width=\"1\"/>\n";
   }
   for (const SvgCurve& c : p.curves) {
     std::string d;
@@ -202,9 +213,16 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
     const char* dots = c.dots ? " marker-start=\"url(#dot)\" marker-mid=\"url(#dot)\" "
                                 "marker-end=\"url(#dot)\""
                               : "";
-    out += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + xml_escaped(c.colour) +
-           "\" stroke-width=\"" + tick_text(c.width, 0.1) + "\" stroke-linejoin=\"round\"" +
-           (c.dashed ? " stroke-dasharray=\"6,4\"" : "") + dots + "/>\n";
+    out += "<path d=\"";
+    out += d;
+    out += "\" fill=\"none\" stroke=\"";
+    out += xml_escaped(c.colour);
+    out += "\" stroke-width=\"";
+    append_tick_text(out, c.width, 0.1);
+    out += "\" stroke-linejoin=\"round\"";
+    if (c.dashed) out += " stroke-dasharray=\"6,4\"";
+    out += dots;
+    out += "/>\n";
   }
   out += "</g>\n";
 
