@@ -23,8 +23,13 @@ add_library(chord_beam SHARED
   src/quartic2d.cpp
   src/quartic2d_geometric.cpp
   src/quartic3d.cpp
-  src/quartic3d_geometric.cpp)
+  src/quartic3d_geometric.cpp
+  src/quartic_axial_integral.cpp)
 add_library(chord::beam ALIAS chord_beam)
+# Each vector width of its loop must do the same IEEE operations: no fused multiply-adds
+# (GCC contracts a·b + c by default where the target has them, as AVX-512 does).
+set_source_files_properties(src/quartic_axial_integral.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 target_include_directories(chord_beam PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chord_beam/chord2d.hpp>
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
@@ -51,16 +52,55 @@ TEST(Quartic2dSubdivision, SlopeCoefficientsGiveTheFormulasBits) {
   }
 }
 
+// The integral of values g(a + h·k) given by `g` (as the integrands' fill does).
+template <class G>
+double simpson_of(double a, double b, const G& g) {
+  return chord::beam::simpson_integral(
+      a, b,
+      [&](double a0, double h, double* values) {
+        for (int k = 0; k <= chord::beam::kSimpsonIntervals; ++k) values[k] = g(a0 + h * k);
+      },
+      [&] { return g(a); });
+}
+
 TEST(Quartic2dSubdivision, SimpsonIsExactForTheDegreeSixIntegrandAndTheFormulasSum) {
   // ∫₀¹ x⁶ dx = 1/7 within Simpson's error bound (b − a)h⁴·max|g⁗|/180 = 2h⁴, h = 1/400.
   const auto g = [](double x) { return x * x * x * x * x * x; };
-  EXPECT_NEAR(chord::beam::simpson(0.0, 1.0, g), 1.0 / 7.0, 2.0 * std::pow(1.0 / 400.0, 4));
+  EXPECT_NEAR(simpson_of(0.0, 1.0, g), 1.0 / 7.0, 2.0 * std::pow(1.0 / 400.0, 4));
   const auto wavy = [](double x) { return std::sin(3.0 * x) - 0.5 * x * x; };
   for (double b : {-2.5, -0.3, 0.7, 1.9})
-    EXPECT_EQ(chord::beam::simpson(-1.0, b, wavy), simpson_formula(-1.0, b, wavy));
+    EXPECT_EQ(simpson_of(-1.0, b, wavy), simpson_formula(-1.0, b, wavy));
   // An empty interval: zero, without its sum; NaN stays NaN.
-  EXPECT_EQ(chord::beam::simpson(0.4, 0.4, wavy), 0.0);
-  EXPECT_TRUE(std::isnan(chord::beam::simpson(0.4, 0.4, [](double) { return std::nan(""); })));
+  EXPECT_EQ(simpson_of(0.4, 0.4, wavy), 0.0);
+  EXPECT_TRUE(std::isnan(simpson_of(0.4, 0.4, [](double) { return std::nan(""); })));
+}
+
+// The integrands' vectorized loops (whichever width this machine runs) give the formula's
+// values bit for bit: ε − ½v'² − v'v0' (2D), ε − ½(v'² + w'²) − (v'v0' + w'w0') (3D).
+TEST(Quartic2dSubdivision, VectorizedIntegrandsGiveTheFormulasBits) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> angle(-0.3, 0.3), unit(0.0, 1.0);
+  std::array<double, chord::beam::kSimpsonIntervals + 1> values2, values3;
+  for (int trial = 0; trial < 100; ++trial) {
+    const double L = 30.0 + 200.0 * unit(random), eps = 1e-3 * angle(random);
+    const QuarticShape2d v{angle(random), angle(random), 0.01 * L * angle(random)};
+    const QuarticShape2d v0{0.0, 0.0, 0.003 * L * angle(random)};
+    const QuarticShape2d w{angle(random), angle(random), 0.01 * L * angle(random)};
+    const QuarticShape2d w0{0.0, 0.0, 0.003 * L * angle(random)};
+    const double a = -0.5 * L, h = (L * unit(random)) / chord::beam::kSimpsonIntervals;
+    const chord::beam::QuarticSlope2d sv(L, v), sv0(L, v0), sw(L, w), sw0(L, w0);
+    chord::beam::axial_integrand_2d(a, h, L, eps, sv, sv0, values2.data());
+    chord::beam::axial_integrand_3d(a, h, L, eps, sv, sv0, sw, sw0, values3.data());
+    for (int k = 0; k <= chord::beam::kSimpsonIntervals; ++k) {
+      const double x = a + h * k;
+      const double dv = slope_formula(L, v, x), dv0 = slope_formula(L, v0, x);
+      const double dw = slope_formula(L, w, x), dw0 = slope_formula(L, w0, x);
+      ASSERT_EQ(values2[static_cast<std::size_t>(k)], eps - 0.5 * dv * dv - dv * dv0) << k;
+      ASSERT_EQ(values3[static_cast<std::size_t>(k)],
+                eps - 0.5 * (dv * dv + dw * dw) - (dv * dv0 + dw * dw0))
+          << k;
+    }
+  }
 }
 
 Quartic2dSubdivision bent_parent(double L) {

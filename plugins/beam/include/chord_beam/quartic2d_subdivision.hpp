@@ -37,24 +37,34 @@ inline double quartic2d_slope(double L, const QuarticShape2d& s, double x) {
   return QuarticSlope2d(L, s).at(x / L);
 }
 
-/// ∫ g over [a, b] by Simpson's rule on 400 intervals (the axial displacement of eq. 2.19
-/// along a quartic: a polynomial of degree 6, within Simpson's (b − a)h⁴·max|g⁗|/180, about
-/// 1e-11 of it). The 401 values are taken first (a loop the compiler vectorizes), then
-/// summed in order: the sum of one loop taking and weighting each value, to the bit.
-/// Over an empty interval (b = a) the sum is 0 without its 401 evaluations: the same zero
-/// but for its sign, which no caller's next addition keeps (a NaN or infinite g(a) still
-/// gives NaN, as the sum times h = 0 did).
-template <class G>
-double simpson(double a, double b, const G& g) {
-  if (b == a) return g(a) * 0.0;
-  constexpr int m = 400;
-  const double h = (b - a) / m;
-  std::array<double, m + 1> values;
-  for (int k = 0; k <= m; ++k) values[static_cast<std::size_t>(k)] = g(a + h * k);
-  double sum = 0.0;
-  for (int k = 0; k <= m; ++k)
-    sum += values[static_cast<std::size_t>(k)] * (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0));
-  return sum * h / 3.0;
+/// The axial displacement of eq. 2.19 along a quartic is ∫ ε − ½v'² − v'v0' from end 1, a
+/// polynomial of degree 6 integrated by Simpson's rule on 400 intervals (within Simpson's
+/// (b − a)h⁴·max|g⁗|/180, about 1e-11 of it): the integrand's values at a + h·k, k = 0..400,
+/// then their sum in order (quartic_axial_integral.cpp: the values in a vectorized loop, the
+/// same bits as one loop taking and weighting each value).
+inline constexpr int kSimpsonIntervals = 400;
+
+/// ε − ½v'² − v'v0' at a + h·k, k = 0..400, into `values` (slopes at ξ = x/L).
+void axial_integrand_2d(double a, double h, double L, double eps, const QuarticSlope2d& v,
+                        const QuarticSlope2d& v0, double* values);
+/// ε − ½(v'² + w'²) − (v'v0' + w'w0') likewise (both planes of a 3D quartic).
+void axial_integrand_3d(double a, double h, double L, double eps, const QuarticSlope2d& v,
+                        const QuarticSlope2d& v0, const QuarticSlope2d& w, const QuarticSlope2d& w0,
+                        double* values);
+/// Simpson's sum h/3·(g0 + 4g1 + 2g2 + … + 4g399 + g400) of the 401 values, in that order.
+double simpson_sum(const double* values, double h);
+
+/// ∫ over [a, b] of the integrand whose values `fill(a, h, values)` gives at a + h·k (as
+/// axial_integrand_2d), `at_a` its value at a. Over an empty interval (b = a) it is 0 without
+/// the 401 values: the zero of h = 0 times the sum but for its sign, which no caller's next
+/// addition keeps (a NaN or infinite value at a still gives NaN).
+template <class Fill, class AtA>
+double simpson_integral(double a, double b, const Fill& fill, const AtA& at_a) {
+  if (b == a) return at_a() * 0.0;
+  const double h = (b - a) / kSimpsonIntervals;
+  std::array<double, kSimpsonIntervals + 1> values;
+  fill(a, h, values.data());
+  return simpson_sum(values.data(), h);
 }
 
 /// Bending moment of eq. 3.49 at x for chord forces f = (M1, M2, F), the elastic shape v
@@ -114,10 +124,15 @@ class Quartic2dSubdivision {
     for (const AxialAt& m : axial_memo_)
       if (m.valid && m.x == x) return m.u;
     const QuarticSlope2d slope(L_, v_), slope0(L_, v0_);
-    const double strain = simpson(-0.5 * L_, x, [&](double s) {
-      const double xi = s / L_, dv = slope.at(xi), dv0 = slope0.at(xi);
-      return eps_ - 0.5 * dv * dv - dv * dv0;
-    });
+    const double strain = simpson_integral(
+        -0.5 * L_, x,
+        [&](double a, double h, double* values) {
+          axial_integrand_2d(a, h, L_, eps_, slope, slope0, values);
+        },
+        [&] {
+          const double xi = -0.5 * L_ / L_, dv = slope.at(xi), dv0 = slope0.at(xi);
+          return eps_ - 0.5 * dv * dv - dv * dv0;
+        });
     const double u = strain + elongation_ * (x + 0.5 * L_) / L_;
     axial_memo_[next_memo_] = {x, u, true};
     next_memo_ = (next_memo_ + 1) % axial_memo_.size();
