@@ -16,10 +16,13 @@ std::string write_failure(const std::filesystem::path& path, int err) {
   return "cannot write '" + path.string() + "': " + std::strerror(err);
 }
 
-OutputFile::OutputFile(const std::filesystem::path& path, Mode mode) : path_(path) {
+OutputFile::OutputFile(const std::filesystem::path& path, Mode mode)
+    : OutputFile(path.string(), mode) {}
+
+OutputFile::OutputFile(std::string path, Mode mode) : path_(std::move(path)) {
   const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::append ? O_APPEND : O_TRUNC);
-  fd_ = ::open(path.c_str(), flags, 0644);
-  if (fd_ < 0) throw OutputError(write_failure(path, errno));
+  fd_ = ::open(path_.c_str(), flags, 0644);
+  if (fd_ < 0) throw OutputError(write_failure(path_, errno));
 }
 
 OutputFile::OutputFile(OutputFile&& other) noexcept

@@ -168,6 +168,7 @@ VtkSeries::VtkSeries(std::filesystem::path folder, std::string name,
     if (ec || relative_folder_.empty()) relative_folder_ = folder_.generic_string();
   }
   file_prefix_ = xml_escaped(relative_folder_ + "/" + name_ + "_");
+  folder_text_ = (folder_ / "").string();
   if (remove_old) std::filesystem::remove(collection_, ec);  // made by the first write()
 }
 
@@ -191,9 +192,9 @@ std::string VtkSeries::collection_text() const {
   return os.str();
 }
 
-std::filesystem::path VtkSeries::write(const Model& model, long index, double time_value,
-                                       const std::vector<std::pair<std::string, double>>& globals,
-                                       const DrawnState& state) {
+void VtkSeries::write(const Model& model, long index, double time_value,
+                      const std::vector<std::pair<std::string, double>>& globals,
+                      const DrawnState& state) {
   static const Vector empty;
   const Vector& U = state.displacements ? *state.displacements : empty;
   // Points: the model's nodes, then the interior points of the deflected shapes; each array
@@ -294,7 +295,17 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
   const auto n_digits = static_cast<std::size_t>(digits_end - digits);
   std::string number_text(n_digits < 6 ? 6 - n_digits : 0, '0');
   number_text.append(digits, n_digits);
-  const std::filesystem::path path = folder_ / (name_ + "_" + number_text + ".vtu");
+  std::string path = folder_text_ + name_;
+  path += '_';
+  path += number_text;
+  path += ".vtu";
+  // The time value as text, once: the field data's "time" is it in a step's file.
+  std::string& time_text = time_text_;
+  time_text.clear();
+  append_number(time_text, time_value);
+  const auto same_bits = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
   {
     // Binary (appended raw) arrays: no number formatting, a third of the ASCII size.
     // The field data (a few globals) and the element type strings stay ASCII.
@@ -308,7 +319,10 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
       head += "      <DataArray type=\"Float64\" Name=\"";
       head += xml_escaped(name);
       head += "\" NumberOfTuples=\"1\" format=\"ascii\">";
-      append_number(head, value);
+      if (same_bits(value, time_value))
+        head += time_text;
+      else
+        append_number(head, value);
       head += "</DataArray>\n";
     }
     head += "    </FieldData>\n";
@@ -373,7 +387,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
       layout_.report_names = report_names;
       layout_.connectivity = a.connectivity.size();
     }
-    OutputFile out(path, OutputFile::Mode::truncate);
+    OutputFile out(std::move(path), OutputFile::Mode::truncate);
     out.write({head, layout_.text, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});
   }
   // The new entry goes over the closing tags, which follow it again: the collection is a
@@ -390,7 +404,7 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
   std::string& entry = entry_;
   entry.clear();
   entry += "    <DataSet timestep=\"";
-  append_number(entry, time_value);
+  entry += time_text;
   entry += "\" part=\"0\" file=\"";
   entry += file_prefix_;
   entry += number_text;
@@ -400,7 +414,6 @@ std::filesystem::path VtkSeries::write(const Model& model, long index, double ti
   collection_file_.write_at(closing_at_, entry);
   closing_at_ += entry_size;
   ++files_;
-  return path;
 }
 
 }  // namespace chord

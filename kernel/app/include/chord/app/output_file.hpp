@@ -42,6 +42,8 @@ class OutputFile {
   OutputFile() = default;
   /// Throws OutputError when the file cannot be opened.
   OutputFile(const std::filesystem::path& path, Mode mode);
+  /// The same for a path given as text (no std::filesystem::path made: a series of files).
+  OutputFile(std::string path, Mode mode);
   OutputFile(OutputFile&& other) noexcept;
   OutputFile& operator=(OutputFile&& other) noexcept;
   OutputFile(const OutputFile&) = delete;
@@ -49,7 +51,7 @@ class OutputFile {
   ~OutputFile();
 
   bool is_open() const { return fd_ >= 0; }
-  const std::filesystem::path& path() const { return path_; }
+  const std::string& path() const { return path_; }
   /// All of `bytes`, or OutputError naming the file and the reason.
   void write(const std::string& bytes);
   /// The parts one after the other, in one system call when it can.
@@ -62,7 +64,7 @@ class OutputFile {
   void close(bool sync = true);
 
  private:
-  std::filesystem::path path_;
+  std::string path_;
   int fd_ = -1;
 };
 

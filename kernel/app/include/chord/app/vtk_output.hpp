@@ -38,11 +38,10 @@ class VtkSeries {
   /// The collection file's text now (for a checkpoint); empty before the first write.
   std::string collection_text() const;
 
-  /// Write one state: `time_value` orders the .pvd, `globals` go to the file's field data
-  /// (step, load factor, time, ...). Returns the .vtu path.
-  std::filesystem::path write(const Model& model, long index, double time_value,
-                              const std::vector<std::pair<std::string, double>>& globals,
-                              const DrawnState& state);
+  /// Write one state, `folder`/<name>_NNNNNN.vtu (NNNNNN = `index`): `time_value` orders the
+  /// .pvd, `globals` go to the file's field data (step, load factor, time, ...).
+  void write(const Model& model, long index, double time_value,
+             const std::vector<std::pair<std::string, double>>& globals, const DrawnState& state);
 
   int files() const { return files_; }
 
@@ -54,11 +53,13 @@ class VtkSeries {
   std::string name_;
   std::filesystem::path collection_;
   int segments_;
+  std::string folder_text_;      ///< folder_ as text, with a '/' to put a file name after
   std::string relative_folder_;  ///< folder_ relative to the collection's folder
   std::string file_prefix_;      ///< "relative_folder_/name_" escaped for the collection's entries
   std::string appended_;         ///< a file's binary arrays (kept: no reallocation a file)
   std::string head_;             ///< a file's XML up to its field data (kept likewise)
   std::string entry_;            ///< a collection entry and the closing tags (kept likewise)
+  std::string time_text_;        ///< a file's time value as text (kept likewise)
   /// A state's arrays (kept between files: no allocation once grown).
   struct Arrays {
     std::vector<double> position, displacement, rotation, velocity, acceleration;
