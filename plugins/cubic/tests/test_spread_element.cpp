@@ -259,23 +259,29 @@ TEST(SpreadElement, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
     EXPECT_LT(std::abs(ctx.position[n].y()), 5.0) << "on the imperfect initial shape";
 }
 
-// The quartic children check only the potential cubics left to them, in their own length.
-TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
-  auto e = member({1, 1, 1, 1, 1, 1, 1, 1});
+// Antisymmetric bending (θ1 = θ2 = θ): M = 6EIθ/L at the ends, linear, zero at mid-length;
+// the extreme-fibre utilisation is 3(θ/θy)|1 − 2x/L|. Committed θ = 0.3θy (elastic), trial
+// 0.4θy; the element's refinement there, `ctx` holding the committed state.
+chord::Refinement refine_in_antisymmetric_bending(SpreadElement2d& e,
+                                                  chord_test::FakeRefinementContext& ctx) {
   const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
   chord::beam::Vector6d u;
-  // Antisymmetric bending (θ1 = θ2 = θ): M = 6EIθ/L at the ends, linear, zero at mid-length;
-  // the extreme-fibre utilisation is 3(θ/θy)|1 − 2x/L|. Committed θ = 0.3θy (elastic), trial
-  // 0.4θy: only the end potential cubics' outer Gauss sections (x = 0.026L) reach 1.
   u << 0, 0, 0.4 * theta_y, 0, 0, 0.4 * theta_y;
   const chord::beam::Vector6d c = u * (0.3 / 0.4);
-  trial(*e, c);
-  e->commit();
-  trial(*e, u);
-  chord_test::FakeRefinementContext ctx;
+  trial(e, c);
+  e.commit();
+  trial(e, u);
   ctx.position = {{0, 0, 0}, {kL, 0, 0}};
   ctx.displacement = {c.head<3>(), c.tail<3>()};
-  const chord::Refinement r = e->refine(ctx);
+  return e.refine(ctx);
+}
+
+// The quartic children check only the potential cubics left to them, in their own length.
+TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
+  // Only the end potential cubics' outer Gauss sections (x = 0.026L) reach 1.
+  auto e = member({1, 1, 1, 1, 1, 1, 1, 1});
+  chord_test::FakeRefinementContext ctx;
+  const chord::Refinement r = refine_in_antisymmetric_bending(*e, ctx);
   ASSERT_EQ(r.elements.size(), 3u) << "cubic, quartic between, cubic";
   auto* middle = dynamic_cast<SpreadElement2d*>(r.elements[1].element.get());
   ASSERT_NE(middle, nullptr);
@@ -293,17 +299,8 @@ TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
 // between). Symmetric at end 2: cubic, cubic, quartic, cubic, cubic.
 TEST(SpreadElement, PartlyYieldedEndCellsSplitTowardTheFront) {
   auto e = member({1, 1, 1, 1, 1, 1, 1, 1}, {0, 0, 0}, kL / 32.0);
-  const double theta_y = kFy * kL / (2.0 * kE * 0.5 * kD);
-  chord::beam::Vector6d u;
-  u << 0, 0, 0.4 * theta_y, 0, 0, 0.4 * theta_y;
-  const chord::beam::Vector6d c = u * (0.3 / 0.4);
-  trial(*e, c);
-  e->commit();
-  trial(*e, u);
   chord_test::FakeRefinementContext ctx;
-  ctx.position = {{0, 0, 0}, {kL, 0, 0}};
-  ctx.displacement = {c.head<3>(), c.tail<3>()};
-  const chord::Refinement r = e->refine(ctx);
+  const chord::Refinement r = refine_in_antisymmetric_bending(*e, ctx);
   ASSERT_EQ(r.elements.size(), 5u);
   const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
   for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;

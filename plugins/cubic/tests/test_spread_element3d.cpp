@@ -231,25 +231,30 @@ TEST(SpreadElement3d, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   }
 }
 
-// The quartic children check only the potential cubics left to them, in their own length.
-TEST(SpreadElement3d, QuarticChildrenRememberTheirSections) {
-  const double L = 4000.0;
-  Member m = member({0, 0, 0}, {L, 0, 0}, {0, 1, 0}, {1, 1, 1, 1, 1, 1, 1, 1});
-  SpreadElement3d& e = *m.element;
-  // Antisymmetric bending in the x–z plane (θ1z = θ2z = θ): the extreme-fibre utilisation is
-  // 3(θ/θy)|1 − 2x/L| with θy = fy·L/(2E·b/2). Committed 0.3θy, trial 0.4θy: only the end
-  // potential cubics' outer Gauss sections reach 1.
+// Antisymmetric bending in the x–z plane (θ1z = θ2z = θ) of a member of length L: the
+// extreme-fibre utilisation is 3(θ/θy)|1 − 2x/L| with θy = fy·L/(2E·b/2). Committed 0.3θy,
+// trial `trial_theta`·θy; the element's refinement there, `ctx` holding the committed state.
+chord::Refinement refine_in_antisymmetric_bending(SpreadElement3d& e, double L, double trial_theta,
+                                                  chord_test::FakeRefinementContext& ctx) {
   const double theta_y = kFy * L / (kE * kB);
   Vector12d u = Vector12d::Zero();
   u(4) = u(10) = -0.3 * theta_y;  // ry = −θz
   trial(e, u);
   e.commit();
-  chord_test::FakeRefinementContext ctx;
   ctx.dim = 3;
   ctx.position = {{0, 0, 0}, {L, 0, 0}};
   ctx.displacement = {u.head<6>(), u.tail<6>()};
-  trial(e, u / 3.0);
-  const chord::Refinement r = e.refine(ctx);
+  trial(e, u * ((trial_theta - 0.3) / 0.3));  // the increment from the committed state
+  return e.refine(ctx);
+}
+
+// The quartic children check only the potential cubics left to them, in their own length.
+TEST(SpreadElement3d, QuarticChildrenRememberTheirSections) {
+  const double L = 4000.0;
+  Member m = member({0, 0, 0}, {L, 0, 0}, {0, 1, 0}, {1, 1, 1, 1, 1, 1, 1, 1});
+  // Trial 0.4θy: only the end potential cubics' outer Gauss sections reach 1.
+  chord_test::FakeRefinementContext ctx;
+  const chord::Refinement r = refine_in_antisymmetric_bending(*m.element, L, 0.4, ctx);
   ASSERT_EQ(r.elements.size(), 3u) << "cubic, quartic between, cubic";
   auto* middle = dynamic_cast<SpreadElement3d*>(r.elements[1].element.get());
   ASSERT_NE(middle, nullptr);
@@ -268,18 +273,8 @@ TEST(SpreadElement3d, PartlyYieldedEndCellsSplitTowardTheFront) {
   const double L = 4000.0;
   Member m = member({0, 0, 0}, {L, 0, 0}, {0, 1, 0}, {1, 1, 1, 1, 1, 1, 1, 1}, {0, 0, 0}, {0, 0, 0},
                     L / 32.0);
-  SpreadElement3d& e = *m.element;
-  const double theta_y = kFy * L / (kE * kB);
-  Vector12d u = Vector12d::Zero();
-  u(4) = u(10) = -0.3 * theta_y;
-  trial(e, u);
-  e.commit();
   chord_test::FakeRefinementContext ctx;
-  ctx.dim = 3;
-  ctx.position = {{0, 0, 0}, {L, 0, 0}};
-  ctx.displacement = {u.head<6>(), u.tail<6>()};
-  trial(e, u * (0.08 / 0.3));
-  const chord::Refinement r = e.refine(ctx);
+  const chord::Refinement r = refine_in_antisymmetric_bending(*m.element, L, 0.38, ctx);
   ASSERT_EQ(r.elements.size(), 5u);
   const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
   for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;
