@@ -4,9 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chord/app/batch.hpp>
-#include <chord/app/fragility.hpp>
 #include <algorithm>
+#include <chord/app/batch.hpp>
+#include <chord/app/file_text.hpp>
+#include <chord/app/fragility.hpp>
 #include <chord/app/input_digests.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/app/results_lock.hpp>
@@ -187,16 +188,14 @@ void check_batch_inputs(const BatchPlan& plan, const fs::path& out, bool reuses,
   const std::vector<InputDigest> now = digests_of(std::move(paths));
   const fs::path file = out / "batch_inputs.txt";
   if (reuses) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::vector<InputDigest> earlier = parse_digests(text.str());
+    const std::optional<std::string> recorded = file_text(file);
+    const std::vector<InputDigest> earlier = parse_digests(recorded.value_or(""));
     std::string changed = changed_input(earlier);
     for (const InputDigest& d : now)  // a file the earlier batch did not read
       if (changed.empty() && std::none_of(earlier.begin(), earlier.end(),
                                           [&](const auto& e) { return e.path == d.path; }))
         changed = "'" + d.path + "' is new";
-    if (in && !changed.empty())
+    if (recorded && !changed.empty())
       throw InputError(SourceMark{plan.file, 0, 0}, "batch",
                        changed + " since the earlier batch in '" + out.string() +
                            "': its finished runs would be mixed with runs of other inputs in "

@@ -1,5 +1,6 @@
 // One run of a batch: execute it in-process, keep its outputs, write and read its record.
 #include <chord/app/batch.hpp>
+#include <chord/app/file_text.hpp>
 #include <chord/app/run_analysis.hpp>
 #include <chrono>
 #include <cmath>
@@ -202,17 +203,14 @@ RunRecord execute_run(const BatchPlan& plan, const PlannedRun& run, const fs::pa
 }
 
 std::optional<RunRecord> finished_record(const BatchPlan& plan, const fs::path& folder) {
-  std::ifstream in(folder / "batch_record.txt");
-  if (!in) return std::nullopt;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::optional<RunRecord> r = RunRecord::parse(ss.str(), plan);
+  const std::optional<std::string> text = file_text(folder / "batch_record.txt");
+  if (!text) return std::nullopt;
+  std::optional<RunRecord> r = RunRecord::parse(*text, plan);
   if (!r) return r;
   std::vector<bool> missing(plan.outputs.size());
   bool any = false;
   for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
-    missing[k] =
-        ss.str().find("output\t" + escape(plan.outputs[k].name) + "\t") == std::string::npos;
+    missing[k] = text->find("output\t" + escape(plan.outputs[k].name) + "\t") == std::string::npos;
     any = any || missing[k];
   }
   if (any) {

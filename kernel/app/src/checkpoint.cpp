@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <chord/app/checkpoint.hpp>
+#include <chord/app/file_text.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/version.hpp>
 #include <cstdint>
@@ -91,13 +92,11 @@ void discard_checkpoint(const std::filesystem::path& directory) {
 
 Checkpoint read_checkpoint(const std::filesystem::path& directory) {
   const std::filesystem::path path = checkpoint_path(directory);
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  const std::optional<std::string> read = file_text(path);
+  if (!read)
     throw CheckpointError("no checkpoint in '" + directory.string() +
                           "' (the run was started without --checkpoint-every, or it finished)");
-  std::ostringstream os;
-  os << in.rdbuf();
-  const std::string bytes = os.str();
+  const std::string& bytes = *read;
   const std::string what = "checkpoint '" + path.string() + "'";
   if (bytes.size() < sizeof kMagic + 8 ||
       bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)

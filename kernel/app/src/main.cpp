@@ -5,6 +5,7 @@
 #include <chord/app/batch.hpp>
 #include <chord/app/checkpoint.hpp>
 #include <chord/app/describe.hpp>
+#include <chord/app/file_text.hpp>
 #include <chord/app/mass_check.hpp>
 #include <chord/app/model_builder.hpp>
 #include <chord/app/plots.hpp>
@@ -73,13 +74,11 @@ int resume(const std::string& directory, bool quiet, PluginLibraries& libraries,
   const ResultsLock lock(directory, false);  // before reading: another process may be writing
   const Checkpoint checkpoint = read_checkpoint(directory);
   const std::string& file = checkpoint.header.run_file;
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
+  const std::optional<std::string> text = file_text(file);
+  if (!text)
     throw InputError(SourceMark{file, 0, 0}, "run file",
                      "the checkpoint's run file cannot be read (moved or deleted?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str() != checkpoint.header.run_file_text)
+  if (*text != checkpoint.header.run_file_text)
     throw InputError(SourceMark{file, 0, 0}, "run file",
                      "changed since the run started: a checkpoint continues the same run only");
   const Value root = read_yaml_file(file);

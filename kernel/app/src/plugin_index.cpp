@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chord/app/file_text.hpp>
 #include <chord/app/plugin_index.hpp>
 #include <chord/version.hpp>
 #include <cstdio>
@@ -105,25 +106,6 @@ std::optional<PluginIndex> parse(std::string_view text, const std::string& folde
   }
   if (!ended || !text.empty()) return std::nullopt;  // cut short
   return index;
-}
-
-/// The whole file, or nullopt when it cannot be read.
-std::optional<std::string> file_text(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
-  std::string text;
-  char buffer[8192];
-  while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0) {
-      ::close(fd);
-      return std::nullopt;
-    }
-    if (n == 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return text;
 }
 
 std::vector<std::filesystem::path> locations_of(const std::string& canonical) {

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chord/app/crash_guard.hpp>
 #include <chord/app/eigen_output.hpp>
+#include <chord/app/file_text.hpp>
 #include <chord/app/mass_check.hpp>
 #include <chord/app/model_builder.hpp>
 #include <chord/app/plots.hpp>
@@ -167,10 +168,7 @@ int run_analysis(const Value& root, const std::string& file, std::filesystem::pa
     header = resume->header;
   } else if (options.checkpoint_every > 0) {
     header.run_file = std::filesystem::absolute(file).lexically_normal().string();
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    header.run_file_text = text.str();
+    header.run_file_text = file_text(file).value_or("");
     header.analysis = settings.type;
     header.every = options.checkpoint_every;
     header.threads = options.threads;

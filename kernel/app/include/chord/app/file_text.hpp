@@ -1,8 +1,10 @@
 #pragma once
 /// \file file_text.hpp
-/// A whole file read into memory in one go (open, its size, one read): what the plots and
-/// the run report read back from a results folder (history.csv, a .vtu, progress.log). A
-/// stream would allocate its own buffer and read it in pieces, each piece a system call.
+/// A whole file read into memory in one go (open, its size, one read): the plugin index at
+/// start-up, the run file a checkpoint compares, a checkpoint, a batch's records, and what the
+/// plots and the run report read back from a results folder (history.csv, a .vtu,
+/// progress.log). A stream would allocate its own buffer and read it in pieces, each piece a
+/// system call.
 
 #include <filesystem>
 #include <optional>
