@@ -120,6 +120,13 @@ target_link_libraries(chord PRIVATE chord_sdk chord_warnings chord_shared_linkin
 # when a run asks for more than one thread (issue 23: a serial run does not map it).
 if(OpenMP_CXX_FOUND)
   target_sources(chord PRIVATE app/openmp/openmp_on_demand.cpp)
+  # Sanitizer builds link libgomp as well (the entry points above still serve the core and
+  # bind to it): they end with the normal exit, which unloads the plugins, and libgomp brought
+  # by one of them (CHOLMOD behind the solvers plugin) would go with it, leaving what its
+  # start-up allocated unreachable: LeakSanitizer reports that as leaks of the process.
+  if(CHORD_SANITIZE)
+    target_link_libraries(chord PRIVATE -Wl,--push-state,--no-as-needed -lgomp -Wl,--pop-state)
+  endif()
 endif()
 if(MPI_CXX_FOUND)
   target_link_libraries(chord PRIVATE MPI::MPI_CXX)

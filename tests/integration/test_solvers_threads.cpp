@@ -112,6 +112,9 @@ TEST(Threads, CatalogueRunsAreBitwiseTheSame) {
 // serial run does not map it, a threaded one does and shares its elements among the threads
 // (the dynamic loader's own account, LD_DEBUG=libs, names each library it initializes).
 TEST(Threads, TheThreadLibraryIsLoadedOnlyForThreads) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "sanitizer builds link libgomp (kernel/CMakeLists.txt)";
+#endif
   const std::string portal = source_path("configs/linear/portal_2d.yaml");
   RunResult r = run_chord("run '" + portal + "' --quiet --out '" +
                               output_path("solvers_threads/portal_libs") + "'",
