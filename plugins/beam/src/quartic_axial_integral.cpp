@@ -19,9 +19,9 @@ namespace chord::beam {
 
 CHORD_VECTOR_WIDTHS
 void axial_integrand_2d(double a, double h, double L, double eps, const QuarticSlope2d& v,
-                        const QuarticSlope2d& v0, double* values) {
+                        const QuarticSlope2d& v0, double* values, int points) {
   const QuarticSlope2d s = v, s0 = v0;  // local: no aliasing with the values
-  for (int k = 0; k <= kSimpsonIntervals; ++k) {
+  for (int k = 0; k < points; ++k) {
     const double xi = (a + h * k) / L, dv = s.at(xi), dv0 = s0.at(xi);
     values[k] = eps - 0.5 * dv * dv - dv * dv0;
   }
@@ -30,9 +30,9 @@ void axial_integrand_2d(double a, double h, double L, double eps, const QuarticS
 CHORD_VECTOR_WIDTHS
 void axial_integrand_3d(double a, double h, double L, double eps, const QuarticSlope2d& v,
                         const QuarticSlope2d& v0, const QuarticSlope2d& w, const QuarticSlope2d& w0,
-                        double* values) {
+                        double* values, int points) {
   const QuarticSlope2d sv = v, sv0 = v0, sw = w, sw0 = w0;
-  for (int k = 0; k <= kSimpsonIntervals; ++k) {
+  for (int k = 0; k < points; ++k) {
     const double xi = (a + h * k) / L;
     const double dv = sv.at(xi), dv0 = sv0.at(xi), dw = sw.at(xi), dw0 = sw0.at(xi);
     values[k] = eps - 0.5 * (dv * dv + dw * dw) - (dv * dv0 + dw * dw0);

@@ -55,12 +55,9 @@ TEST(Quartic2dSubdivision, SlopeCoefficientsGiveTheFormulasBits) {
 // The integral of values g(a + h·k) given by `g` (as the integrands' fill does).
 template <class G>
 double simpson_of(double a, double b, const G& g) {
-  return chord::beam::simpson_integral(
-      a, b,
-      [&](double a0, double h, double* values) {
-        for (int k = 0; k <= chord::beam::kSimpsonIntervals; ++k) values[k] = g(a0 + h * k);
-      },
-      [&] { return g(a); });
+  return chord::beam::simpson_integral(a, b, [&](double a0, double h, double* values, int points) {
+    for (int k = 0; k < points; ++k) values[k] = g(a0 + h * k);
+  });
 }
 
 TEST(Quartic2dSubdivision, SimpsonIsExactForTheDegreeSixIntegrandAndTheFormulasSum) {

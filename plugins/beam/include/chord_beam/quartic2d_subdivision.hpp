@@ -44,26 +44,32 @@ inline double quartic2d_slope(double L, const QuarticShape2d& s, double x) {
 /// same bits as one loop taking and weighting each value).
 inline constexpr int kSimpsonIntervals = 400;
 
-/// ε − ½v'² − v'v0' at a + h·k, k = 0..400, into `values` (slopes at ξ = x/L).
+/// ε − ½v'² − v'v0' at a + h·k, k = 0..points − 1 (Simpson's 401 by default), into
+/// `values` (slopes at ξ = x/L).
 void axial_integrand_2d(double a, double h, double L, double eps, const QuarticSlope2d& v,
-                        const QuarticSlope2d& v0, double* values);
+                        const QuarticSlope2d& v0, double* values,
+                        int points = kSimpsonIntervals + 1);
 /// ε − ½(v'² + w'²) − (v'v0' + w'w0') likewise (both planes of a 3D quartic).
 void axial_integrand_3d(double a, double h, double L, double eps, const QuarticSlope2d& v,
                         const QuarticSlope2d& v0, const QuarticSlope2d& w, const QuarticSlope2d& w0,
-                        double* values);
+                        double* values, int points = kSimpsonIntervals + 1);
 /// Simpson's sum h/3·(g0 + 4g1 + 2g2 + … + 4g399 + g400) of the 401 values, in that order.
 double simpson_sum(const double* values, double h);
 
-/// ∫ over [a, b] of the integrand whose values `fill(a, h, values)` gives at a + h·k (as
-/// axial_integrand_2d), `at_a` its value at a. Over an empty interval (b = a) it is 0 without
-/// the 401 values: the zero of h = 0 times the sum but for its sign, which no caller's next
-/// addition keeps (a NaN or infinite value at a still gives NaN).
-template <class Fill, class AtA>
-double simpson_integral(double a, double b, const Fill& fill, const AtA& at_a) {
-  if (b == a) return at_a() * 0.0;
+/// ∫ over [a, b] of the integrand whose values `fill(a, h, values, points)` gives at a + h·k,
+/// k < points (as axial_integrand_2d). Over an empty interval (b = a) it is 0 from the value
+/// at a alone, without the 401: the zero of h = 0 times the sum but for its sign, which no
+/// caller's next addition keeps (a NaN or infinite value at a still gives NaN).
+template <class Fill>
+double simpson_integral(double a, double b, const Fill& fill) {
+  if (b == a) {
+    double at_a = 0.0;
+    fill(a, 0.0, &at_a, 1);
+    return at_a * 0.0;
+  }
   const double h = (b - a) / kSimpsonIntervals;
   std::array<double, kSimpsonIntervals + 1> values;
-  fill(a, h, values.data());
+  fill(a, h, values.data(), kSimpsonIntervals + 1);
   return simpson_sum(values.data(), h);
 }
 
@@ -124,14 +130,9 @@ class Quartic2dSubdivision {
     for (const AxialAt& m : axial_memo_)
       if (m.valid && m.x == x) return m.u;
     const QuarticSlope2d slope(L_, v_), slope0(L_, v0_);
-    const double strain = simpson_integral(
-        -0.5 * L_, x,
-        [&](double a, double h, double* values) {
-          axial_integrand_2d(a, h, L_, eps_, slope, slope0, values);
-        },
-        [&] {
-          const double xi = -0.5 * L_ / L_, dv = slope.at(xi), dv0 = slope0.at(xi);
-          return eps_ - 0.5 * dv * dv - dv * dv0;
+    const double strain =
+        simpson_integral(-0.5 * L_, x, [&](double a, double h, double* values, int points) {
+          axial_integrand_2d(a, h, L_, eps_, slope, slope0, values, points);
         });
     const double u = strain + elongation_ * (x + 0.5 * L_) / L_;
     axial_memo_[next_memo_] = {x, u, true};

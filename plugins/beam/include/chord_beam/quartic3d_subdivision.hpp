@@ -117,15 +117,9 @@ class Quartic3dSubdivision {
   /// u' = ε − ½(v'² + w'²) − (v'v0' + w'w0'), plus the plastic elongation spread uniformly.
   double axial_displacement(double x) const {
     const QuarticSlope2d v(L_, v_[0]), v0(L_, v0_.y), w(L_, v_[1]), w0(L_, v0_.z);
-    const double strain = simpson_integral(
-        -0.5 * L_, x,
-        [&](double a, double h, double* values) {
-          axial_integrand_3d(a, h, L_, eps_, v, v0, w, w0, values);
-        },
-        [&] {
-          const double xi = -0.5 * L_ / L_;
-          const double dv = v.at(xi), dv0 = v0.at(xi), dw = w.at(xi), dw0 = w0.at(xi);
-          return eps_ - 0.5 * (dv * dv + dw * dw) - (dv * dv0 + dw * dw0);
+    const double strain =
+        simpson_integral(-0.5 * L_, x, [&](double a, double h, double* values, int points) {
+          axial_integrand_3d(a, h, L_, eps_, v, v0, w, w0, values, points);
         });
     return strain + elongation_ * (x + 0.5 * L_) / L_;
   }
