@@ -32,4 +32,25 @@ void append_field(std::string& line, long value, int width) {
   append_field(line, std::string_view(buffer, static_cast<std::size_t>(end.ptr - buffer)), width);
 }
 
+std::string progress_step_line(const HistoryRow& row, int step_width, std::string_view segment,
+                               std::string_view quantity, double value, int value_width) {
+  std::string line = "step ";
+  append_field(line, row.step, step_width);
+  line += "  ";
+  line += segment;
+  line += ' ';
+  append_field(line, row.phase);
+  line += "  level ";
+  append_field(line, row.level);
+  line += "  ";
+  line += quantity;
+  line += ' ';
+  append_field(line, log_number(value, 8), value_width);
+  line += "  iterations ";
+  append_field(line, row.iterations, 2);
+  line += "  norm ";
+  line += log_number(row.norm, 3);
+  return line;
+}
+
 }  // namespace chord

@@ -237,19 +237,7 @@ void ProportionalLoading::committed(const ReductionLevels& /*levels*/, HistoryRo
 }
 
 std::string ProportionalLoading::step_line(const HistoryRow& row) const {
-  std::string line = "step ";
-  append_field(line, row.step, 5);
-  line += "  phase ";
-  append_field(line, row.phase);
-  line += "  level ";
-  append_field(line, row.level);
-  line += "  load factor ";
-  append_field(line, log_number(row.load_factor, 8), 13);
-  line += "  iterations ";
-  append_field(line, row.iterations, 2);
-  line += "  norm ";
-  line += log_number(row.norm, 3);
-  return line;
+  return progress_step_line(row, 5, "phase", "load factor", row.load_factor, 13);
 }
 
 std::optional<std::string> ProportionalLoading::stop() const {

@@ -52,19 +52,7 @@ class TimeStepping final : public StepStrategy {
   }
   std::string step_line(const HistoryRow& row) const override {
     // step      7  stage 1  level 0  time         0.07  iterations  2  norm 1.23e-09
-    std::string line = "step ";
-    append_field(line, row.step, 6);
-    line += "  stage ";
-    append_field(line, row.phase);
-    line += "  level ";
-    append_field(line, row.level);
-    line += "  time ";
-    append_field(line, log_number(row.time, 8), 12);
-    line += "  iterations ";
-    append_field(line, row.iterations, 2);
-    line += "  norm ";
-    line += log_number(row.norm, 3);
-    return line;
+    return progress_step_line(row, 6, "stage", "time", row.time, 12);
   }
   std::optional<std::string> stop() const override {
     if (integrator_ || loop_.newton().front().negative_pivots <= 0) return std::nullopt;

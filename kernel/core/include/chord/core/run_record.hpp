@@ -100,4 +100,10 @@ std::string log_number(double x, int precision = 6);
 void append_field(std::string& line, std::string_view text, int width = 0);
 void append_field(std::string& line, long value, int width = 0);
 
+/// A step's progress-log line: "step", the step number in `step_width`, the segment
+/// (`segment` "phase" or "stage" and its number), the reduction level, `quantity` with the
+/// value's 8 digits in `value_width`, the iterations and the norm.
+std::string progress_step_line(const HistoryRow& row, int step_width, std::string_view segment,
+                               std::string_view quantity, double value, int value_width);
+
 }  // namespace chord
