@@ -42,10 +42,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <chord/section.hpp>
 #include <chord_beam/section_shape.hpp>
-
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -67,8 +66,8 @@ struct PlasticSectionShape {
   }
   static PlasticSectionShape i_section(double bf, double tf, double hw, double tw) {
     const double h = hw / 2, top = h + tf;
-    return {{{{-top, -h, -bf / 2, bf / 2}, {-h, h, -tw / 2, tw / 2}, {h, top, -bf / 2, bf / 2}},
-             {}}};
+    return {
+        {{{-top, -h, -bf / 2, bf / 2}, {-h, h, -tw / 2, tw / 2}, {h, top, -bf / 2, bf / 2}}, {}}};
   }
 };
 
@@ -233,8 +232,7 @@ struct PiecewiseCubic {
         return {(6 * t * t - 6 * t) / h, 3 * t * t - 4 * t + 1, (-6 * t * t + 6 * t) / h,
                 3 * t * t - 2 * t};
       default:
-        return {(12 * t - 6) / (h * h), (6 * t - 4) / h, (-12 * t + 6) / (h * h),
-                (6 * t - 2) / h};
+        return {(12 * t - 6) / (h * h), (6 * t - 4) / h, (-12 * t + 6) / (h * h), (6 * t - 2) / h};
     }
   }
 
@@ -306,6 +304,34 @@ inline bool concave(const PiecewiseCubic& pc) {
     if (a > 1e-12 || b > 1e-12) return false;  // f'' is linear on each interval
   }
   return true;
+}
+
+/// The best of the fits with two interior nodes: nodes 0 < grid[i] < grid[j] < 1 taking the
+/// values `first`, values[i], values[j], `last`, their slopes least squares but those flagged
+/// in `fixed` (kept at `s0`); the one of least largest error over `samples`, among the concave
+/// ones only when `concave_only` (the reduced moments f of eq. 3.4). `*error`: that error,
+/// infinity when no fit qualifies.
+inline PiecewiseCubic best_node_pair_fit(const std::vector<double>& grid,
+                                         const std::vector<double>& values, double first,
+                                         double last, const std::array<double, 4>& s0,
+                                         const std::array<bool, 4>& fixed,
+                                         const std::vector<Sample>& samples, bool concave_only,
+                                         double* error) {
+  PiecewiseCubic best;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    for (std::size_t j = i + 1; j < grid.size(); ++j) {
+      const auto pc = fit_slopes({0.0, grid[i], grid[j], 1.0}, {first, values[i], values[j], last},
+                                 s0, fixed, samples);
+      if (concave_only && !concave(pc)) continue;
+      const double e = max_error(pc, samples);
+      if (e < best_err) {
+        best_err = e;
+        best = pc;
+      }
+    }
+  *error = best_err;
+  return best;
 }
 
 /// Bisection for the root of a monotone function on [lo, hi] (g(lo), g(hi) of opposite sign).
@@ -470,6 +496,20 @@ class InteractionSurface {
     return p < 0 ? -c.derivative(a) : c.derivative(a);
   }
 
+  /// The reduced moment f of eq. 3.4 through the grid values `gv` (f = 1 at p = 0, 0 at
+  /// p = 1; end slopes 0 and `s3`), the best concave one (the surface must stay convex).
+  static PiecewiseCubic concave_reduced_moment_fit(
+      const std::vector<double>& grid, const std::vector<double>& gv, double s3,
+      const std::vector<plastic::detail::Sample>& samples, double* error) {
+    double e = 0.0;
+    PiecewiseCubic best = plastic::detail::best_node_pair_fit(
+        grid, gv, 1.0, 0.0, {0.0, 0.0, 0.0, s3}, {true, false, false, true}, samples, true, &e);
+    if (!std::isfinite(e))
+      throw std::runtime_error("interaction surface: no convex fit of the reduced moment");
+    *error = e;
+    return best;
+  }
+
   /// f(|F|/Fp)/Mp for bending with neutral-axis normal θ (0: about z, π/2: about y).
   static PiecewiseCubic fit_reduced_moment(const PlasticSectionShape& s, double fy, double theta,
                                            double Fp, double Mp, double* error) {
@@ -497,23 +537,7 @@ class InteractionSurface {
       grid.push_back(k / 40.0);
       gv.push_back(exact_at(k / 40.0));
     }
-    PiecewiseCubic best;
-    double best_err = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < grid.size(); ++i)
-      for (std::size_t j = i + 1; j < grid.size(); ++j) {
-        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {1.0, gv[i], gv[j], 0.0},
-                                           {0.0, 0.0, 0.0, s3}, {true, false, false, true}, samples);
-        if (!detail::concave(pc)) continue;
-        const double e = detail::max_error(pc, samples);
-        if (e < best_err) {
-          best_err = e;
-          best = pc;
-        }
-      }
-    if (!std::isfinite(best_err))
-      throw std::runtime_error("interaction surface: no convex fit of the reduced moment");
-    *error = best_err;
-    return best;
+    return concave_reduced_moment_fit(grid, gv, s3, samples, error);
   }
 
   /// f(|F|/Fp)/Mp for a section not balanced about its centroid in direction θ (a tee about
@@ -551,23 +575,7 @@ class InteractionSurface {
       grid.push_back(k / 40.0);
       gv.push_back(0.5 * (branch_at(k / 40.0, lo) + branch_at(k / 40.0, hi)));
     }
-    PiecewiseCubic best;
-    double best_err = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < grid.size(); ++i)
-      for (std::size_t j = i + 1; j < grid.size(); ++j) {
-        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {1.0, gv[i], gv[j], 0.0},
-                                           {0.0, 0.0, 0.0, s3}, {true, false, false, true}, samples);
-        if (!detail::concave(pc)) continue;
-        const double e = detail::max_error(pc, samples);
-        if (e < best_err) {
-          best_err = e;
-          best = pc;
-        }
-      }
-    if (!std::isfinite(best_err))
-      throw std::runtime_error("interaction surface: no convex fit of the reduced moment");
-    *error = best_err;
-    return best;
+    return concave_reduced_moment_fit(grid, gv, s3, samples, error);
   }
 
   /// ψ(cb) at F = 0: the exact biaxial interaction, neutral axis through the centroid.
@@ -581,12 +589,11 @@ class InteractionSurface {
     const double F = p * is.Fp_, my0 = is.f2(F), mz0 = is.f1(F);
     auto point = [&](double theta) {
       const double rho = extent(s, theta);
-      const double c = p == 0.0 ? 0.0
-                                : detail::bisect(
-                                      [&](double cc) {
-                                        return stress_block(s, fy, theta, cc).F / is.Fp_ - p;
-                                      },
-                                      -rho, 0.0);
+      const double c =
+          p == 0.0 ? 0.0
+                   : detail::bisect(
+                         [&](double cc) { return stress_block(s, fy, theta, cc).F / is.Fp_ - p; },
+                         -rho, 0.0);
       const auto r = stress_block(s, fy, theta, c);
       const double my = r.My / my0, mz = r.Mz / mz0;
       const double m2 = my * my + mz * mz;
@@ -600,27 +607,14 @@ class InteractionSurface {
           detail::bisect([&](double t) { return point(t).x - cb; }, 0.0, std::numbers::pi / 2);
       return point(th).y;
     };
-    const std::vector<double> grid{0.01, 0.02, 0.05, 0.1,  0.15,  0.2,   0.25, 0.3, 0.35,
-                                   0.4,  0.45, 0.5,  0.55, 0.6,   0.65,  0.7,  0.75, 0.8,
-                                   0.85, 0.9,  0.95, 0.98, 0.99,  0.995, 0.998};
+    const std::vector<double> grid{0.01, 0.02, 0.05, 0.1,  0.15, 0.2,   0.25, 0.3,  0.35,
+                                   0.4,  0.45, 0.5,  0.55, 0.6,  0.65,  0.7,  0.75, 0.8,
+                                   0.85, 0.9,  0.95, 0.98, 0.99, 0.995, 0.998};
     std::vector<double> gv;
     for (double g : grid) gv.push_back(exact_at(g));
     const double v0 = samples.back().y, v1 = samples.front().y;  // cb = 0 (θ = π/2), cb = 1
-    PiecewiseCubic best;
-    double best_err = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < grid.size(); ++i)
-      for (std::size_t j = i + 1; j < grid.size(); ++j) {
-        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {v0, gv[i], gv[j], v1},
-                                           {0.0, 0.0, 0.0, 0.0}, {false, false, false, false},
-                                           samples);
-        const double e = detail::max_error(pc, samples);
-        if (e < best_err) {
-          best_err = e;
-          best = pc;
-        }
-      }
-    *error = best_err;
-    return best;
+    return detail::best_node_pair_fit(grid, gv, v0, v1, {0.0, 0.0, 0.0, 0.0},
+                                      {false, false, false, false}, samples, false, error);
   }
 
   /// ψ at axial level p for a section unbalanced in some direction: the exact interaction
@@ -676,21 +670,8 @@ class InteractionSurface {
     std::vector<double> gv;
     for (double g : grid) gv.push_back(mean_at(g));
     const double v0 = mean_axis(std::numbers::pi / 2), v1 = mean_axis(0.0);
-    PiecewiseCubic best;
-    double best_err = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < grid.size(); ++i)
-      for (std::size_t j = i + 1; j < grid.size(); ++j) {
-        const auto pc = detail::fit_slopes({0.0, grid[i], grid[j], 1.0}, {v0, gv[i], gv[j], v1},
-                                           {0.0, 0.0, 0.0, 0.0}, {false, false, false, false},
-                                           samples);
-        const double e = detail::max_error(pc, samples);
-        if (e < best_err) {
-          best_err = e;
-          best = pc;
-        }
-      }
-    *error = best_err;
-    return best;
+    return detail::best_node_pair_fit(grid, gv, v0, v1, {0.0, 0.0, 0.0, 0.0},
+                                      {false, false, false, false}, samples, false, error);
   }
 
   double Fp_ = 0, Mpy_ = 0, Mpz_ = 0;
