@@ -20,8 +20,8 @@
 #include <chord_beam/quartic2d_geometric.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_quartic_hinge/hinge_law.hpp>
+#include <chord_quartic_hinge/hinge_split_note.hpp>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <utility>
@@ -40,14 +40,6 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
         x1_(x1),
         subdivide_(subdivide),
         geometric_(geometric) {}
-
-  /// No hinge has formed, at the trial or before: the element is the elastic quartic.
-  bool elastic() const {
-    const auto& law = local();
-    return !law.trial_plastic(0) && !law.trial_plastic(1) && !law.committed_plastic(0) &&
-           !law.committed_plastic(1) && law.trial_plastic_displacement().isZero(0.0) &&
-           law.committed_plastic_displacement().isZero(0.0);
-  }
 
   /// Bending moment of eq. 3.49 at x for chord forces f and the elastic shape (qe, t):
   /// M(x) = (M2 − M1)/2 + (M1 + M2)·x/L + F·(v + v0)(x), plus the member loads' span
@@ -94,7 +86,7 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
       if (phi >= 1.0) return split(ctx, xd, phi);
     }
     const auto& law = local();
-    if (!geometric_.may_split(law.elastic().length()) || !elastic()) return {};
+    if (!geometric_.may_split(law.elastic().length()) || !law.hinge_free()) return {};
     const double angle = chord().angle() + trial_rotation();
     const beam::QuarticIndicator indicator = beam::quartic2d_geometric_indicator(
         law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t(),
@@ -111,12 +103,8 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
   /// Split at chord abscissa xd (x ∈ (−L/2, L/2)) from the committed state (3.4.1.2).
   Refinement split(RefinementContext& ctx, double xd, double phi) {
     Refinement r = divide(ctx, xd, false, false);
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "plastic inside the span (phi = %.4f) at %.4g of the length from end 1 (eq. "
-                  "3.49-3.50)",
-                  phi, (xd + 0.5 * local().elastic().length()) / local().elastic().length());
-    r.log.push_back(line);
+    const double L = local().elastic().length();
+    r.log.push_back(plastic_split_note(phi, (xd + 0.5 * L) / L, ""));
     return r;
   }
 

@@ -27,8 +27,8 @@
 #include <chord_beam/quartic3d_geometric.hpp>
 #include <chord_beam/quartic3d_subdivision.hpp>
 #include <chord_quartic_hinge/hinge_law.hpp>
+#include <chord_quartic_hinge/hinge_split_note.hpp>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <utility>
@@ -50,14 +50,6 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
         y0_(y_initial),
         subdivide_(subdivide),
         geometric_(geometric) {}
-
-  /// No hinge has formed, at the trial or before: the element is the elastic quartic.
-  bool elastic() const {
-    const auto& law = local();
-    return !law.trial_plastic(0) && !law.trial_plastic(1) && !law.committed_plastic(0) &&
-           !law.committed_plastic(1) && law.trial_plastic_displacement().isZero(0.0) &&
-           law.committed_plastic_displacement().isZero(0.0);
-  }
 
   /// Shapes of the two local planes at elastic chord displacements qe and mid-sides t:
   /// v (x–y plane: θ1y, θ2y, ty) and w (x–z plane: θ1z, θ2z, tz).
@@ -100,7 +92,7 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
     }
     // Geometric refinement while elastic, as the 3D quartic (not yet under member loads: the
     // 3D indicator leaves them out, geometric_quartic3d.hpp).
-    if (!geometric_.may_split(L) || !elastic() || !member_loads().empty()) return {};
+    if (!geometric_.may_split(L) || !law.hinge_free() || !member_loads().empty()) return {};
     const double eta = beam::quartic3d_geometric_indicator(
                            law.elastic(), law.trial_elastic_displacement(), law.elastic().trial_t())
                            .eta;
@@ -114,12 +106,8 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
   /// Split at chord abscissa xd from the committed state (3.4.1.2).
   Refinement split(RefinementContext& ctx, double xd, double phi) {
     Refinement r = divide(ctx, xd, false, false);
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "plastic inside the span (phi = %.4f) at %.4g of the length from end 1 (eq. "
-                  "3.49-3.50, 9 abscissas)",
-                  phi, (xd + 0.5 * local().elastic().length()) / local().elastic().length());
-    r.log.push_back(line);
+    const double L = local().elastic().length();
+    r.log.push_back(plastic_split_note(phi, (xd + 0.5 * L) / L, ", 9 abscissas"));
     return r;
   }
 

@@ -226,6 +226,12 @@ class HingeLaw {
   std::array<bool, 2> committed_hinges() const { return committed_.plastic; }
   bool committed_plastic(int h) const { return committed_.plastic[h]; }
   bool trial_plastic(int h) const { return trial_.plastic[h]; }
+  /// No hinge has formed, at the trial or before, and no plastic deformation: the law is the
+  /// elastic quartic's (geometric refinement applies, docs/geometric-refinement.md).
+  bool hinge_free() const {
+    return !trial_.plastic[0] && !trial_.plastic[1] && !committed_.plastic[0] &&
+           !committed_.plastic[1] && trial_.qp.isZero(0.0) && committed_.qp.isZero(0.0);
+  }
   int committed_axial() const { return committed_.axial; }
   const Vec& committed_plastic_displacement() const { return committed_.qp; }
   const Vec& trial_plastic_displacement() const { return trial_.qp; }
