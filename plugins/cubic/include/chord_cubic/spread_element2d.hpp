@@ -12,8 +12,6 @@
 /// with the state of the last equilibrium (3.4.2.2, eq. 2.19 through quartic2d_subdivision).
 
 #include <Eigen/Core>
-#include <algorithm>
-#include <array>
 #include <chord/element.hpp>
 #include <chord/material.hpp>
 #include <chord/section.hpp>
@@ -24,9 +22,10 @@
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_cubic/cubic_plastic.hpp>
 #include <chord_cubic/fibre_yield.hpp>
+#include <chord_cubic/spread_materials.hpp>
 #include <chord_cubic/spread_pattern.hpp>
+#include <chord_cubic/spread_replacement.hpp>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <utility>
@@ -36,27 +35,11 @@ namespace chord::cubic {
 
 /// What the quartic_spread elements of one definition share: the elastic section, the
 /// extreme-fibre yield check data, and what their cubic children are made of.
-struct SpreadSection {
-  beam::BeamSection2d elastic;          ///< EA, EI of the elastic quartic
-  double area = 0.0;                    ///< A
-  double inertia = 0.0;                 ///< I (about local z)
-  double extreme_fibre = 0.0;           ///< c: largest distance of the outline from the centroid
-  double yield_stress = 0.0;            ///< f_y of the material (first yield)
-  std::vector<MonitoringPoint> points;  ///< of one Gauss section of a cubic
-  std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
-  /// Sections of several materials (fibre, RC; fibre_yield.hpp): the points' material
-  /// prototypes by MonitoringPoint::material, and the per-fibre first-yield check that
-  /// replaces the extreme-fibre one. Empty: `material` everywhere, the check above.
-  std::vector<std::shared_ptr<const UniaxialMaterial>> point_materials;
-  FibreYieldCheck fibre_check;
-
-  /// The cubic children's material prototypes, by MonitoringPoint::material.
-  std::vector<const UniaxialMaterial*> prototypes() const {
-    if (point_materials.empty()) return {material.get()};
-    std::vector<const UniaxialMaterial*> out;
-    for (const auto& m : point_materials) out.push_back(m.get());
-    return out;
-  }
+struct SpreadSection : SpreadMaterials {
+  beam::BeamSection2d elastic;  ///< EA, EI of the elastic quartic
+  double area = 0.0;            ///< A
+  double inertia = 0.0;         ///< I (about local z)
+  double extreme_fibre = 0.0;   ///< c: largest distance of the outline from the centroid
 };
 
 class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
@@ -75,12 +58,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
       : Base(std::move(nodes), chord, std::move(quartic)),
         x1_(x1),
         section_(std::move(section)),
-        cells_(std::move(cells)),
-        subdivide_(subdivide),
-        geometric_(geometric),
-        front_cell_(front_cell) {}
+        check_{std::move(cells), subdivide, front_cell},
+        geometric_(geometric) {}
 
-  const std::vector<PotentialCubic>& cells() const { return cells_; }
+  const std::vector<PotentialCubic>& cells() const { return check_.cells; }
 
   /// Extreme-fibre stress over the yield stress at fraction `at` of the length, at the trial
   /// (eq. 3.49).
@@ -102,18 +83,16 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
   /// The larger of section_utilisation at the two Gauss sections x = (L_i/2)(1 ∓ 1/√3) of
   /// potential cubic i.
   double utilisation(const PotentialCubic& cell) const {
-    const std::array<double, 2> x = gauss_fractions(cell);
-    return std::max(section_utilisation(x[0]), section_utilisation(x[1]));
+    const std::array<double, 2> u =
+        gauss_utilisations(cell, [this](double x) { return section_utilisation(x); });
+    return std::max(u[0], u[1]);
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    if (subdivide_) {
-      Refinement r = refine_where_yielded(
-          cells_, [this](double x) { return section_utilisation(x); },
-          front_cell_ / local().length(),
-          [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
-      if (!r.elements.empty()) return r;
-    }
+    Refinement r = check_.refine(
+        local().length(), [this](double x) { return section_utilisation(x); },
+        [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
+    if (!r.elements.empty()) return r;
     // Geometric refinement (docs/geometric-refinement.md): the element is the elastic quartic.
     if (!geometric_.may_split(local().length())) return {};
     const double angle = chord().angle() + trial_rotation();
@@ -154,9 +133,10 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
       const beam::QuarticChild2d g = parent.child(xa, xb);
       beam::Quartic2d law(quartic.section(), g.chord.length(), g.imperfection);
       law.start_from(beam::quartic2d_part_midside(parent, g, xa, xb));
-      auto e = std::make_unique<SpreadElement2d>(
-          std::vector<int>{at[k], at[k + 1]}, g.chord, std::move(law), g.start, section_,
-          cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_, front_cell_);
+      auto e = std::make_unique<SpreadElement2d>(std::vector<int>{at[k], at[k + 1]}, g.chord,
+                                                 std::move(law), g.start, section_,
+                                                 cells_within(check_.cells, 0.5 * k, 0.5 * (k + 1)),
+                                                 check_.subdivide, geometric_, check_.front_cell);
       const Vector da = ctx.displacements(at[k]), db = ctx.displacements(at[k + 1]);
       beam::Vector6d uc;
       uc << da.head<3>(), db.head<3>();
@@ -181,19 +161,15 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
     const std::vector<SpreadPiece> pieces = spread_pieces(checked.cells, checked.yielded);
 
     // New nodes at the pieces' boundaries.
-    std::vector<int> at{n1};
-    const Vector v1 = ctx.velocities(n1), v2 = ctx.velocities(n2);
-    const Vector a1 = ctx.accelerations(n1), a2 = ctx.accelerations(n2);
-    for (std::size_t p = 1; p < pieces.size(); ++p) {
-      const double f = pieces[p].a, x = (f - 0.5) * L;
-      const Eigen::Vector2d p0 = parent.initial_point(x);
-      at.push_back(ctx.add_node(Eigen::Vector3d(p0.x(), p0.y(), 0.0), parent.node_displacement(x),
-                                (1 - f) * v1 + f * v2, (1 - f) * a1 + f * a2));
-    }
-    at.push_back(n2);
+    const std::vector<int> at = piece_end_nodes(
+        ctx, n1, n2, pieces, L,
+        [&](double x) {
+          const Eigen::Vector2d p0 = parent.initial_point(x);
+          return Eigen::Vector3d(p0.x(), p0.y(), 0.0);
+        },
+        [&](double x) { return parent.node_displacement(x); });
 
     Refinement r;
-    std::string which;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       const SpreadPiece& piece = pieces[p];
       const beam::QuarticChild2d geometry = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
@@ -207,40 +183,26 @@ class SpreadElement2d final : public beam::BeamElement2d<beam::Quartic2d> {
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(uc, committed_rotation());
         r.elements.push_back({"cubic", std::move(e)});
-        char span[64];
-        std::snprintf(span, sizeof span, "%s%.4g-%.4g", which.empty() ? "" : ", ", piece.a,
-                      piece.b);
-        which += span;
       } else {
         auto e = std::make_unique<SpreadElement2d>(
             std::vector<int>{at[p], at[p + 1]}, geometry.chord,
             beam::Quartic2d(quartic.section(), geometry.chord.length(), geometry.imperfection),
-            geometry.start, section_, piece.cells, true, geometric_, front_cell_);
+            geometry.start, section_, piece.cells, true, geometric_, check_.front_cell);
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(uc, committed_rotation());
         r.elements.push_back({type, std::move(e)});
       }
     }
-    char line[160];
-    std::snprintf(
-        line, sizeof line,
-        !section_->fibre_check.empty()
-            ? "first yield of a fibre (strain over its elastic limit up to %.4f times, "
-              "fibre_yield.hpp): cubic elements over"
-            : "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49): cubic elements "
-              "over",
-        checked.worst);
-    r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
+    r.log.push_back(
+        spread_yield_note(checked.worst, pieces, !section_->fibre_check.empty(), "eq. 3.49"));
     return r;
   }
 
  private:
   Eigen::Vector2d x1_;  ///< initial position of end 1
   std::shared_ptr<const SpreadSection> section_;
-  std::vector<PotentialCubic> cells_;
-  bool subdivide_;
+  SpreadYieldCheck check_;  ///< the potential cubics still to check (3.4.2.1)
   beam::GeometricRefinement geometric_;
-  double front_cell_;  ///< smallest cell toward a yield front (length; 0: none, spread_pattern.hpp)
 };
 
 }  // namespace chord::cubic

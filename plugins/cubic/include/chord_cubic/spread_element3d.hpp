@@ -21,7 +21,6 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <array>
 #include <chord/element.hpp>
 #include <chord/material.hpp>
 #include <chord/section.hpp>
@@ -35,9 +34,10 @@
 #include <chord_beam/section_shape.hpp>
 #include <chord_cubic/cubic_plastic.hpp>
 #include <chord_cubic/fibre_yield.hpp>
+#include <chord_cubic/spread_materials.hpp>
 #include <chord_cubic/spread_pattern.hpp>
+#include <chord_cubic/spread_replacement.hpp>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <utility>
@@ -47,26 +47,12 @@ namespace chord::cubic {
 
 /// What the 3D quartic_spread elements of one definition share: the elastic section, the
 /// outline for the extreme-fibre yield check, and what their cubic children are made of.
-struct SpreadSection3d {
-  beam::BeamSection3d elastic;                       ///< EA, EIy, EIz, GJ of the elastic quartic
-  double area = 0.0;                                 ///< A
-  double inertia_y = 0.0;                            ///< Iy (bending in the local x–z plane)
-  double inertia_z = 0.0;                            ///< Iz (bending in the local x–y plane)
-  SectionOutline outline;                            ///< rectangles and rings, from the centroid
-  double yield_stress = 0.0;                         ///< f_y of the material (first yield)
-  std::vector<MonitoringPoint> points;               ///< of one Gauss section of a 3D cubic
-  std::shared_ptr<const UniaxialMaterial> material;  ///< prototype for the cubic children
-  /// Sections of several materials: as SpreadSection (spread_element2d.hpp).
-  std::vector<std::shared_ptr<const UniaxialMaterial>> point_materials;
-  FibreYieldCheck fibre_check;
-
-  /// The cubic children's material prototypes, by MonitoringPoint::material.
-  std::vector<const UniaxialMaterial*> prototypes() const {
-    if (point_materials.empty()) return {material.get()};
-    std::vector<const UniaxialMaterial*> out;
-    for (const auto& m : point_materials) out.push_back(m.get());
-    return out;
-  }
+struct SpreadSection3d : SpreadMaterials {
+  beam::BeamSection3d elastic;  ///< EA, EIy, EIz, GJ of the elastic quartic
+  double area = 0.0;            ///< A
+  double inertia_y = 0.0;       ///< Iy (bending in the local x–z plane)
+  double inertia_z = 0.0;       ///< Iz (bending in the local x–y plane)
+  SectionOutline outline;       ///< rectangles and rings, from the centroid
 
   /// Largest |σ| on the outline for the linear stress σ(y, z) = F/A − y·Mz/Iz − z·My/Iy:
   /// at the corners of the rectangles, and |F|/A + R·|(Mz/Iz, My/Iy)| on a ring of outer
@@ -100,12 +86,10 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
         x1_(x1),
         y0_(y_initial),
         section_(std::move(section)),
-        cells_(std::move(cells)),
-        subdivide_(subdivide),
-        geometric_(geometric),
-        front_cell_(front_cell) {}
+        check_{std::move(cells), subdivide, front_cell},
+        geometric_(geometric) {}
 
-  const std::vector<PotentialCubic>& cells() const { return cells_; }
+  const std::vector<PotentialCubic>& cells() const { return check_.cells; }
 
   /// Extreme-fibre stress over the yield stress at fraction `at` of the length, at the trial
   /// (eq. 3.49 in both planes).
@@ -129,18 +113,16 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   /// The larger of section_utilisation at the two Gauss sections x = (L_i/2)(1 ∓ 1/√3) of
   /// potential cubic i.
   double utilisation(const PotentialCubic& cell) const {
-    const std::array<double, 2> x = gauss_fractions(cell);
-    return std::max(section_utilisation(x[0]), section_utilisation(x[1]));
+    const std::array<double, 2> u =
+        gauss_utilisations(cell, [this](double x) { return section_utilisation(x); });
+    return std::max(u[0], u[1]);
   }
 
   Refinement refine(RefinementContext& ctx) override {
-    if (subdivide_) {
-      Refinement r = refine_where_yielded(
-          cells_, [this](double x) { return section_utilisation(x); },
-          front_cell_ / local().length(),
-          [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
-      if (!r.elements.empty()) return r;
-    }
+    Refinement r = check_.refine(
+        local().length(), [this](double x) { return section_utilisation(x); },
+        [&](const YieldedCells& checked) { return refine_cells(ctx, checked); });
+    if (!r.elements.empty()) return r;
     // Geometric refinement: the element is the elastic 3D quartic (not yet under member
     // loads: the 3D indicator leaves them out, geometric_quartic3d.hpp).
     if (!geometric_.may_split(local().length()) || !member_loads().empty()) return {};
@@ -177,8 +159,8 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
       law.start_from(parent.part_midside(g, xa, xb));
       auto e = std::make_unique<SpreadElement3d>(
           std::vector<int>{at[k], at[k + 1]}, g.chord, std::move(law), g.start, parent.initial_y(),
-          section_, cells_within(cells_, 0.5 * k, 0.5 * (k + 1)), subdivide_, geometric_,
-          front_cell_);
+          section_, cells_within(check_.cells, 0.5 * k, 0.5 * (k + 1)), check_.subdivide,
+          geometric_, check_.front_cell);
       const beam::ChildChordState3d st = parent.child_state(
           triads[k], triads[k + 1], ends[k], ends[k + 1], xa, xb, lc, 0.5 * parent.twist());
       e->take_member_loads(member_loads(), 0.5 * k, 0.5 * (k + 1));
@@ -202,24 +184,20 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
     const std::vector<SpreadPiece> pieces = spread_pieces(checked.cells, checked.yielded);
 
     // New nodes at the pieces' boundaries, with their deflected positions and triads.
-    std::vector<int> at{n1};
+    const std::vector<int> at = piece_end_nodes(
+        ctx, n1, n2, pieces, L, [&](double x) { return parent.initial_point(x); },
+        [&](double x) { return parent.node_displacement(x); });
     std::vector<Eigen::Vector3d> current{parent.end_position(0)};
     std::vector<beam::Triad3d> triads{parent.end_triad(0)};
-    const Vector v1 = ctx.velocities(n1), v2 = ctx.velocities(n2);
-    const Vector a1 = ctx.accelerations(n1), a2 = ctx.accelerations(n2);
     for (std::size_t p = 1; p < pieces.size(); ++p) {
-      const double f = pieces[p].a, x = (f - 0.5) * L;
-      at.push_back(ctx.add_node(parent.initial_point(x), parent.node_displacement(x),
-                                (1 - f) * v1 + f * v2, (1 - f) * a1 + f * a2));
+      const double x = (pieces[p].a - 0.5) * L;
       current.push_back(parent.current_point(x));
       triads.push_back(parent.triad_at(x));
     }
-    at.push_back(n2);
     current.push_back(parent.end_position(1));
     triads.push_back(parent.end_triad(1));
 
     Refinement r;
-    std::string which;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       const SpreadPiece& piece = pieces[p];
       const beam::QuarticChild3d g = parent.child((piece.a - 0.5) * L, (piece.b - 0.5) * L);
@@ -235,29 +213,17 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(st.chord, st.y, st.q);
         r.elements.push_back({"cubic", std::move(e)});
-        char span[64];
-        std::snprintf(span, sizeof span, "%s%.4g-%.4g", which.empty() ? "" : ", ", piece.a,
-                      piece.b);
-        which += span;
       } else {
         auto e = std::make_unique<SpreadElement3d>(
             ends, g.chord, beam::Quartic3d(quartic.section(), lc, g.imperfection), g.start,
-            parent.initial_y(), section_, piece.cells, true, geometric_, front_cell_);
+            parent.initial_y(), section_, piece.cells, true, geometric_, check_.front_cell);
         e->take_member_loads(member_loads(), piece.a, piece.b);
         e->adopt(st.chord, st.y, st.q);
         r.elements.push_back({type, std::move(e)});
       }
     }
-    char line[160];
-    std::snprintf(
-        line, sizeof line,
-        !section_->fibre_check.empty()
-            ? "first yield of a fibre (strain over its elastic limit up to %.4f times, "
-              "fibre_yield.hpp): cubic elements over"
-            : "yield at the extreme fibres (sigma/fy up to %.4f, eq. 3.49 biaxial): cubic "
-              "elements over",
-        checked.worst);
-    r.log.push_back(std::string(line) + " " + which + " of the length (3.4.2)");
+    r.log.push_back(spread_yield_note(checked.worst, pieces, !section_->fibre_check.empty(),
+                                      "eq. 3.49 biaxial"));
     return r;
   }
 
@@ -267,10 +233,8 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
   Eigen::Vector3d x1_;  ///< initial position of end 1
   Eigen::Vector3d y0_;  ///< initial local y axis
   std::shared_ptr<const SpreadSection3d> section_;
-  std::vector<PotentialCubic> cells_;
-  bool subdivide_;
+  SpreadYieldCheck check_;  ///< the potential cubics still to check (3.4.2.1)
   beam::GeometricRefinement geometric_;
-  double front_cell_;  ///< smallest cell toward a yield front (length; 0: none, spread_pattern.hpp)
 };
 
 }  // namespace chord::cubic

@@ -101,6 +101,14 @@ inline std::array<double, 2> gauss_fractions(const PotentialCubic& cell) {
   return {cell.a + 0.5 * (1.0 - g) * w, cell.a + 0.5 * (1.0 + g) * w};
 }
 
+/// The utilisations at the two Gauss sections of potential cubic `cell` (gauss_fractions),
+/// `section(x)` the utilisation of the section at fraction x of the element's length.
+template <class Section>
+std::array<double, 2> gauss_utilisations(const PotentialCubic& cell, const Section& section) {
+  const std::array<double, 2> x = gauss_fractions(cell);
+  return {section(x[0]), section(x[1])};
+}
+
 /// The potential cubics after the yield check, with the cells that yield (`yielded`), ready
 /// for spread_pieces; `worst` the largest utilisation over the cells checked.
 struct YieldedCells {
@@ -133,10 +141,8 @@ void split_toward_front(const PotentialCubic& cell, const std::array<double, 2>&
   }
   const std::size_t start = out.cells.size();
   for (const PotentialCubic& part :
-       {PotentialCubic{cell.a, cell.a + half}, PotentialCubic{cell.a + half, cell.b}}) {
-    const std::array<double, 2> x = gauss_fractions(part);
-    split_toward_front(part, {section(x[0]), section(x[1])}, section, min_width, out);
-  }
+       {PotentialCubic{cell.a, cell.a + half}, PotentialCubic{cell.a + half, cell.b}})
+    split_toward_front(part, gauss_utilisations(part, section), section, min_width, out);
   const auto from = out.yielded.begin() + static_cast<std::ptrdiff_t>(start);
   const bool some = std::find(from, out.yielded.end(), true) != out.yielded.end();
   const bool all = std::find(from, out.yielded.end(), false) == out.yielded.end();
@@ -157,8 +163,7 @@ YieldedCells yielded_cells(const std::vector<PotentialCubic>& cells, const Secti
                            double min_width = 0.0) {
   YieldedCells out;
   for (const PotentialCubic& cell : cells) {
-    const std::array<double, 2> x = gauss_fractions(cell);
-    const std::array<double, 2> u{section(x[0]), section(x[1])};
+    const std::array<double, 2> u = gauss_utilisations(cell, section);
     out.worst = std::max({out.worst, u[0], u[1]});
     if (u[0] >= 1.0 || u[1] >= 1.0) {
       split_toward_front(cell, u, section, min_width, out);
@@ -170,16 +175,24 @@ YieldedCells yielded_cells(const std::vector<PotentialCubic>& cells, const Secti
   return out;
 }
 
-/// The subdivision check of both quartic_spread elements (3.4.2.1): where any potential
-/// cubic yields, `replace(checked)` gives the replacement (checked: a YieldedCells);
-/// otherwise none.
-template <class Section, class Replace>
-Refinement refine_where_yielded(const std::vector<PotentialCubic>& cells, const Section& section,
-                                double min_width, const Replace& replace) {
-  if (cells.empty()) return {};
-  const YieldedCells checked = yielded_cells(cells, section, min_width);
-  if (!checked.any()) return {};
-  return replace(checked);
-}
+/// The plastic half of a quartic_spread element's refinement (3.4.2.1): the potential cubics
+/// still to check (fractions of its length), whether to check them, and the smallest cell
+/// toward a yield front (a length; 0: no splitting, split_toward_front).
+struct SpreadYieldCheck {
+  std::vector<PotentialCubic> cells;
+  bool subdivide = true;
+  double front_cell = 0.0;
+
+  /// The subdivision check of both quartic_spread elements (3.4.2.1) for an element of
+  /// length L, `section(x)` the utilisation at fraction x at the trial: where any potential
+  /// cubic yields, the replacement `replace(checked)` (checked: a YieldedCells); otherwise none.
+  template <class Section, class Replace>
+  Refinement refine(double L, const Section& section, const Replace& replace) const {
+    if (!subdivide || cells.empty()) return {};
+    const YieldedCells checked = yielded_cells(cells, section, front_cell / L);
+    if (!checked.any()) return {};
+    return replace(checked);
+  }
+};
 
 }  // namespace chord::cubic
