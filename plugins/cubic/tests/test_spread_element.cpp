@@ -9,27 +9,28 @@
 #include <chord_beam/beam_element2d.hpp>
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_cubic/spread_element2d.hpp>
-#include <chord_materials/bilinear_material.hpp>
-#include <chord_sections/section_types.hpp>
 #include <chord_test/fake_refinement_context.hpp>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <vector>
+
+#include "spread_test_support.hpp"
 
 namespace {
 
 using chord::Vector;
 using chord::cubic::SpreadElement2d;
 using chord::cubic::SpreadSection;
+using spread_test::kB;
+using spread_test::kD;
+using spread_test::kE;
+using spread_test::kFy;
 
-// A 100 x 200 mm rectangle, E = 210000, fy = 300 N/mm², 0.1 % hardening; L = 4000 mm.
-constexpr double kE = 210000.0, kFy = 300.0, kB = 100.0, kD = 200.0, kL = 4000.0;
+// The steel rectangle of spread_test_support.hpp; L = 4000 mm.
+constexpr double kL = 4000.0;
 
 std::shared_ptr<const SpreadSection> rectangle_section(int layers = 20) {
-  const chord::sections::GeometricSection section(
-      chord::sections::Shape::rectangular, {kB, kD},
-      std::make_unique<chord::materials::BilinearMaterial>(kE, kFy, 0.001, 80000.0));
+  const chord::sections::GeometricSection section = spread_test::steel_rectangle();
   auto s = std::make_shared<SpreadSection>();
   const chord::ElasticResultants r = section.elastic();
   s->elastic = {r.E * r.A, r.E * r.Iz};
@@ -158,33 +159,13 @@ TEST(SpreadElement, YieldCheckAtTheExtremeFibreMatchesUniformBending) {
     ASSERT_LT(std::abs(e->trial_chord_force()(2)), 1e-6 * kFy * kB * kD);
   };
   bend(0.98 * theta_y);
-  for (const auto& c : e->cells()) EXPECT_NEAR(e->utilisation(c), 0.98, 1e-6);
+  for (const auto& c : e->cells()) EXPECT_NEAR(spread_test::cell_utilisation(*e, c), 0.98, 1e-6);
   chord_test::FakeRefinementContext ctx;
   ctx.position = {{0, 0, 0}, {kL, 0, 0}};
   ctx.displacement = {Vector::Zero(3), Vector::Zero(3)};
   EXPECT_TRUE(e->refine(ctx).elements.empty()) << "elastic: no refinement";
   bend(1.02 * theta_y);
   EXPECT_EQ(e->refine(ctx).elements.size(), 4u) << "every potential cubic yields";
-}
-
-// Global forces of each node summed over a set of elements (committed state).
-std::map<int, Eigen::Vector3d> nodal_sums(const chord::Refinement& r) {
-  std::map<int, Eigen::Vector3d> sum;
-  for (const auto& child : r.elements)
-    for (int n : child.element->nodes()) sum[n] = Eigen::Vector3d::Zero();
-  for (const auto& child : r.elements) {
-    chord::beam::Vector6d f;
-    if (auto* q = dynamic_cast<SpreadElement2d*>(child.element.get()))
-      f = q->committed_global_force();
-    else if (auto* c = dynamic_cast<SpreadElement2d::Cubic*>(child.element.get()))
-      f = c->committed_global_force();
-    else
-      ADD_FAILURE() << "unexpected child " << child.type;
-    const auto& n = child.element->nodes();
-    sum[n[0]] += f.head<3>();
-    sum[n[1]] += f.tail<3>();
-  }
-  return sum;
 }
 
 // State transfer (3.4.2.2): an imperfect beam-column bent in double curvature under axial
@@ -215,12 +196,8 @@ TEST(SpreadElement, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   ctx.position = {{0, 0, 0}, {kL, 0, 0}};
   ctx.displacement = {committed.head<3>(), committed.tail<3>()};
   const chord::Refinement r = e->refine(ctx);
-  ASSERT_GE(r.elements.size(), 3u);
-  EXPECT_EQ(r.elements.front().type, "cubic");
-  EXPECT_EQ(r.elements.back().type, "cubic");
-  int cubic = 0;
-  for (const auto& c : r.elements) cubic += c.type == "cubic";
-  EXPECT_LT(cubic, 10) << "only the yielded zones become cubic";
+  spread_test::expect_cubics_at_the_ends_only(r);
+  if (HasFatalFailure()) return;
 
   const double M = std::max(std::abs(parent(2)), std::abs(parent(5)));
   const double F = std::abs(parent(3));
@@ -228,24 +205,13 @@ TEST(SpreadElement, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   ASSERT_GT(F, 0.0);
   // The parent's own discretisation error in the moment: its curvature moment EI·v''(x)
   // against the equilibrium moment of eq. 3.49 (the quartic is displacement-based).
-  double error = 0.0;
-  {
-    const auto& q = e->local();
-    const Eigen::Vector3d qc = e->committed_chord_displacement();
-    const double t = q.committed_t(), s1 = qc(0) + qc(1), d1 = qc(0) - qc(1);
-    for (int k = 0; k <= 40; ++k) {
-      const double xi = -0.5 + k / 40.0;
-      const double curvature = (2.0 * (0.5 * d1 - 8.0 * t / kL) + 6.0 * s1 * xi +
-                                12.0 * (-2.0 * d1 + 16.0 * t / kL) * xi * xi) /
-                               kL;
-      const double M349 = chord::beam::quartic2d_moment(
-          kL, e->committed_chord_force(), {qc(0), qc(1), t}, q.imperfection(), xi * kL);
-      error = std::max(error, std::abs(q.section().EI * curvature - M349));
-    }
-  }
+  const auto& q = e->local();
+  const Eigen::Vector3d qc = e->committed_chord_displacement();
+  const double error = spread_test::moment_error(kL, q.section().EI, e->committed_chord_force(),
+                                                 {qc(0), qc(1), q.committed_t()}, q.imperfection());
   ASSERT_GT(error, 0.0);
   EXPECT_LT(error, 0.05 * M) << "a parent shape the quartic represents well";
-  const auto sums = nodal_sums(r);
+  const auto sums = spread_test::nodal_sums<SpreadElement2d, 3>(r);
   for (const auto& [node, f] : sums) {
     Eigen::Vector3d expected = Eigen::Vector3d::Zero();
     if (node == 0) expected = parent.head<3>();
@@ -282,13 +248,7 @@ TEST(SpreadElement, QuarticChildrenRememberTheirSections) {
   auto e = member({1, 1, 1, 1, 1, 1, 1, 1});
   chord_test::FakeRefinementContext ctx;
   const chord::Refinement r = refine_in_antisymmetric_bending(*e, ctx);
-  ASSERT_EQ(r.elements.size(), 3u) << "cubic, quartic between, cubic";
-  auto* middle = dynamic_cast<SpreadElement2d*>(r.elements[1].element.get());
-  ASSERT_NE(middle, nullptr);
-  ASSERT_EQ(middle->cells().size(), 6u);
-  EXPECT_NEAR(middle->cells().front().a, 0.0, 1e-12);
-  EXPECT_NEAR(middle->cells().front().b, 1.0 / 6.0, 1e-12);
-  EXPECT_NEAR(middle->cells().back().b, 1.0, 1e-12);
+  spread_test::expect_middle_keeps_six_cells<SpreadElement2d>(r);
 }
 
 // The element splits a potential cubic toward the yield front when asked (front_cell L/32):
@@ -301,17 +261,7 @@ TEST(SpreadElement, PartlyYieldedEndCellsSplitTowardTheFront) {
   auto e = member({1, 1, 1, 1, 1, 1, 1, 1}, {0, 0, 0}, kL / 32.0);
   chord_test::FakeRefinementContext ctx;
   const chord::Refinement r = refine_in_antisymmetric_bending(*e, ctx);
-  ASSERT_EQ(r.elements.size(), 5u);
-  const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
-  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;
-  ASSERT_EQ(ctx.position.size(), 6u);
-  EXPECT_NEAR(ctx.position[2].x(), kL / 16.0, 1e-9);
-  EXPECT_NEAR(ctx.position[3].x(), 3.0 * kL / 32.0, 1e-9);
-  auto* middle = dynamic_cast<SpreadElement2d*>(r.elements[2].element.get());
-  ASSERT_NE(middle, nullptr);
-  ASSERT_EQ(middle->cells().size(), 8u) << "[3L/32, L/8], the six middle cells, [7L/8, 29L/32]";
-  EXPECT_NEAR(middle->cells().front().b, 1.0 / 26.0, 1e-12);
-  EXPECT_NEAR(middle->cells()[1].b, 5.0 / 26.0, 1e-12);
+  spread_test::expect_end_cells_split_toward_the_front<SpreadElement2d>(r, ctx.position, kL, 1e-9);
 }
 
 }  // namespace

@@ -11,13 +11,12 @@
 #include <chord_beam/quartic2d_subdivision.hpp>
 #include <chord_beam/quartic3d.hpp>
 #include <chord_cubic/spread_element3d.hpp>
-#include <chord_materials/bilinear_material.hpp>
-#include <chord_sections/section_types.hpp>
 #include <chord_test/fake_refinement_context.hpp>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <vector>
+
+#include "spread_test_support.hpp"
 
 namespace {
 
@@ -27,14 +26,14 @@ using chord::cubic::SpreadElement3d;
 using chord::cubic::SpreadSection3d;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// A 100 (width, along local z) x 200 mm (depth, along local y) rectangle, E = 210000,
-// fy = 300 N/mm², 0.1 % hardening, G = 80000.
-constexpr double kE = 210000.0, kFy = 300.0, kB = 100.0, kD = 200.0;
+using spread_test::kB;
+using spread_test::kD;
+using spread_test::kE;
+using spread_test::kFy;
 
+// The steel rectangle of spread_test_support.hpp.
 std::shared_ptr<const SpreadSection3d> rectangle_section() {
-  const chord::sections::GeometricSection section(
-      chord::sections::Shape::rectangular, {kB, kD},
-      std::make_unique<chord::materials::BilinearMaterial>(kE, kFy, 0.001, 80000.0));
+  const chord::sections::GeometricSection section = spread_test::steel_rectangle();
   auto s = std::make_shared<SpreadSection3d>();
   const chord::ElasticResultants r = section.elastic();
   s->elastic = {r.E * r.A, r.E * r.Iy, r.E * r.Iz, r.G * r.J};
@@ -101,7 +100,8 @@ TEST(SpreadElement3d, BiaxialYieldCheckAtTheCornersMatchesUniformBending) {
   };
   const double expected = bend(0.98);
   EXPECT_NEAR(expected, 0.98, 1e-3) << "the slopes are the rotations (small angles)";
-  for (const auto& c : e.cells()) EXPECT_NEAR(e.utilisation(c), expected, 1e-6 * expected);
+  for (const auto& c : e.cells())
+    EXPECT_NEAR(spread_test::cell_utilisation(e, c), expected, 1e-6 * expected);
   chord_test::FakeRefinementContext ctx;
   ctx.dim = 3;
   ctx.position = {m.x1, m.x2};
@@ -120,43 +120,6 @@ TEST(SpreadElement3d, RingExtremeFibreStressIsTheResultantMomentsStress) {
   s.inertia_y = s.inertia_z = 2.0e6;
   s.outline.annuli.push_back({50.0, 45.0});
   EXPECT_NEAR(s.extreme_fibre_stress(-1.0e5, 3.0e6, 4.0e6), 100.0 + 50.0 * 5.0e6 / 2.0e6, 1e-9);
-}
-
-// Global end forces of each node summed over a set of elements (committed state).
-std::map<int, Vector6> nodal_sums(const chord::Refinement& r) {
-  std::map<int, Vector6> sum;
-  for (const auto& child : r.elements)
-    for (int n : child.element->nodes()) sum[n] = Vector6::Zero();
-  for (const auto& child : r.elements) {
-    Vector12d f = Vector12d::Zero();
-    if (auto* q = dynamic_cast<SpreadElement3d*>(child.element.get()))
-      f = q->committed_global_force();
-    else if (auto* c = dynamic_cast<SpreadElement3d::Cubic*>(child.element.get()))
-      f = c->committed_global_force();
-    else
-      ADD_FAILURE() << "unexpected child " << child.type;
-    const auto& n = child.element->nodes();
-    sum[n[0]] += f.head<6>();
-    sum[n[1]] += f.tail<6>();
-  }
-  return sum;
-}
-
-// The parent's discretisation error in one plane: its curvature moment EI·v''(x) against the
-// equilibrium moment of eq. 3.49 (the quartic is displacement-based), largest along the span.
-double moment_error(double L, double EI, const Eigen::Vector3d& f,
-                    const chord::beam::QuarticShape2d& v, const chord::beam::QuarticShape2d& v0) {
-  double error = 0.0;
-  const double s1 = v.theta1 + v.theta2, d1 = v.theta1 - v.theta2;
-  for (int k = 0; k <= 40; ++k) {
-    const double xi = -0.5 + k / 40.0;
-    const double curvature = (2.0 * (0.5 * d1 - 8.0 * v.t / L) + 6.0 * s1 * xi +
-                              12.0 * (-2.0 * d1 + 16.0 * v.t / L) * xi * xi) /
-                             L;
-    error = std::max(error,
-                     std::abs(EI * curvature - chord::beam::quartic2d_moment(L, f, v, v0, xi * L)));
-  }
-  return error;
 }
 
 // State transfer (3.4.2.2 in 3D): an inclined, imperfect (both planes) beam-column, both ends
@@ -196,27 +159,23 @@ TEST(SpreadElement3d, RefinedElementsAreInEquilibriumAtTheLastEquilibrium) {
   ctx.position = {x1, x2};
   ctx.displacement = {committed.head<6>(), committed.tail<6>()};
   const chord::Refinement r = e.refine(ctx);
-  ASSERT_GE(r.elements.size(), 3u);
-  EXPECT_EQ(r.elements.front().type, "cubic");
-  EXPECT_EQ(r.elements.back().type, "cubic");
-  int cubic = 0;
-  for (const auto& c : r.elements) cubic += c.type == "cubic";
-  EXPECT_LT(cubic, 10) << "only the yielded zones become cubic";
+  spread_test::expect_cubics_at_the_ends_only(r);
+  if (HasFatalFailure()) return;
 
   const Vector6& qc = e.committed_chord_displacement();
   const Vector6& fc = e.committed_chord_force();
   const Eigen::Vector2d t = e.local().committed_t();
   const auto& sec = e.local().section();
   const auto& imp = e.local().imperfection();
-  const double error =
-      std::max(moment_error(L, sec.EIz, {fc(0), fc(2), fc(4)}, {qc(0), qc(2), t(0)}, imp.y),
-               moment_error(L, sec.EIy, {fc(1), fc(3), fc(4)}, {qc(1), qc(3), t(1)}, imp.z));
+  const double error = std::max(
+      spread_test::moment_error(L, sec.EIz, {fc(0), fc(2), fc(4)}, {qc(0), qc(2), t(0)}, imp.y),
+      spread_test::moment_error(L, sec.EIy, {fc(1), fc(3), fc(4)}, {qc(1), qc(3), t(1)}, imp.z));
   const double M = parent.segment<3>(3).norm() + parent.segment<3>(9).norm();
   const double F = std::abs(fc(4));
   ASSERT_GT(F, 0.0);
   ASSERT_GT(error, 0.0);
   EXPECT_LT(error, 0.05 * M) << "a parent shape the quartic represents well";
-  const auto sums = nodal_sums(r);
+  const auto sums = spread_test::nodal_sums<SpreadElement3d, 6>(r);
   for (const auto& [node, f] : sums) {
     Vector6 expected = Vector6::Zero();
     if (node == 0) expected = parent.head<6>();
@@ -255,13 +214,7 @@ TEST(SpreadElement3d, QuarticChildrenRememberTheirSections) {
   // Trial 0.4θy: only the end potential cubics' outer Gauss sections reach 1.
   chord_test::FakeRefinementContext ctx;
   const chord::Refinement r = refine_in_antisymmetric_bending(*m.element, L, 0.4, ctx);
-  ASSERT_EQ(r.elements.size(), 3u) << "cubic, quartic between, cubic";
-  auto* middle = dynamic_cast<SpreadElement3d*>(r.elements[1].element.get());
-  ASSERT_NE(middle, nullptr);
-  ASSERT_EQ(middle->cells().size(), 6u);
-  EXPECT_NEAR(middle->cells().front().a, 0.0, 1e-12);
-  EXPECT_NEAR(middle->cells().front().b, 1.0 / 6.0, 1e-12);
-  EXPECT_NEAR(middle->cells().back().b, 1.0, 1e-12);
+  spread_test::expect_middle_keeps_six_cells<SpreadElement3d>(r);
 }
 
 // The same bending with the splitting toward the yield front (front cell L/32, as the 2D
@@ -275,16 +228,7 @@ TEST(SpreadElement3d, PartlyYieldedEndCellsSplitTowardTheFront) {
                     L / 32.0);
   chord_test::FakeRefinementContext ctx;
   const chord::Refinement r = refine_in_antisymmetric_bending(*m.element, L, 0.38, ctx);
-  ASSERT_EQ(r.elements.size(), 5u);
-  const char* types[] = {"cubic", "cubic", "quartic_spread", "cubic", "cubic"};
-  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(r.elements[k].type, types[k]) << k;
-  ASSERT_EQ(ctx.position.size(), 6u);
-  EXPECT_NEAR(ctx.position[2].x(), L / 16.0, 1e-6);
-  EXPECT_NEAR(ctx.position[3].x(), 3.0 * L / 32.0, 1e-6);
-  auto* middle = dynamic_cast<SpreadElement3d*>(r.elements[2].element.get());
-  ASSERT_NE(middle, nullptr);
-  ASSERT_EQ(middle->cells().size(), 8u);
-  EXPECT_NEAR(middle->cells().front().b, 1.0 / 26.0, 1e-12);
+  spread_test::expect_end_cells_split_toward_the_front<SpreadElement3d>(r, ctx.position, L, 1e-6);
 }
 
 }  // namespace

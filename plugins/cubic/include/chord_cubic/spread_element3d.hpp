@@ -110,14 +110,6 @@ class SpreadElement3d final : public beam::BeamElement3d<beam::Quartic3d> {
     return section_->extreme_fibre_stress(f(4), Mz, My) / section_->yield_stress;
   }
 
-  /// The larger of section_utilisation at the two Gauss sections x = (L_i/2)(1 ∓ 1/√3) of
-  /// potential cubic i.
-  double utilisation(const PotentialCubic& cell) const {
-    const std::array<double, 2> u =
-        gauss_utilisations(cell, [this](double x) { return section_utilisation(x); });
-    return std::max(u[0], u[1]);
-  }
-
   Refinement refine(RefinementContext& ctx) override {
     Refinement r = check_.refine(
         local().length(), [this](double x) { return section_utilisation(x); },
