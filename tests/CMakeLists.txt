@@ -1,7 +1,8 @@
 # GoogleTest is found by the top-level CMakeLists.txt (the plugins' tests need it first).
 
 # Test support shared by the plugins' unit tests (plugins/*/tests): a fake
-# RefinementContext for the subdividing elements (<chord_test/fake_refinement_context.hpp>).
+# RefinementContext for the subdividing elements (<chord_test/fake_refinement_context.hpp>)
+# and an element's trials from its initial configuration (<chord_test/element_trials.hpp>).
 add_library(chord_test_support INTERFACE)
 target_include_directories(chord_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_link_libraries(chord_test_support INTERFACE chord_sdk)

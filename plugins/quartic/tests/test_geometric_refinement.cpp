@@ -9,6 +9,7 @@
 #include <chord_beam/quartic2d.hpp>
 #include <chord_beam/quartic2d_geometric.hpp>
 #include <chord_quartic/geometric_quartic2d.hpp>
+#include <chord_test/element_trials.hpp>
 #include <chord_test/fake_refinement_context.hpp>
 #include <cmath>
 #include <vector>
@@ -19,6 +20,7 @@ using chord::Vector;
 using chord::beam::Quartic2d;
 using chord::beam::Vector6d;
 using chord::quartic::GeometricQuartic2d;
+using chord_test::forces_at;
 
 // Lee's frame member: E = 720, A = 6, I = 2, L = 120 (configs/lee_frame_3.yaml).
 const chord::beam::BeamSection2d kLee{720.0 * 6.0, 720.0 * 2.0};
@@ -110,16 +112,6 @@ TEST(GeometricIndicator, IsUnchangedByAnImperfectionThatIsTheDeflection) {
   EXPECT_GT(b, 0.0);
 }
 
-Vector6d forces_of(chord::Element& e, const Vector6d& u) {
-  const Vector6d zero = Vector6d::Zero();
-  chord::ElementTrial trial{u, zero};
-  trial.want_tangent = false;
-  chord::ElementResponse r;
-  e.compute(trial, r);
-  e.revert();
-  return r.force;
-}
-
 TEST(GeometricIndicator, LoadsInGlobalAxesAreTurnedIntoTheChordFrame) {
   // The indicator works along the element's current chord: a load in global axes on a chord at
   // angle a is there the load of components R(−a)·p. In a straight compressed state the halves
@@ -169,14 +161,8 @@ TEST(GeometricSplit, HalvesCarryTheParentsStateAndSplitAgainOnlyAboveTheMinimumL
   ctx.displacement = {d1, d2};
   Vector6d u;
   u << d1, d2;
-  {
-    const Vector6d zero = Vector6d::Zero();
-    chord::ElementTrial trial{u, zero};
-    chord::ElementResponse r;
-    parent.compute(trial, r);
-    parent.commit();
-  }
-  const Vector6d fp = forces_of(parent, u);
+  chord_test::commit_at(parent, u);
+  const Vector6d fp = forces_at(parent, u);
   const double eta_parent = parent.indicator().eta;
   ASSERT_GT(eta_parent, g.tolerance);
 
@@ -188,10 +174,8 @@ TEST(GeometricSplit, HalvesCarryTheParentsStateAndSplitAgainOnlyAboveTheMinimumL
   EXPECT_NEAR((ctx.position[2].head<2>() - 0.5 * (x1 + x2)).norm(), 0.3, 1e-9);
   auto& a = *r.elements[0].element;
   auto& b = *r.elements[1].element;
-  Vector6d ua, ub;
-  ua << ctx.displacement[0], ctx.displacement[2];
-  ub << ctx.displacement[2], ctx.displacement[1];
-  const Vector6d fa = forces_of(a, ua), fb = forces_of(b, ub);
+  const Vector6d fa = forces_at(a, chord_test::element_displacements(ctx, a.nodes()));
+  const Vector6d fb = forces_at(b, chord_test::element_displacements(ctx, b.nodes()));
   // The halves take the parent's state; their end moments differ from the parent's by about
   // what the indicator says of the parent (η ≈ 0.028 here, a relative energy-norm error:
   // forces to within a few η).

@@ -4,17 +4,16 @@
 // model is in equilibrium before the step is re-applied.
 #include <gtest/gtest.h>
 
-#include <chord_test/fake_refinement_context.hpp>
-
 #include <Eigen/Dense>
 #include <chord_beam/chord2d.hpp>
 #include <chord_beam/interaction_surface.hpp>
 #include <chord_beam/quartic2d.hpp>
+#include <chord_quartic_hinge/hinge_element2d.hpp>
+#include <chord_test/element_trials.hpp>
+#include <chord_test/fake_refinement_context.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
-
-#include <chord_quartic_hinge/hinge_element2d.hpp>
 
 namespace {
 
@@ -24,22 +23,8 @@ using chord::quartic_hinge::HingeElement2d;
 using chord::quartic_hinge::HingeLaw;
 using chord::quartic_hinge::Plane;
 
-
-Vector6d element_displacements(const chord_test::FakeRefinementContext& c, const std::vector<int>& nodes) {
-  Vector6d u;
-  u << c.displacements(nodes[0]), c.displacements(nodes[1]);
-  return u;
-}
-
-Vector6d forces_of(chord::Element& e, const Vector6d& u) {
-  const Vector6d zero = Vector6d::Zero();
-  chord::ElementTrial trial{u, zero};
-  trial.want_tangent = false;
-  chord::ElementResponse r;
-  e.compute(trial, r);
-  e.revert();
-  return r.force;
-}
+using chord_test::element_displacements;
+using chord_test::forces_at;
 
 TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   // An inclined imperfect member (rectangle 100 x 200 mm, L = 5 m, imperfection L/500) in
@@ -48,11 +33,13 @@ TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   const Eigen::Vector2d x1(0.0, 0.0), x2(3.0, 4.0);
   const chord::beam::Chord2d chord(x1, x2);
   const double L = chord.length();
-  const auto surface = std::make_shared<const chord::beam::InteractionSurface>(
-      chord::beam::InteractionSurface::fit(chord::beam::PlasticSectionShape::rectangle(b, d), 2.5e8));
+  const auto surface =
+      std::make_shared<const chord::beam::InteractionSurface>(chord::beam::InteractionSurface::fit(
+          chord::beam::PlasticSectionShape::rectangle(b, d), 2.5e8));
   const auto imperfection = chord::beam::quartic2d_imperfection(L, {0.0075, 0.01, 0.0075});
-  HingeElement2d parent({0, 1}, chord, HingeLaw<Plane>(chord::beam::Quartic2d({E * A, E * I}, L, imperfection), surface),
-                        x1, true);
+  HingeElement2d parent(
+      {0, 1}, chord,
+      HingeLaw<Plane>(chord::beam::Quartic2d({E * A, E * I}, L, imperfection), surface), x1, true);
   chord_test::FakeRefinementContext ctx;
   ctx.position = {{0, 0, 0}, {3, 4, 0}};
   Vector d1(3), d2(3);
@@ -60,14 +47,8 @@ TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   d2 << -0.0016, -0.0019, -0.002;  // shortening with a chord rotation, end rotations
   ctx.displacement = {d1, d2};
   const Vector6d u = element_displacements(ctx, {0, 1});
-  const Vector6d fp = forces_of(parent, u);
-  {
-    const Vector6d zero = Vector6d::Zero();
-    chord::ElementTrial trial{u, zero};
-    chord::ElementResponse r;
-    parent.compute(trial, r);
-    parent.commit();
-  }
+  const Vector6d fp = forces_at(parent, u);
+  chord_test::commit_at(parent, u);
   // Compression: the member pushes node 1 away from node 2 (resistance along +e at end 1).
   ASSERT_GT(fp(0) * (x2 - x1).x() + fp(1) * (x2 - x1).y(), 0.0);
 
@@ -76,8 +57,8 @@ TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   ASSERT_EQ(ctx.position.size(), 3u);
   auto& a = *r.elements[0].element;
   auto& c = *r.elements[1].element;
-  const Vector6d fa = forces_of(a, element_displacements(ctx, a.nodes()));
-  const Vector6d fc = forces_of(c, element_displacements(ctx, c.nodes()));
+  const Vector6d fa = forces_at(a, element_displacements(ctx, a.nodes()));
+  const Vector6d fc = forces_at(c, element_displacements(ctx, c.nodes()));
   // Geometry and axial strain are transferred exactly to second order (eq. 2.19), so the
   // axial forces agree closely: measured 1.8e-4 of F here; without the nonlinear axial
   // displacement the bowing term (slope² ~ 1e-5 · EA) would put ~1e-2 of F out of balance.
