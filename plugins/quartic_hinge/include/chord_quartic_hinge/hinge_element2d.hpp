@@ -135,15 +135,12 @@ class HingeElement2d final : public beam::BeamElement2d<HingeLaw<Plane>> {
                      std::array<bool, 2> plastic, Eigen::Vector3d child_qp) {
       const beam::QuarticChild2d geometry = parent.child(xa, xb);
       const beam::Chord2d& chord_c = geometry.chord;
-      HingeOptions o = law.options();
-      o.suppression = suppression;
       beam::Quartic2d child_quartic(quartic.section(), chord_c.length(), geometry.imperfection);
       if (start_from_shape)
         child_quartic.start_from(beam::quartic2d_part_midside(parent, geometry, xa, xb));
-      HingeLaw<Plane> child_law(std::move(child_quartic), law.surface_pointer(), o);
-      auto e =
-          std::make_unique<HingeElement2d>(std::vector<int>{a, b}, chord_c, std::move(child_law),
-                                           geometry.start, children_subdivide, geometric_);
+      auto e = std::make_unique<HingeElement2d>(
+          std::vector<int>{a, b}, chord_c, law.child_law(std::move(child_quartic), suppression),
+          geometry.start, children_subdivide, geometric_);
       const Vector da = ctx.displacements(a), db = ctx.displacements(b);
       beam::Vector6d uc;
       uc << da.head<3>(), db.head<3>();

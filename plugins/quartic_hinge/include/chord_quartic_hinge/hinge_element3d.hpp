@@ -136,14 +136,11 @@ class HingeElement3d final : public beam::BeamElement3d<HingeLaw<Space>> {
                      const Eigen::Vector3d& ca, const Eigen::Vector3d& cb, double twist) {
       const beam::QuarticChild3d g = parent.child(xa, xb);
       const double lc = g.chord.initial_length();
-      HingeOptions o = law.options();
-      o.suppression = suppression;
       beam::Quartic3d child_quartic(quartic.section(), lc, g.imperfection);
       if (start_from_shape) child_quartic.start_from(parent.part_midside(g, xa, xb));
-      HingeLaw<Space> child_law(std::move(child_quartic), law.surface_pointer(), o);
-      auto e = std::make_unique<HingeElement3d>(std::vector<int>{a, b}, g.chord,
-                                                std::move(child_law), g.start, parent.initial_y(),
-                                                children_subdivide, geometric_);
+      auto e = std::make_unique<HingeElement3d>(
+          std::vector<int>{a, b}, g.chord, law.child_law(std::move(child_quartic), suppression),
+          g.start, parent.initial_y(), children_subdivide, geometric_);
       const beam::ChildChordState3d st =
           parent.child_state(tri_a, tri_b, ca, cb, xa, xb, lc, twist);
       e->take_member_loads(member_loads(), (xa + 0.5 * L) / L, (xb + 0.5 * L) / L);

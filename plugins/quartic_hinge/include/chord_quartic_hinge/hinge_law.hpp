@@ -108,6 +108,14 @@ class HingeLaw {
     trial_ = committed_;
   }
 
+  /// The law of a child of a split (3.4.1.2): `elastic` the quartic over the child's span,
+  /// this law's interaction surface and options with `suppression` for the child's ends.
+  HingeLaw child_law(Elastic elastic, std::array<int, 2> suppression) const {
+    HingeOptions o = options_;
+    o.suppression = suppression;
+    return HingeLaw(std::move(elastic), surface_, o);
+  }
+
   /// Chord forces and tangent at total chord displacements q (from the committed state).
   /// Member loads: the elastic quartic carries the span loads, so the hinges see the end
   /// moments they make. `span` gets the elastic quartic's sensitivities at qe: exact
