@@ -23,9 +23,6 @@ using chord::quartic_hinge::HingeElement2d;
 using chord::quartic_hinge::HingeLaw;
 using chord::quartic_hinge::Plane;
 
-using chord_test::element_displacements;
-using chord_test::forces_at;
-
 TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   // An inclined imperfect member (rectangle 100 x 200 mm, L = 5 m, imperfection L/500) in
   // compression and bending, elastic: displacements of a deflected, rotated state.
@@ -46,8 +43,8 @@ TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   d1 << 0.0, 0.0, 0.004;
   d2 << -0.0016, -0.0019, -0.002;  // shortening with a chord rotation, end rotations
   ctx.displacement = {d1, d2};
-  const Vector6d u = element_displacements(ctx, {0, 1});
-  const Vector6d fp = forces_at(parent, u);
+  const Vector6d u = chord_test::element_displacements(ctx, {0, 1});
+  const Vector6d fp = chord_test::forces_at(parent, u);
   chord_test::commit_at(parent, u);
   // Compression: the member pushes node 1 away from node 2 (resistance along +e at end 1).
   ASSERT_GT(fp(0) * (x2 - x1).x() + fp(1) * (x2 - x1).y(), 0.0);
@@ -57,8 +54,8 @@ TEST(HingeSubdivision, ChildrenReproduceTheParentsEquilibrium) {
   ASSERT_EQ(ctx.position.size(), 3u);
   auto& a = *r.elements[0].element;
   auto& c = *r.elements[1].element;
-  const Vector6d fa = forces_at(a, element_displacements(ctx, a.nodes()));
-  const Vector6d fc = forces_at(c, element_displacements(ctx, c.nodes()));
+  const Vector6d fa = chord_test::forces_at(a, chord_test::element_displacements(ctx, a.nodes()));
+  const Vector6d fc = chord_test::forces_at(c, chord_test::element_displacements(ctx, c.nodes()));
   // Geometry and axial strain are transferred exactly to second order (eq. 2.19), so the
   // axial forces agree closely: measured 1.8e-4 of F here; without the nonlinear axial
   // displacement the bowing term (slope² ~ 1e-5 · EA) would put ~1e-2 of F out of balance.
