@@ -9,7 +9,8 @@ using chord::VtkThinning;
 namespace {
 long states(const VtkThinning& t, long steps) {
   long n = 0;
-  for (long s = 0; s <= steps; ++s) n += t.due(s) ? 1 : 0;
+  for (long s = 0; s <= steps; ++s)
+    n += t.due(s, static_cast<double>(s)) ? 1 : 0;  // no step reduced: time = step
   return n;
 }
 }  // namespace
@@ -17,9 +18,9 @@ long states(const VtkThinning& t, long steps) {
 TEST(VtkThinning, ExactlyEveryIsAFixedStrideWithoutExtras) {
   const VtkThinning t = VtkThinning::exactly_every(10);
   EXPECT_FALSE(t.keeps_notable());
-  EXPECT_TRUE(t.due(0));
-  EXPECT_FALSE(t.due(5));
-  EXPECT_TRUE(t.due(10));
+  EXPECT_TRUE(t.due(0, 0.0));
+  EXPECT_FALSE(t.due(5, 5.0));
+  EXPECT_TRUE(t.due(10, 10.0));
   EXPECT_EQ(states(t, 87), 9);  // 0, 10, ..., 80
   EXPECT_EQ(states(VtkThinning::exactly_every(1), 87), 88);
 }
@@ -32,16 +33,29 @@ TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
   // Short runs: every step; 60 steps: every 2nd.
   EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 31);
   EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 31);
-  // Step reductions add steps past the planned 25 (all written): then every 2nd.
+  // Step reductions add steps (sub-steps of 1/5) but not states: the steps that complete a
+  // planned step are written, as in the run without them.
   const VtkThinning reduced = VtkThinning::thinned(1, 25, true);
-  EXPECT_TRUE(reduced.due(25));
-  EXPECT_FALSE(reduced.due(27));
-  EXPECT_TRUE(reduced.due(28));
-  EXPECT_EQ(states(reduced, 49), 26 + 10 + 1);  // 0-25, 26-44 by 2, 48
+  long step = 0, written = 1;
+  double time = 0.0;
+  for (int planned = 1; planned <= 25; ++planned) {
+    const int parts = planned >= 10 && planned <= 14 ? 5 : 1;
+    for (int k = 0; k < parts; ++k) {
+      time += 1.0 / parts;
+      ++step;
+      const bool due = reduced.due(step, time);
+      written += due ? 1 : 0;
+      if (k + 1 < parts) {
+        EXPECT_FALSE(due) << step;
+      }
+    }
+  }
+  EXPECT_EQ(step, 45);
+  EXPECT_EQ(written, 26);  // 0 and the 25 planned steps
   // With history.csv every 3rd step, only its rows: every 36th of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
-    if (every3.due(s)) {
+    if (every3.due(s, s)) {
       EXPECT_EQ(s % 36, 0) << s;
     }
 }
@@ -49,13 +63,13 @@ TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
 TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   const VtkThinning t = VtkThinning::thinned(1, 0, true);
   // Every step for the first 10, then every 2nd to step 30, every 4th to 70, ...
-  for (long s = 0; s < 10; ++s) EXPECT_TRUE(t.due(s)) << s;
-  EXPECT_FALSE(t.due(11));
-  EXPECT_TRUE(t.due(12));
-  EXPECT_TRUE(t.due(28));
-  EXPECT_FALSE(t.due(30));
-  EXPECT_TRUE(t.due(32));
-  EXPECT_FALSE(t.due(34));
+  for (long s = 0; s < 10; ++s) EXPECT_TRUE(t.due(s, s)) << s;
+  EXPECT_FALSE(t.due(11, 11.0));
+  EXPECT_TRUE(t.due(12, 12.0));
+  EXPECT_TRUE(t.due(28, 28.0));
+  EXPECT_FALSE(t.due(30, 30.0));
+  EXPECT_TRUE(t.due(32, 32.0));
+  EXPECT_FALSE(t.due(34, 34.0));
   // The series grows with the logarithm of the length: 10 states a doubling.
   EXPECT_EQ(states(t, 9), 10);
   EXPECT_NEAR(static_cast<double>(states(t, 600)), 10.0 * 5.9, 7.0);
@@ -63,7 +77,22 @@ TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   // Steps are history rows: multiples of output.every.
   const VtkThinning every5 = VtkThinning::thinned(5, 0, true);
   for (long s = 1; s <= 5000; ++s)
-    if (every5.due(s)) {
+    if (every5.due(s, s)) {
       EXPECT_EQ(s % 5, 0) << s;
     }
+}
+
+TEST(VtkThinning, ATimeHistoryIsThinnedByItsStagesSteps) {
+  // Stages 0–1 s in 100 steps and 1–3 s in 50: 150 planned steps, every 5th.
+  const VtkThinning t = VtkThinning::thinned(1, 150, false, {{0.0, 1.0, 100}, {1.0, 3.0, 50}});
+  EXPECT_DOUBLE_EQ(t.progress(0.5), 50.0);
+  EXPECT_DOUBLE_EQ(t.progress(2.0), 125.0);
+  long step = 0, written = 1;
+  double time = 0.0;
+  for (int k = 0; k < 100; ++k) written += t.due(++step, time += 0.01) ? 1 : 0;
+  time = 1.0;  // the stage's end, exactly
+  for (int k = 0; k < 50; ++k) written += t.due(++step, time += 0.04) ? 1 : 0;
+  EXPECT_EQ(written, 31);
+  EXPECT_TRUE(t.due(105, 1.2));
+  EXPECT_FALSE(t.due(104, 1.16));
 }

@@ -174,7 +174,7 @@ bool ResultsWriter::load_factor_turned(const HistoryRow& row) {
 void ResultsWriter::write_state(const HistoryRow& row, const Model& model,
                                 const DrawnState& state) {
   if (!vtk_) return;
-  bool wanted = vtk_thinning_.due(row.step);
+  bool wanted = vtk_thinning_.due(row.step, row.time);
   if (vtk_thinning_.keeps_notable()) {
     const bool turned = vtk_thinning_.load_turns() && load_factor_turned(row);
     wanted = wanted || row.notable || turned;

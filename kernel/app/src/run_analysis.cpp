@@ -36,9 +36,17 @@ VtkThinning vtk_thinning(const RunSettings& settings) {
     }
     planned += phase.steps;
   }
-  if (planned > 0 || settings.phases.empty())
-    for (const Stage& stage : settings.stages) planned += stage.steps;
-  return VtkThinning::thinned(settings.output.every, planned, settings.type == "static");
+  std::vector<PlannedStage> stages;
+  if (planned > 0 || settings.phases.empty()) {
+    double start = settings.start_time;
+    for (const Stage& stage : settings.stages) {
+      planned += stage.steps;
+      stages.push_back({start, stage.end, stage.steps});
+      start = stage.end;
+    }
+  }
+  return VtkThinning::thinned(settings.output.every, planned, settings.type == "static",
+                              std::move(stages));
 }
 
 void write_plots_and_report(const std::string& file, const RunSettings& settings,

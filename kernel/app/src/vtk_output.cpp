@@ -192,84 +192,144 @@ std::string VtkSeries::collection_text() const {
   return os.str();
 }
 
+void VtkSeries::build_mesh(const Model& model) {
+  Arrays& a = arrays_;
+  const int n_nodes = model.num_nodes();
+  a.position.clear();
+  a.node_id.clear();
+  a.connectivity.clear();
+  a.offsets.clear();
+  a.cell_type.clear();
+  a.element_id.clear();
+  const auto push = [](std::vector<double>& v, const Eigen::Vector3d& x) {
+    v.insert(v.end(), {x.x(), x.y(), x.z()});
+  };
+  for (int n = 0; n < n_nodes; ++n) {
+    push(a.position, model.node(n).position);
+    a.node_id.push_back(model.node(n).id);
+  }
+  const auto node_position = [&](int n) { return Eigen::Vector3d(model.node(n).position); };
+  const auto& elements = model.elements();
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    const std::vector<int>& nodes = elements[e].element->nodes();
+    const std::vector<Eigen::Vector3d>& shape = a.shapes[e];
+    if (!shape.empty()) {
+      // The interior points on the chord between the initial ends; displacement moves them.
+      const int i = nodes[0], j = nodes[1];
+      const Eigen::Vector3d xa = node_position(i), xb = node_position(j);
+      const double last = static_cast<double>(shape.size() - 1);
+      a.connectivity.push_back(i);
+      for (std::size_t k = 1; k + 1 < shape.size(); ++k) {
+        const double xi = static_cast<double>(k) / last;
+        a.connectivity.push_back(static_cast<std::int64_t>(a.node_id.size()));
+        push(a.position, (1.0 - xi) * xa + xi * xb);
+        a.node_id.push_back(-1);
+      }
+      a.connectivity.push_back(j);
+    } else {
+      for (int n : nodes) a.connectivity.push_back(n);
+    }
+    const std::int64_t cell_size = static_cast<std::int64_t>(a.connectivity.size()) -
+                                   (a.offsets.empty() ? 0 : a.offsets.back());
+    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
+    a.cell_type.push_back(static_cast<std::uint8_t>(cell_size == 1 ? kVertex : kPolyLine));
+    a.element_id.push_back(elements[e].id);
+  }
+  a.built_mesh = a.mesh;
+  a.mesh_built = true;
+}
+
+void VtkSeries::write_state_arrays(const Model& model, const DrawnState& state,
+                                   std::size_t points) {
+  static const Vector empty;
+  const Vector& U = state.displacements ? *state.displacements : empty;
+  Arrays& a = arrays_;
+  const bool v = state.velocities != nullptr, acc = state.accelerations != nullptr;
+  a.displacement.resize(3 * points);
+  a.rotation.resize(3 * points);
+  a.velocity.resize(v ? 3 * points : 0);
+  a.acceleration.resize(acc ? 3 * points : 0);
+  const auto put = [](std::vector<double>& to, std::size_t p, const Eigen::Vector3d& x) {
+    to[3 * p] = x.x();
+    to[3 * p + 1] = x.y();
+    to[3 * p + 2] = x.z();
+  };
+  const auto at = [](const std::vector<double>& from, int n) {
+    const std::size_t i = 3 * static_cast<std::size_t>(n);
+    return Eigen::Vector3d(from[i], from[i + 1], from[i + 2]);
+  };
+  const int n_nodes = model.num_nodes();
+  for (int n = 0; n < n_nodes; ++n) {
+    const auto p = static_cast<std::size_t>(n);
+    put(a.displacement, p, node_vector(model, U, n, false));
+    put(a.rotation, p, node_vector(model, U, n, true));
+    if (v) put(a.velocity, p, node_vector(model, *state.velocities, n, false));
+    if (acc) put(a.acceleration, p, node_vector(model, *state.accelerations, n, false));
+  }
+  // Interior points: the shape less the chord between the initial ends; rotations,
+  // velocities and accelerations interpolated linearly between the ends.
+  std::size_t p = static_cast<std::size_t>(n_nodes);
+  const auto& elements = model.elements();
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    const std::vector<Eigen::Vector3d>& shape = a.shapes[e];
+    if (shape.empty()) continue;
+    const std::vector<int>& nodes = elements[e].element->nodes();
+    const int i = nodes[0], j = nodes[1];
+    const Eigen::Vector3d ra = at(a.rotation, i), rb = at(a.rotation, j);
+    const double last = static_cast<double>(shape.size() - 1);
+    for (std::size_t k = 1; k + 1 < shape.size(); ++k, ++p) {
+      const double xi = static_cast<double>(k) / last;
+      put(a.displacement, p, shape[k] - at(a.position, static_cast<int>(p)));
+      put(a.rotation, p, (1.0 - xi) * ra + xi * rb);
+      if (v) put(a.velocity, p, (1.0 - xi) * at(a.velocity, i) + xi * at(a.velocity, j));
+      if (acc)
+        put(a.acceleration, p, (1.0 - xi) * at(a.acceleration, i) + xi * at(a.acceleration, j));
+    }
+  }
+}
+
 void VtkSeries::write(const Model& model, long index, double time_value,
                       const std::vector<std::pair<std::string, double>>& globals,
                       const DrawnState& state) {
   static const Vector empty;
   const Vector& U = state.displacements ? *state.displacements : empty;
-  // Points: the model's nodes, then the interior points of the deflected shapes; each array
-  // built as it is written (x y z per point), kept between files.
   Arrays& a = arrays_;
-  a.clear();
-  const auto push = [](std::vector<double>& v, const Eigen::Vector3d& x) {
-    const std::size_t n = v.size();
-    v.resize(n + 3);
-    v[n] = x.x();
-    v[n + 1] = x.y();
-    v[n + 2] = x.z();
-  };
-  const auto add_node = [&](int n) {
-    const Eigen::Vector3d x = model.node(n).position;
-    const Eigen::Vector3d u = node_vector(model, U, n, false);
-    const Eigen::Vector3d r = node_vector(model, U, n, true);
-    push(a.position, x);
-    push(a.displacement, u);
-    push(a.rotation, r);
-    if (state.velocities) push(a.velocity, node_vector(model, *state.velocities, n, false));
-    if (state.accelerations)
-      push(a.acceleration, node_vector(model, *state.accelerations, n, false));
-    a.node_id.push_back(model.node(n).id);
-  };
-  for (int n = 0; n < model.num_nodes(); ++n) add_node(n);
-  const auto at = [](const std::vector<double>& v, int n) {
-    const std::size_t i = 3 * static_cast<std::size_t>(n);
-    return Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
-  };
+  const int n_nodes = model.num_nodes();
+  const auto& elements = model.elements();
+  const std::size_t n_elements = elements.size();
 
-  // Cells: the deflected shape's interior points between the end nodes, or the nodes.
-  for (const ModelElement& e : model.elements()) {
-    const std::vector<int>& nodes = e.element->nodes();
-    bool drawn = false;
+  // The deflected shapes, and the mesh they make: nodes, elements and their drawn points.
+  // Points are the model's nodes, then the interior points of the shapes, element by element.
+  std::vector<std::int64_t>& mesh = a.mesh;
+  mesh.clear();
+  mesh.push_back(n_nodes);
+  a.shapes.resize(n_elements);
+  std::size_t points = static_cast<std::size_t>(n_nodes);
+  for (std::size_t e = 0; e < n_elements; ++e) {
+    const std::vector<int>& nodes = elements[e].element->nodes();
+    std::vector<Eigen::Vector3d>& shape = a.shapes[e];
+    shape.clear();
     if (nodes.size() == 2 && state.deflected_shapes) {
-      const int i = nodes[0], j = nodes[1];
-      const Eigen::Vector3d xa = at(a.position, i), xb = at(a.position, j);
-      const std::vector<Eigen::Vector3d> shape =
-          e.element->deflected_shape(xa + at(a.displacement, i), segments_);
-      if (shape.size() > 2) {
-        drawn = true;
-        a.connectivity.push_back(i);
-        const double last = static_cast<double>(shape.size() - 1);
-        const Eigen::Vector3d ra = at(a.rotation, i), rb = at(a.rotation, j);
-        for (std::size_t k = 1; k + 1 < shape.size(); ++k) {
-          const double xi = static_cast<double>(k) / last;
-          const Eigen::Vector3d x = (1.0 - xi) * xa + xi * xb;
-          a.connectivity.push_back(static_cast<std::int64_t>(a.node_id.size()));
-          push(a.position, x);
-          push(a.displacement, shape[k] - x);
-          push(a.rotation, (1.0 - xi) * ra + xi * rb);
-          if (state.velocities)
-            push(a.velocity, (1.0 - xi) * at(a.velocity, i) + xi * at(a.velocity, j));
-          if (state.accelerations)
-            push(a.acceleration, (1.0 - xi) * at(a.acceleration, i) + xi * at(a.acceleration, j));
-          a.node_id.push_back(-1);
-        }
-        a.connectivity.push_back(j);
-      }
+      const int i = nodes[0];
+      shape = elements[e].element->deflected_shape(
+          model.node(i).position + node_vector(model, U, i, false), segments_);
+      if (shape.size() <= 2) shape.clear();
     }
-    if (!drawn)
-      for (int n : nodes) a.connectivity.push_back(n);
-    const std::int64_t cell_size = static_cast<std::int64_t>(a.connectivity.size()) -
-                                   (a.offsets.empty() ? 0 : a.offsets.back());
-    a.offsets.push_back(static_cast<std::int64_t>(a.connectivity.size()));
-    a.cell_type.push_back(static_cast<std::uint8_t>(cell_size == 1 ? kVertex : kPolyLine));
-    a.element_id.push_back(e.id);
+    mesh.push_back(elements[e].id);
+    mesh.push_back(static_cast<std::int64_t>(shape.size()));
+    mesh.push_back(static_cast<std::int64_t>(nodes.size()));
+    mesh.insert(mesh.end(), nodes.begin(), nodes.end());
+    if (!shape.empty()) points += shape.size() - 2;
   }
+  const bool same_mesh = a.mesh_built && mesh == a.built_mesh;
+  if (!same_mesh) build_mesh(model);
+  write_state_arrays(model, state, points);
 
   // Cell data: every quantity any element reports (NaN where an element does not report
   // it). Elements of a kind report the same names in the same order: a name is looked for
   // where the previous element had it first.
-  const std::size_t n_elements = model.elements().size();
   std::vector<std::string>& report_names = a.report_names;
+  report_names.clear();
   std::vector<std::vector<double>>& table = a.table;  // table[c][e]: quantity c of element e
   for (std::size_t e = 0; e < n_elements; ++e) {
     std::size_t guess = 0;
@@ -330,7 +390,6 @@ void VtkSeries::write(const Model& model, long index, double time_value,
     AppendedData data(appended_);
     // The rest of the header depends only on the arrays' names and sizes and the element
     // types: the same from file to file until the mesh changes (subdivision).
-    const std::size_t points = a.node_id.size();
     const bool same_layout = !layout_.text.empty() && layout_.points == points &&
                              layout_.velocities == (state.velocities != nullptr) &&
                              layout_.accelerations == (state.accelerations != nullptr) &&

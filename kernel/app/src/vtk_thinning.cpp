@@ -1,6 +1,8 @@
 /// \file vtk_thinning.cpp
 #include <algorithm>
 #include <chord/app/vtk_thinning.hpp>
+#include <cmath>
+#include <utility>
 
 namespace chord {
 
@@ -10,17 +12,18 @@ VtkThinning VtkThinning::exactly_every(long stride) {
   return t;
 }
 
-VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
+VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns,
+                                 std::vector<PlannedStage> stages) {
   VtkThinning t;
   every = std::max(1L, every);
+  t.every_ = every;
   t.thinned_ = true;
   t.load_turns_ = load_turns;
   if (planned > 0) {
     const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
     t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
-    // Step reductions add steps (history rows) to the planned ones: past the planned length
-    // the spacing doubles as for a run of unknown length.
-    t.first_level_end_ = planned + 1;
+    t.by_progress_ = true;
+    t.stages_ = std::move(stages);
   } else {
     t.stride_ = every;
     t.first_level_end_ = kStatesPerSpacing * every;
@@ -28,13 +31,31 @@ VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns) {
   return t;
 }
 
-bool VtkThinning::due(long step) const {
+double VtkThinning::progress(double time) const {
+  if (stages_.empty()) return time;  // a static run's pseudo-time: level-0 steps done
+  double done = 0.0;
+  for (const PlannedStage& s : stages_) {
+    const double dt = (s.end - s.start) / static_cast<double>(std::max(1L, s.steps));
+    if (time <= s.end || &s == &stages_.back())
+      return done + (dt > 0.0 ? (time - s.start) / dt : 0.0);
+    done += static_cast<double>(s.steps);
+  }
+  return done;
+}
+
+bool VtkThinning::due(long step, double time) const {
   if (step <= 0) return true;
+  if (by_progress_) {
+    if (step % every_ != 0) return false;
+    // The step that completes a planned step lands on a whole number, within the round-off
+    // of summing sub-steps or time steps (far below a sub-step, 1/n_R³ of a step).
+    const double p = progress(time), whole = std::round(p);
+    return whole >= 1.0 && std::abs(p - whole) <= 1e-6 && static_cast<long>(whole) % stride_ == 0;
+  }
   long spacing = stride_;
   if (thinned_) {
     // Unknown length: spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·
-    // stride), about K states each (known length: the first level is the planned steps); a
-    // function of the step alone (a resumed run continues the same series).
+    // stride), about K states each.
     long level_end = first_level_end_;
     while (step >= level_end && spacing < (1L << 40)) {
       spacing *= 2;

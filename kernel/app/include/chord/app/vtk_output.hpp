@@ -48,6 +48,10 @@ class VtkSeries {
  private:
   void open_collection();
   void write_closing();
+  /// The mesh arrays from arrays_.shapes (the points each element draws).
+  void build_mesh(const Model& model);
+  /// A state's point arrays (`points` of them) from arrays_.shapes and the state.
+  void write_state_arrays(const Model& model, const DrawnState& state, std::size_t points);
 
   std::filesystem::path folder_;
   std::string name_;
@@ -62,17 +66,19 @@ class VtkSeries {
   std::string time_text_;        ///< a file's time value as text (kept likewise)
   /// A state's arrays (kept between files: no allocation once grown).
   struct Arrays {
-    std::vector<double> position, displacement, rotation, velocity, acceleration;
+    /// The mesh's: initial positions, node ids, cells (rebuilt when the mesh changes).
+    std::vector<double> position;
     std::vector<std::int64_t> node_id, element_id, connectivity, offsets;
     std::vector<std::uint8_t> cell_type;
+    /// What they were built from, and this state's: node count, then per element its id,
+    /// shape points, node count and nodes.
+    std::vector<std::int64_t> mesh, built_mesh;
+    bool mesh_built = false;
+    /// The state's.
+    std::vector<double> displacement, rotation, velocity, acceleration;
+    std::vector<std::vector<Eigen::Vector3d>> shapes;  ///< per element; empty: not drawn
     std::vector<std::string> report_names;
     std::vector<std::vector<double>> table;  ///< table[c][e]: quantity c of element e
-    void clear() {
-      for (auto* v : {&position, &displacement, &rotation, &velocity, &acceleration}) v->clear();
-      for (auto* v : {&node_id, &element_id, &connectivity, &offsets}) v->clear();
-      cell_type.clear();
-      report_names.clear();
-    }
   } arrays_;
   /// The header after the field data, as the last file wrote it, and what it depends on.
   struct Layout {

@@ -7,9 +7,12 @@
 /// 50 files are already a fifth of it (measured: tools/bench/output_overhead.py). By
 /// default it is thinned:
 ///
-/// - a run of known length (every phase or stage gives its steps): every `every`-th step
-///   (history.csv's), by a multiple of it so that about kMaxVtkStates files are written
-///   (past the planned steps — step reductions add steps — the spacing doubles as below);
+/// - a run of known length (every phase or stage gives its steps): by the run's progress,
+///   the planned steps done (a static run's pseudo-time; a time history's time over its
+///   stages' steps): the step that completes every n-th planned step, n chosen so that
+///   about kMaxVtkStates files are written — the sub-steps of a step reduction are not
+///   counted, so a reduced run writes the states of the planned one; only history.csv's
+///   rows (multiples of `every`);
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
@@ -22,6 +25,8 @@
 ///
 /// `output.vtk_every: N` writes exactly every N-th step instead (1: every step).
 
+#include <vector>
+
 namespace chord {
 
 /// Known length: about this many states.
@@ -29,26 +34,42 @@ inline constexpr long kMaxVtkStates = 30;
 /// Unknown length: states written at each spacing before it doubles.
 inline constexpr long kStatesPerSpacing = 10;
 
+/// A time-history stage as planned: from `start` to `end` in `steps` steps.
+struct PlannedStage {
+  double start = 0.0, end = 0.0;
+  long steps = 1;
+};
+
 class VtkThinning {
  public:
   /// `vtk_every`: exactly every `stride`-th step (and the initial state), nothing else.
   static VtkThinning exactly_every(long stride);
   /// The default: `every` = history.csv's; `planned` = the run's steps (0: unknown);
-  /// `load_turns`: keep the steps where the load factor turns (static runs).
-  static VtkThinning thinned(long every, long planned, bool load_turns);
+  /// `load_turns`: keep the steps where the load factor turns (static runs); `stages`: a
+  /// time history's (empty: a static run, whose pseudo-time counts the planned steps).
+  static VtkThinning thinned(long every, long planned, bool load_turns,
+                             std::vector<PlannedStage> stages = {});
 
-  /// Whether `step` is due by its spacing (step 0, the initial state, always is).
-  bool due(long step) const;
+  /// Whether `step`, at `time` (history.csv's), is due by its spacing (step 0, the initial
+  /// state, always is). A function of the step and time alone: a resumed run continues the
+  /// same series.
+  bool due(long step, double time) const;
   /// Whether notable steps, load factor turns and segment ends are kept beside due ones.
   bool keeps_notable() const { return thinned_; }
   bool load_turns() const { return load_turns_; }
+  /// The planned steps done at `time` (known length).
+  double progress(double time) const;
 
  private:
-  long stride_ = 1;  ///< the fixed spacing, or the first of the doubling ones
-  /// The default thinning: the spacing doubles after first_level_end_, notable steps kept.
+  long stride_ = 1;  ///< the fixed spacing, the first of the doubling ones, or in planned steps
+  long every_ = 1;   ///< history.csv's rows
+  /// The default thinning: notable steps kept; by progress when the length is known, else
+  /// the spacing doubles after first_level_end_.
   bool thinned_ = false;
+  bool by_progress_ = false;
   long first_level_end_ = 0;
   bool load_turns_ = false;
+  std::vector<PlannedStage> stages_;
 };
 
 }  // namespace chord
