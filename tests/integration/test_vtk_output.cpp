@@ -38,7 +38,8 @@ TEST(VtkOutput, LeeFrameFilesAreWellFormedAndEqualTheHistory) {
   const auto entries = read_pvd(dir + "/steps.pvd");
   // The initial state and the thinned steps (vtk_thinning.hpp), in order of increasing
   // (pseudo-)time: phase 2 (automatic control to a stop condition) has no known length,
-  // so every step to 9, every 2nd to 29, every 4th on; and the steps that must be there.
+  // so every step to 5, every 2nd to 17, every 4th to 41 (vtk_thinning.hpp) — less the due
+  // steps within a spacing after an event's state; and the steps that must be there.
   ASSERT_LT(entries.size(), history.at("step").size() + 1);
   for (std::size_t i = 1; i < entries.size(); ++i)
     EXPECT_GT(entries[i].first, entries[i - 1].first);
@@ -57,7 +58,7 @@ TEST(VtkOutput, LeeFrameFilesAreWellFormedAndEqualTheHistory) {
     if (!last && r > 0 && (lambda[r] - lambda[r - 1]) * (lambda[r + 1] - lambda[r]) < 0) {
       EXPECT_TRUE(steps.count(s + 1)) << "the step after the load factor turned at " << s;
     }
-    if (s < 10) {
+    if (s < 6) {
       EXPECT_TRUE(steps.count(s)) << s;
     }
   }
@@ -119,12 +120,12 @@ TEST(VtkOutput, VtkReaderReadsTheFilesBackEqualToTheHistory) {
 TEST(VtkOutput, DynamicFilesCarryVelocitiesAndAccelerations) {
   const std::string dir =
       run_config(source_path("configs/dynamic/cantilever_tip_mass.yaml"), "vtk_dynamic");
-  // 1000 steps of known length: without vtk_every every 34th step is written (at most about
-  // 30 files), plus the initial state and the last step. node2.uy and velocity.node2.uy are tracked: both
-  // compared in each written state.
+  // 1000 steps of known length: without vtk_every every 40th step is written (about 25
+  // files), plus the initial state; the last step is one of them. node2.uy and
+  // velocity.node2.uy are tracked: both compared in each written state.
   EXPECT_EQ(read_history(dir).at("step").size(), 1000u);
-  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 31u);
-  EXPECT_EQ(compare_with_history(dir, 2), 2 * 30);
+  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 26u);
+  EXPECT_EQ(compare_with_history(dir, 2), 2 * 25);
   const VtuFile f = read_vtu(read_pvd(dir + "/steps.pvd").back().second);
   EXPECT_TRUE(f.point_data.count("velocity"));
   EXPECT_TRUE(f.point_data.count("acceleration"));

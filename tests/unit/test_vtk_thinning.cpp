@@ -25,14 +25,15 @@ TEST(VtkThinning, ExactlyEveryIsAFixedStrideWithoutExtras) {
   EXPECT_EQ(states(VtkThinning::exactly_every(1), 87), 88);
 }
 
-TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
+TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
   const VtkThinning t = VtkThinning::thinned(1, 1000, false);
   EXPECT_TRUE(t.keeps_notable());
-  // Every 34th and the initial state.
-  EXPECT_EQ(states(t, 1000), 30);
-  // Short runs: every step; 60 steps: every 2nd.
-  EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 31);
-  EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 31);
+  // Every 40th and the initial state.
+  EXPECT_EQ(states(t, 1000), 26);
+  // Short runs: every step; 30 steps: every 2nd; 60: every 3rd.
+  EXPECT_EQ(states(VtkThinning::thinned(1, 25, true), 25), 26);
+  EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 16);
+  EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 21);
   // Step reductions add steps (sub-steps of 1/5) but not states: the steps that complete a
   // planned step are written, as in the run without them.
   const VtkThinning reduced = VtkThinning::thinned(1, 25, true);
@@ -52,28 +53,29 @@ TEST(VtkThinning, KnownLengthWritesAboutThirtyStatesOnHistoryRows) {
   }
   EXPECT_EQ(step, 45);
   EXPECT_EQ(written, 26);  // 0 and the 25 planned steps
-  // With history.csv every 3rd step, only its rows: every 36th of 1000 (a multiple of 3).
+  // With history.csv every 3rd step, only its rows: every 42nd of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
     if (every3.due(s, s)) {
-      EXPECT_EQ(s % 36, 0) << s;
+      EXPECT_EQ(s % 42, 0) << s;
     }
 }
 
 TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   const VtkThinning t = VtkThinning::thinned(1, 0, true);
-  // Every step for the first 10, then every 2nd to step 30, every 4th to 70, ...
-  for (long s = 0; s < 10; ++s) EXPECT_TRUE(t.due(s, s)) << s;
-  EXPECT_FALSE(t.due(11, 11.0));
-  EXPECT_TRUE(t.due(12, 12.0));
-  EXPECT_TRUE(t.due(28, 28.0));
-  EXPECT_FALSE(t.due(30, 30.0));
-  EXPECT_TRUE(t.due(32, 32.0));
-  EXPECT_FALSE(t.due(34, 34.0));
-  // The series grows with the logarithm of the length: 10 states a doubling.
-  EXPECT_EQ(states(t, 9), 10);
-  EXPECT_NEAR(static_cast<double>(states(t, 600)), 10.0 * 5.9, 7.0);
-  EXPECT_LT(states(t, 100000), 170);
+  // Every step for the first 6, then every 2nd to step 18, every 4th to 42, ...
+  for (long s = 0; s < 6; ++s) EXPECT_TRUE(t.due(s, s)) << s;
+  EXPECT_FALSE(t.due(7, 7.0));
+  EXPECT_TRUE(t.due(8, 8.0));
+  EXPECT_TRUE(t.due(16, 16.0));
+  EXPECT_FALSE(t.due(18, 18.0));
+  EXPECT_TRUE(t.due(20, 20.0));
+  EXPECT_FALSE(t.due(22, 22.0));
+  // The series grows with the logarithm of the length: 6 states a doubling.
+  EXPECT_EQ(states(t, 5), 6);
+  EXPECT_NEAR(static_cast<double>(states(t, 100)), 25.0, 3.0);
+  EXPECT_NEAR(static_cast<double>(states(t, 600)), 40.0, 4.0);
+  EXPECT_LT(states(t, 100000), 100);
   // Steps are history rows: multiples of output.every.
   const VtkThinning every5 = VtkThinning::thinned(5, 0, true);
   for (long s = 1; s <= 5000; ++s)
@@ -83,7 +85,7 @@ TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
 }
 
 TEST(VtkThinning, ATimeHistoryIsThinnedByItsStagesSteps) {
-  // Stages 0–1 s in 100 steps and 1–3 s in 50: 150 planned steps, every 5th.
+  // Stages 0–1 s in 100 steps and 1–3 s in 50: 150 planned steps, every 6th.
   const VtkThinning t = VtkThinning::thinned(1, 150, false, {{0.0, 1.0, 100}, {1.0, 3.0, 50}});
   EXPECT_DOUBLE_EQ(t.progress(0.5), 50.0);
   EXPECT_DOUBLE_EQ(t.progress(2.0), 125.0);
@@ -92,7 +94,24 @@ TEST(VtkThinning, ATimeHistoryIsThinnedByItsStagesSteps) {
   for (int k = 0; k < 100; ++k) written += t.due(++step, time += 0.01) ? 1 : 0;
   time = 1.0;  // the stage's end, exactly
   for (int k = 0; k < 50; ++k) written += t.due(++step, time += 0.04) ? 1 : 0;
-  EXPECT_EQ(written, 31);
-  EXPECT_TRUE(t.due(105, 1.2));
-  EXPECT_FALSE(t.due(104, 1.16));
+  EXPECT_EQ(written, 26);  // 0, then every 6th planned step: 16 in stage 1, 9 in stage 2
+  EXPECT_TRUE(t.due(102, 1.08));
+  EXPECT_FALSE(t.due(105, 1.2));
+}
+
+TEST(VtkThinning, AnEventsStateTakesThePlaceOfTheDueOnesLessThanASpacingAfterIt) {
+  // 60 planned steps: every 3rd. A plastic hinge written at step 5: 6 is not, 9 is.
+  const VtkThinning known = VtkThinning::thinned(1, 60, true);
+  EXPECT_TRUE(known.due_after(3, 3.0, 0, 0.0));
+  EXPECT_FALSE(known.due_after(6, 6.0, 5, 5.0));
+  EXPECT_TRUE(known.due_after(9, 9.0, 5, 5.0));
+  EXPECT_TRUE(known.due_after(6, 6.0, 3, 3.0));   // the due state before: a spacing apart
+  EXPECT_FALSE(known.due_after(7, 7.0, 3, 3.0));  // not due at all
+  // Unknown length: the spacing of the state written (every step up to 5, every 2nd from 6).
+  const VtkThinning unknown = VtkThinning::thinned(1, 0, true);
+  EXPECT_TRUE(unknown.due_after(6, 6.0, 5, 5.0));       // the first of the wider spacing
+  EXPECT_FALSE(unknown.due_after(16, 16.0, 15, 15.0));  // an event at 15
+  EXPECT_TRUE(unknown.due_after(18 + 2, 20.0, 15, 15.0));
+  // Exactly every n-th step: nothing takes a place.
+  EXPECT_TRUE(VtkThinning::exactly_every(2).due_after(6, 6.0, 5, 5.0));
 }

@@ -118,4 +118,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   }
 }
 
+void write_derived_file(const std::filesystem::path& path, std::string_view text) {
+  OutputFile out(path, OutputFile::Mode::truncate);
+  out.write({text});
+  out.close(false);
+}
+
 }  // namespace chord

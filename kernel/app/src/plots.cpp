@@ -532,12 +532,11 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
     return outcome;
   }
 
-  // Pictures are drawn again from the results (`chord plot`): no fsync.
+  // Pictures are drawn again from the results (`chord plot`): written in place, no fsync.
   if (formats.svg)
     for (const Picture& p : pictures) {
       const std::filesystem::path svg = folder / (p.stem + ".svg");
-      write_file_atomically(svg, svg_document(p.panels, kPlotWidth, kPlotHeight),
-                            Durability::unsynced);
+      write_derived_file(svg, svg_document(p.panels, kPlotWidth, kPlotHeight));
       outcome.files.push_back(svg);
     }
   outcome.drawn = !outcome.files.empty();
@@ -551,9 +550,8 @@ PlotOutcome write_plots(const std::filesystem::path& results_in, const PlotForma
      << "set datafile separator ','\nset grid\nset key off\n"
      << "set style line 1 linecolor rgb '#1f5fa8' linewidth 2 pointtype 7 pointsize 0.5\n\n";
   for (const Picture& p : pictures) png_commands(gp, p.stem, p.gnuplot_body);
-  for (const auto& [path, text] : gnuplot_data)
-    write_file_atomically(path, text, Durability::unsynced);
-  write_file_atomically(folder / "plots.gp", gp.str(), Durability::unsynced);
+  for (const auto& [path, text] : gnuplot_data) write_derived_file(path, text);
+  write_derived_file(folder / "plots.gp", gp.str());
   if (gnuplot.empty()) {
     outcome.message = "PNG plots skipped: gnuplot is not installed (Debian: gnuplot-nox)";
     return outcome;

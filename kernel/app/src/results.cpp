@@ -174,7 +174,7 @@ bool ResultsWriter::load_factor_turned(const HistoryRow& row) {
 void ResultsWriter::write_state(const HistoryRow& row, const Model& model,
                                 const DrawnState& state) {
   if (!vtk_) return;
-  bool wanted = vtk_thinning_.due(row.step, row.time);
+  bool wanted = vtk_thinning_.due_after(row.step, row.time, last_written_, last_written_time_);
   if (vtk_thinning_.keeps_notable()) {
     const bool turned = vtk_thinning_.load_turns() && load_factor_turned(row);
     wanted = wanted || row.notable || turned;
@@ -197,6 +197,7 @@ void ResultsWriter::write_vtk(const SeenStep& s, const Model& model, const Drawn
   if (s.has_load_factor) globals.emplace_back("load_factor", s.load_factor);
   vtk_->write(model, s.step, s.time, globals, state);
   last_written_ = s.step;
+  last_written_time_ = s.time;
 }
 
 void ResultsWriter::log(const std::string& line) {

@@ -124,7 +124,7 @@ std::filesystem::path write_run_report(const std::filesystem::path& directory, c
   md << "```\n";
 
   const std::filesystem::path path = directory / "report.md";
-  write_file_atomically(path, md.str(), Durability::unsynced);  // drawn again from the results
+  write_derived_file(path, md.str());  // drawn again from the results
   return path;
 }
 

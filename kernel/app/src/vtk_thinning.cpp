@@ -52,8 +52,12 @@ bool VtkThinning::due(long step, double time) const {
     const double p = progress(time), whole = std::round(p);
     return whole >= 1.0 && std::abs(p - whole) <= 1e-6 && static_cast<long>(whole) % stride_ == 0;
   }
+  return step % spacing(step) == 0;
+}
+
+long VtkThinning::spacing(long step) const {
   long spacing = stride_;
-  if (thinned_) {
+  if (thinned_ && !by_progress_) {
     // Unknown length: spacing 2^j·stride for steps in [(2^j − 1)·K·stride, (2^(j+1) − 1)·K·
     // stride), about K states each.
     long level_end = first_level_end_;
@@ -62,7 +66,15 @@ bool VtkThinning::due(long step, double time) const {
       level_end += kStatesPerSpacing * spacing;
     }
   }
-  return step % spacing == 0;
+  return spacing;
+}
+
+bool VtkThinning::due_after(long step, double time, long last_step, double last_time) const {
+  if (!due(step, time)) return false;
+  if (!thinned_ || last_step < 0 || step <= 0) return true;
+  if (by_progress_)
+    return progress(time) - progress(last_time) >= static_cast<double>(stride_) - 1e-6;
+  return step - last_step >= spacing(last_step);
 }
 
 }  // namespace chord

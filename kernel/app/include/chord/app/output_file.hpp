@@ -78,4 +78,10 @@ enum class Durability { synced, unsynced };
 void write_file_atomically(const std::filesystem::path& path, const std::string& text,
                            Durability durability = Durability::synced);
 
+/// Write `text` over `path` in place, unsynced (OutputError naming the file on any failure):
+/// for what is drawn again from the results (plots, report.md), where a temporary and its
+/// rename (about 20 µs here, as much as writing the file) buy nothing — an interrupted
+/// write leaves a partial picture that `chord plot` draws again.
+void write_derived_file(const std::filesystem::path& path, std::string_view text);
+
 }  // namespace chord

@@ -104,6 +104,7 @@ class ResultsWriter {
   VtkThinning vtk_thinning_ = VtkThinning::exactly_every(1);
   SeenStep last_seen_;
   long last_written_ = -1;
+  double last_written_time_ = 0.0;
   double last_increment_ = 0.0;     ///< the last load factor increment with a direction
   double largest_increment_ = 0.0;  ///< |Δλ| at most so far (what "no change" is against)
   int vtk_segments_ = 8;

@@ -16,7 +16,7 @@
 /// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
 ///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
 ///   spacing doubling after each kStatesPerSpacing states: the series grows with the
-///   logarithm of the run's length (about 35 files for 100 steps, 60 for 600, 100 for
+///   logarithm of the run's length (about 25 files for 100 steps, 40 for 600, 60 for
 ///   10⁴) and the decision needs no knowledge of the end;
 /// - either way, also the steps where something happened (HistoryRow::notable: an element
 ///   event such as a plastic hinge, a subdivision), the steps after which a static run's load
@@ -30,9 +30,10 @@
 namespace chord {
 
 /// Known length: about this many states.
-inline constexpr long kMaxVtkStates = 30;
-/// Unknown length: states written at each spacing before it doubles.
-inline constexpr long kStatesPerSpacing = 10;
+inline constexpr long kMaxVtkStates = 25;
+/// Unknown length: states written at each spacing before it doubles (about 25 states for
+/// 100 steps, 40 for 600: as many as a run of known length over the usual lengths).
+inline constexpr long kStatesPerSpacing = 6;
 
 /// A time-history stage as planned: from `start` to `end` in `steps` steps.
 struct PlannedStage {
@@ -54,6 +55,10 @@ class VtkThinning {
   /// state, always is). A function of the step and time alone: a resumed run continues the
   /// same series.
   bool due(long step, double time) const;
+  /// due(), unless the last state written (`last_step` at `last_time`, e.g. an element
+  /// event's) is less than a spacing before: that state took this one's place, and the
+  /// series keeps its spacing (thinned series only).
+  bool due_after(long step, double time, long last_step, double last_time) const;
   /// Whether notable steps, load factor turns and segment ends are kept beside due ones.
   bool keeps_notable() const { return thinned_; }
   bool load_turns() const { return load_turns_; }
@@ -61,6 +66,9 @@ class VtkThinning {
   double progress(double time) const;
 
  private:
+  /// The spacing at `step` (unknown length: doubled as the run goes).
+  long spacing(long step) const;
+
   long stride_ = 1;  ///< the fixed spacing, the first of the doubling ones, or in planned steps
   long every_ = 1;   ///< history.csv's rows
   /// The default thinning: notable steps kept; by progress when the length is known, else
