@@ -38,8 +38,8 @@ TEST(VtkOutput, LeeFrameFilesAreWellFormedAndEqualTheHistory) {
   const auto entries = read_pvd(dir + "/steps.pvd");
   // The initial state and the thinned steps (vtk_thinning.hpp), in order of increasing
   // (pseudo-)time: phase 2 (automatic control to a stop condition) has no known length,
-  // so every step to 5, every 2nd to 17, every 4th to 41 (vtk_thinning.hpp) — less the due
-  // steps within a spacing after an event's state; and the steps that must be there.
+  // so every 2nd step to 10, every 4th to 32, every 8th to 80 (vtk_thinning.hpp) — less the
+  // due steps within a spacing after an event's state; and the steps that must be there.
   ASSERT_LT(entries.size(), history.at("step").size() + 1);
   for (std::size_t i = 1; i < entries.size(); ++i)
     EXPECT_GT(entries[i].first, entries[i - 1].first);
@@ -58,7 +58,7 @@ TEST(VtkOutput, LeeFrameFilesAreWellFormedAndEqualTheHistory) {
     if (!last && r > 0 && (lambda[r] - lambda[r - 1]) * (lambda[r + 1] - lambda[r]) < 0) {
       EXPECT_TRUE(steps.count(s + 1)) << "the step after the load factor turned at " << s;
     }
-    if (s < 6) {
+    if (s <= 10 && s % 2 == 0) {
       EXPECT_TRUE(steps.count(s)) << s;
     }
   }

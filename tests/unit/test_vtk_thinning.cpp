@@ -30,12 +30,12 @@ TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
   EXPECT_TRUE(t.keeps_notable());
   // Every 40th and the initial state.
   EXPECT_EQ(states(t, 1000), 26);
-  // Short runs: every step; 30 steps: every 2nd; 60: every 3rd.
-  EXPECT_EQ(states(VtkThinning::thinned(1, 25, true), 25), 26);
+  // Short runs: every 2nd step at most (kMinVtkSpacing); 60 steps: every 3rd.
+  EXPECT_EQ(states(VtkThinning::thinned(1, 25, true), 25), 13);
   EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 16);
   EXPECT_EQ(states(VtkThinning::thinned(1, 60, true), 60), 21);
-  // Step reductions add steps (sub-steps of 1/5) but not states: the steps that complete a
-  // planned step are written, as in the run without them.
+  // Step reductions add steps (sub-steps of 1/5) but not states: the steps that complete
+  // every 2nd planned step are written, as in the run without them.
   const VtkThinning reduced = VtkThinning::thinned(1, 25, true);
   long step = 0, written = 1;
   double time = 0.0;
@@ -52,7 +52,7 @@ TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
     }
   }
   EXPECT_EQ(step, 45);
-  EXPECT_EQ(written, 26);  // 0 and the 25 planned steps
+  EXPECT_EQ(written, 13);  // 0 and every 2nd of the 25 planned steps
   // With history.csv every 3rd step, only its rows: every 42nd of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
@@ -63,19 +63,20 @@ TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
 
 TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
   const VtkThinning t = VtkThinning::thinned(1, 0, true);
-  // Every step for the first 6, then every 2nd to step 18, every 4th to 42, ...
-  for (long s = 0; s < 6; ++s) EXPECT_TRUE(t.due(s, s)) << s;
-  EXPECT_FALSE(t.due(7, 7.0));
-  EXPECT_TRUE(t.due(8, 8.0));
-  EXPECT_TRUE(t.due(16, 16.0));
-  EXPECT_FALSE(t.due(18, 18.0));
-  EXPECT_TRUE(t.due(20, 20.0));
-  EXPECT_FALSE(t.due(22, 22.0));
+  // Every 2nd step for the first 6 states, then every 4th to step 36, every 8th to 84, ...
+  for (long s = 0; s <= 10; s += 2) EXPECT_TRUE(t.due(s, s)) << s;
+  EXPECT_FALSE(t.due(1, 1.0));
+  EXPECT_FALSE(t.due(9, 9.0));
+  EXPECT_TRUE(t.due(12, 12.0));
+  EXPECT_FALSE(t.due(14, 14.0));
+  EXPECT_TRUE(t.due(32, 32.0));
+  EXPECT_FALSE(t.due(36, 36.0));
+  EXPECT_TRUE(t.due(40, 40.0));
   // The series grows with the logarithm of the length: 6 states a doubling.
-  EXPECT_EQ(states(t, 5), 6);
-  EXPECT_NEAR(static_cast<double>(states(t, 100)), 25.0, 3.0);
-  EXPECT_NEAR(static_cast<double>(states(t, 600)), 40.0, 4.0);
-  EXPECT_LT(states(t, 100000), 100);
+  EXPECT_EQ(states(t, 10), 6);
+  EXPECT_EQ(states(t, 100), 19);
+  EXPECT_EQ(states(t, 600), 34);
+  EXPECT_LT(states(t, 100000), 80);
   // Steps are history rows: multiples of output.every.
   const VtkThinning every5 = VtkThinning::thinned(5, 0, true);
   for (long s = 1; s <= 5000; ++s)
@@ -107,11 +108,12 @@ TEST(VtkThinning, AnEventsStateTakesThePlaceOfTheDueOnesLessThanASpacingAfterIt)
   EXPECT_TRUE(known.due_after(9, 9.0, 5, 5.0));
   EXPECT_TRUE(known.due_after(6, 6.0, 3, 3.0));   // the due state before: a spacing apart
   EXPECT_FALSE(known.due_after(7, 7.0, 3, 3.0));  // not due at all
-  // Unknown length: the spacing of the state written (every step up to 5, every 2nd from 6).
+  // Unknown length: the spacing of the state written (every 2nd step up to 10, every 4th
+  // from 12 to 32).
   const VtkThinning unknown = VtkThinning::thinned(1, 0, true);
-  EXPECT_TRUE(unknown.due_after(6, 6.0, 5, 5.0));       // the first of the wider spacing
+  EXPECT_TRUE(unknown.due_after(12, 12.0, 10, 10.0));   // the first of the wider spacing
   EXPECT_FALSE(unknown.due_after(16, 16.0, 15, 15.0));  // an event at 15
-  EXPECT_TRUE(unknown.due_after(18 + 2, 20.0, 15, 15.0));
+  EXPECT_TRUE(unknown.due_after(20, 20.0, 15, 15.0));
   // Exactly every n-th step: nothing takes a place.
   EXPECT_TRUE(VtkThinning::exactly_every(2).due_after(6, 6.0, 5, 5.0));
 }

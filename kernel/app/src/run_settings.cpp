@@ -106,15 +106,16 @@ const ParamSchema& output_schema() {
     s.optional("vtk", ParamType::boolean, "true",
                "ParaView files: steps.pvd (eigen: modes.pvd) in the results folder, one "
                "vtk/*.vtu per written state with displacements and element forces");
-    s.optional_no_default("vtk_every", ParamType::integer,
-                          "write exactly every n-th converged step to the ParaView files (1: "
-                          "every step). Default: 'every', thinned by a multiple of it to "
-                          "about 25 files by the planned steps done when the number of steps "
-                          "is known (step reductions add none), as the run goes when not "
-                          "(the spacing doubles every 6 files); the steps with an element "
-                          "event or a subdivision, after a load factor turn, and the last of "
-                          "each phase are kept, in place of the due ones less than a spacing "
-                          "after them")
+    s.optional_no_default(
+         "vtk_every", ParamType::integer,
+         "write exactly every n-th converged step to the ParaView files (1: "
+         "every step). Default: 'every', thinned by a multiple of it (every "
+         "2nd step at most) to about 25 files by the planned steps done when "
+         "the number of steps is known (step reductions add none), as the run "
+         "goes when not (the spacing doubles every 6 files); the steps with an element "
+         "event or a subdivision, after a load factor turn, and the last of "
+         "each phase are kept, in place of the due ones less than a spacing "
+         "after them")
         .range(1, max_steps);
     s.optional("vtk_segments", ParamType::integer, "8",
                "segments of the polyline drawing each beam along its deflected shape")

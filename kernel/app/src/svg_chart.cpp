@@ -13,16 +13,20 @@ namespace {
 /// has thousands of them, and snprintf costs more than the rest of the chart.
 void coordinate(std::string& out, double v) {
   if (!(std::abs(v) < 1e9)) v = 0.0;  // off any picture (or NaN): never reached by the data
-  long tenths = std::lround(v * 10.0);
-  if (tenths < 0) {
-    out += '-';
-    tenths = -tenths;
-  }
+  const long tenths = std::lround(v * 10.0);
+  // The digits from the last, into one small buffer appended once (a picture has thousands).
+  unsigned long u = static_cast<unsigned long>(tenths < 0 ? -tenths : tenths);
   char text[24];
-  auto [end, ec] = std::to_chars(text, text + sizeof text, tenths / 10);
-  *end++ = '.';
-  *end++ = static_cast<char>('0' + tenths % 10);
-  out.append(text, end);
+  char* p = text + sizeof text;
+  *--p = static_cast<char>('0' + u % 10);
+  *--p = '.';
+  u /= 10;
+  do {
+    *--p = static_cast<char>('0' + u % 10);
+    u /= 10;
+  } while (u != 0);
+  if (tenths < 0) *--p = '-';
+  out.append(p, static_cast<std::size_t>(text + sizeof text - p));
 }
 
 /// A tick's number: as many decimals as the step needs, no "-0"; appended to `out`.

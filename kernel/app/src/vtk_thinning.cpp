@@ -20,13 +20,14 @@ VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns,
   t.thinned_ = true;
   t.load_turns_ = load_turns;
   if (planned > 0) {
-    const long steps_per_state = (planned + kMaxVtkStates - 1) / kMaxVtkStates;
+    const long steps_per_state =
+        std::max(kMinVtkSpacing, (planned + kMaxVtkStates - 1) / kMaxVtkStates);
     t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
     t.by_progress_ = true;
     t.stages_ = std::move(stages);
   } else {
-    t.stride_ = every;
-    t.first_level_end_ = kStatesPerSpacing * every;
+    t.stride_ = std::max(1L, (kMinVtkSpacing + every - 1) / every) * every;
+    t.first_level_end_ = kStatesPerSpacing * t.stride_;
   }
   return t;
 }

@@ -9,14 +9,14 @@
 ///
 /// - a run of known length (every phase or stage gives its steps): by the run's progress,
 ///   the planned steps done (a static run's pseudo-time; a time history's time over its
-///   stages' steps): the step that completes every n-th planned step, n chosen so that
-///   about kMaxVtkStates files are written — the sub-steps of a step reduction are not
-///   counted, so a reduced run writes the states of the planned one; only history.csv's
-///   rows (multiples of `every`);
-/// - a run of unknown length (a phase ending on a stop condition): every `every`-th step
-///   for the first kStatesPerSpacing states, then every 2nd, 4th, 8th... of them, the
-///   spacing doubling after each kStatesPerSpacing states: the series grows with the
-///   logarithm of the run's length (about 25 files for 100 steps, 40 for 600, 60 for
+///   stages' steps): the step that completes every n-th planned step, n ≥ kMinVtkSpacing
+///   chosen so that about kMaxVtkStates files are written — the sub-steps of a step reduction are
+///   not counted, so a reduced run writes the states of the planned one; only history.csv's rows
+///   (multiples of `every`);
+/// - a run of unknown length (a phase ending on a stop condition): every 2nd step (a
+///   multiple of `every`) for the first kStatesPerSpacing states, then every 4th, 8th...,
+///   the spacing doubling after each kStatesPerSpacing states: the series grows with the
+///   logarithm of the run's length (about 20 files for 100 steps, 30 for 600, 50 for
 ///   10⁴) and the decision needs no knowledge of the end;
 /// - either way, also the steps where something happened (HistoryRow::notable: an element
 ///   event such as a plastic hinge, a subdivision), the steps after which a static run's load
@@ -31,8 +31,11 @@ namespace chord {
 
 /// Known length: about this many states.
 inline constexpr long kMaxVtkStates = 25;
-/// Unknown length: states written at each spacing before it doubles (about 25 states for
-/// 100 steps, 40 for 600: as many as a run of known length over the usual lengths).
+/// The closest spacing of a thinned series, in steps: every 2nd step at most (history.csv
+/// and the plots have every step; `vtk_every: 1` writes them all).
+inline constexpr long kMinVtkSpacing = 2;
+/// Unknown length: states written at each spacing before it doubles (about 20 states for
+/// 100 steps, 30 for 600: as many as a run of known length over the usual lengths).
 inline constexpr long kStatesPerSpacing = 6;
 
 /// A time-history stage as planned: from `start` to `end` in `steps` steps.
