@@ -25,7 +25,15 @@ add_custom_command(OUTPUT "${CHORD_ABI_HEADER}"
   COMMENT "ABI tag of the plugin SDK" VERBATIM)
 add_custom_target(chord_abi_tag DEPENDS "${CHORD_ABI_HEADER}")
 
-add_library(chord_sdk SHARED ${CHORD_SDK_SOURCES})
+# Compiled once (an object library) into libchord_sdk.so and into the link-only copy the
+# executable is linked with (below).
+add_library(chord_sdk_objects OBJECT ${CHORD_SDK_SOURCES})
+target_include_directories(chord_sdk_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
+  $<BUILD_INTERFACE:${CHORD_SDK_GENERATED}>)
+target_link_libraries(chord_sdk_objects PUBLIC Eigen3::Eigen PRIVATE chord_warnings)
+add_dependencies(chord_sdk_objects chord_abi_tag)
+add_library(chord_sdk SHARED $<TARGET_OBJECTS:chord_sdk_objects>)
 add_library(chord::sdk ALIAS chord_sdk)
 target_include_directories(chord_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include>
@@ -40,6 +48,24 @@ if(CHORD_SANITIZE)
 endif()
 set_target_properties(chord_sdk PROPERTIES OUTPUT_NAME chord_sdk EXPORT_NAME sdk
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# The executable names the SDK by its path from bin/ ($ORIGIN/../lib/libchord_sdk.so.0 in
+# DT_NEEDED, which the dynamic loader expands and opens): no search of a RUNPATH, whose first
+# use made the loader try 12 glibc-hwcaps and legacy subfolders of lib/ (12 failed openat
+# and 12 failed stat, about 45 us at every start here; issue 23), and none for the system
+# libraries (the executable has no RUNPATH). The plugins' "libchord_sdk.so.0" finds it
+# loaded, by its SONAME. The DT_NEEDED comes from this link-only copy, whose SONAME is that
+# path; the library installed and loaded is libchord_sdk.so.
+add_library(chord_sdk_from_bin SHARED $<TARGET_OBJECTS:chord_sdk_objects>)
+target_include_directories(chord_sdk_from_bin INTERFACE
+  $<TARGET_PROPERTY:chord_sdk,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(chord_sdk_from_bin PUBLIC Eigen3::Eigen PRIVATE chord_shared_linking)
+set_target_properties(chord_sdk_from_bin PROPERTIES NO_SONAME ON
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/link-only")
+# (in a response file: no shell or generator quoting of the $)
+set(CHORD_SDK_FROM_BIN_SONAME "${CMAKE_CURRENT_BINARY_DIR}/link-only/sdk-soname.rsp")
+file(WRITE "${CHORD_SDK_FROM_BIN_SONAME}"
+  "-soname=$ORIGIN/../${CMAKE_INSTALL_LIBDIR}/libchord_sdk.so.${PROJECT_VERSION_MAJOR}\n")
+target_link_options(chord_sdk_from_bin PRIVATE "LINKER:@${CHORD_SDK_FROM_BIN_SONAME}")
 
 # --- numerical core ------------------------------------------------------------------------
 # Compiled once (an object library) into libchord_core.so and into the `chord` executable.
@@ -113,7 +139,7 @@ add_executable(chord app/src/main.cpp $<TARGET_OBJECTS:chord_app_objects>
   $<TARGET_OBJECTS:chord_core_objects>)
 target_include_directories(chord PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/app/include
   ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-target_link_libraries(chord PRIVATE chord_sdk chord_warnings chord_shared_linking Threads::Threads
+target_link_libraries(chord PRIVATE chord_sdk_from_bin chord_warnings chord_shared_linking Threads::Threads
   ${CMAKE_DL_LIBS})
 # The core's objects are compiled with OpenMP; the executable is not linked with libgomp
 # but gets the OpenMP entry points they call from openmp_on_demand.cpp, which opens libgomp
@@ -131,8 +157,28 @@ endif()
 if(MPI_CXX_FOUND)
   target_link_libraries(chord PRIVATE MPI::MPI_CXX)
 endif()
-add_dependencies(chord chord_yaml_parser)
-set_target_properties(chord PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+add_dependencies(chord chord_yaml_parser chord_sdk)
+# The functions a start runs, side by side (issue 23): the executable's objects are compiled
+# with -ffunction-sections and linked by ld.lld in the order of kernel/startup-order.txt
+# (tools/bench/startup_order.py writes it from callgrind runs of Lee's frame), the constants
+# in the code's segment as with -z noseparate-code (--no-rosegment). Lee's frame's one-step
+# run then faults in 12 of the text's 64-KiB windows instead of 23 (docs/performance.md,
+# "Start-up, session 10"). Without ld.lld, or in sanitizer and fuzzing builds, the default
+# linker and layout.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" CHORD_HAVE_LLD)
+option(CHORD_STARTUP_ORDER "Link the chord executable with ld.lld in start-up order" ON)
+if(CHORD_STARTUP_ORDER AND CHORD_HAVE_LLD AND NOT CHORD_SANITIZE AND NOT CHORD_FUZZ
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  set(CHORD_STARTUP_ORDER_FILE "${CMAKE_CURRENT_SOURCE_DIR}/startup-order.txt")
+  foreach(target chord_core_objects chord_app_objects chord)
+    target_compile_options(${target} PRIVATE -ffunction-sections)
+  endforeach()
+  target_link_options(chord PRIVATE -fuse-ld=lld -Wl,--no-rosegment
+    "-Wl,--symbol-ordering-file=${CHORD_STARTUP_ORDER_FILE}" -Wl,--no-warn-symbol-ordering)
+  set_property(TARGET chord APPEND PROPERTY LINK_DEPENDS "${CHORD_STARTUP_ORDER_FILE}")
+endif()
+set_target_properties(chord PROPERTIES INSTALL_RPATH "")  # the SDK by its path (above)
 foreach(lib chord_core chord_app)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
 endforeach()
