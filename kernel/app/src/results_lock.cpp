@@ -40,9 +40,12 @@ ResultsLock::ResultsLock(const std::filesystem::path& directory, bool create) {
                             "': " + std::strerror(err));
   }
   // Who holds it, for the message of a second process (best effort: the lock is the flock).
+  // Written over the last holder's pid, then cut to its length: the file keeps its block (a
+  // truncation to 0 freed it, and on a file system mounted with online discard each freed
+  // block is a discard request the process waits for: about 0.1 ms here; issue 23).
   const std::string me = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd_, 0) == 0) {
-    [[maybe_unused]] const ssize_t written = ::pwrite(fd_, me.data(), me.size(), 0);
+  if (::pwrite(fd_, me.data(), me.size(), 0) == static_cast<ssize_t>(me.size())) {
+    [[maybe_unused]] const int cut = ::ftruncate(fd_, static_cast<off_t>(me.size()));
   }
 }
 
