@@ -12,6 +12,7 @@ from callgrind runs of a Release build (valgrind, mangled names), in this order:
    (tools/bench/startup.py's run, which measures the time to the first iteration);
 2. `chord check configs/lee_frame_5.yaml`;
 3. `chord run configs/lee_frame_5.yaml` with its default outputs;
+4. `chord --help` (its normal exit runs the destructors the runs above skip);
 
 each adding the functions the earlier runs did not reach; the C run-time's `_start` (which
 callgrind calls "(below main)") and `frame_dummy` (run before the static constructors) come
@@ -77,6 +78,7 @@ def main():
             ["run", one_step_run_file(scratch), "--quiet", "--out", os.path.join(scratch, "one")],
             ["check", lee],
             ["run", lee, "--quiet", "--out", os.path.join(scratch, "full")],
+            ["--help"],
         ]
         order = ["_start", "frame_dummy"]
         seen = set(order)
@@ -95,7 +97,7 @@ def main():
         with open(args.out, "w") as f:
             f.write("# The functions of the chord executable its start-up runs, in the order the\n"
                     "# linker lays them out (issue 23). Written by tools/bench/startup_order.py:\n"
-                    "# Lee's frame's one-step run, then `chord check`, then its whole run.\n")
+                    "# Lee's frame's one-step run, then `chord check`, its whole run, `chord --help`.\n")
             f.write("\n".join(order) + "\n")
         print(f"{args.out}: {len(order)} functions")
     finally:
