@@ -14,7 +14,7 @@ from callgrind runs of a Release build (valgrind, mangled names), in this order:
 3. `chord run configs/lee_frame_5.yaml` with its default outputs;
 4. `chord --help` (its normal exit runs the destructors the runs above skip);
 
-each adding the functions the earlier runs did not reach; the C run-time's `_start` (which
+each adding the functions the earlier runs did not reach (sorted by name within each run); the C run-time's `_start` (which
 callgrind calls "(below main)") and `frame_dummy` (run before the static constructors) come
 first. A name the code no longer has is
 skipped by the linker, so a stale list costs locality, never a build; run this again after
@@ -90,10 +90,11 @@ def main():
                             f"--callgrind-out-file={out}", chord] + run,
                            check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            env=dict(env, CHORD_TRACE_STARTUP="1") if i == 0 else env)
-            for name in executed_functions(out, chord):
-                if name not in seen:
-                    seen.add(name)
-                    order.append(name)
+            # Sorted within each run's group (callgrind's order is no execution order, and
+            # a sorted list changes only where the code does).
+            new = sorted(set(executed_functions(out, chord)) - seen)
+            seen.update(new)
+            order += new
         with open(args.out, "w") as f:
             f.write("# The functions of the chord executable its start-up runs, in the order the\n"
                     "# linker lays them out (issue 23). Written by tools/bench/startup_order.py:\n"
