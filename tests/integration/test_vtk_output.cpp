@@ -120,12 +120,12 @@ TEST(VtkOutput, VtkReaderReadsTheFilesBackEqualToTheHistory) {
 TEST(VtkOutput, DynamicFilesCarryVelocitiesAndAccelerations) {
   const std::string dir =
       run_config(source_path("configs/dynamic/cantilever_tip_mass.yaml"), "vtk_dynamic");
-  // 1000 steps of known length: without vtk_every every 40th step is written (about 25
+  // 1000 steps of known length: without vtk_every every 50th step is written (about 20
   // files), plus the initial state; the last step is one of them. node2.uy and
   // velocity.node2.uy are tracked: both compared in each written state.
   EXPECT_EQ(read_history(dir).at("step").size(), 1000u);
-  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 26u);
-  EXPECT_EQ(compare_with_history(dir, 2), 2 * 25);
+  EXPECT_EQ(read_pvd(dir + "/steps.pvd").size(), 21u);
+  EXPECT_EQ(compare_with_history(dir, 2), 2 * 20);
   const VtuFile f = read_vtu(read_pvd(dir + "/steps.pvd").back().second);
   EXPECT_TRUE(f.point_data.count("velocity"));
   EXPECT_TRUE(f.point_data.count("acceleration"));

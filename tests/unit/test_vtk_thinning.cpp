@@ -25,11 +25,11 @@ TEST(VtkThinning, ExactlyEveryIsAFixedStrideWithoutExtras) {
   EXPECT_EQ(states(VtkThinning::exactly_every(1), 87), 88);
 }
 
-TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
+TEST(VtkThinning, KnownLengthWritesAboutTwentyStatesOnHistoryRows) {
   const VtkThinning t = VtkThinning::thinned(1, 1000, false);
   EXPECT_TRUE(t.keeps_notable());
-  // Every 40th and the initial state.
-  EXPECT_EQ(states(t, 1000), 26);
+  // Every 50th and the initial state.
+  EXPECT_EQ(states(t, 1000), 21);
   // Short runs: every 2nd step at most (kMinVtkSpacing); 60 steps: every 3rd.
   EXPECT_EQ(states(VtkThinning::thinned(1, 25, true), 25), 13);
   EXPECT_EQ(states(VtkThinning::thinned(1, 30, true), 30), 16);
@@ -53,11 +53,11 @@ TEST(VtkThinning, KnownLengthWritesAboutTwentyFiveStatesOnHistoryRows) {
   }
   EXPECT_EQ(step, 45);
   EXPECT_EQ(written, 13);  // 0 and every 2nd of the 25 planned steps
-  // With history.csv every 3rd step, only its rows: every 42nd of 1000 (a multiple of 3).
+  // With history.csv every 3rd step, only its rows: every 51st of 1000 (a multiple of 3).
   const VtkThinning every3 = VtkThinning::thinned(3, 1000, false);
   for (long s = 1; s <= 1000; ++s)
     if (every3.due(s, s)) {
-      EXPECT_EQ(s % 42, 0) << s;
+      EXPECT_EQ(s % 51, 0) << s;
     }
 }
 
@@ -86,7 +86,7 @@ TEST(VtkThinning, UnknownLengthDoublesTheSpacingAsTheRunGoes) {
 }
 
 TEST(VtkThinning, ATimeHistoryIsThinnedByItsStagesSteps) {
-  // Stages 0–1 s in 100 steps and 1–3 s in 50: 150 planned steps, every 6th.
+  // Stages 0–1 s in 100 steps and 1–3 s in 50: 150 planned steps, every 8th.
   const VtkThinning t = VtkThinning::thinned(1, 150, false, {{0.0, 1.0, 100}, {1.0, 3.0, 50}});
   EXPECT_DOUBLE_EQ(t.progress(0.5), 50.0);
   EXPECT_DOUBLE_EQ(t.progress(2.0), 125.0);
@@ -95,9 +95,9 @@ TEST(VtkThinning, ATimeHistoryIsThinnedByItsStagesSteps) {
   for (int k = 0; k < 100; ++k) written += t.due(++step, time += 0.01) ? 1 : 0;
   time = 1.0;  // the stage's end, exactly
   for (int k = 0; k < 50; ++k) written += t.due(++step, time += 0.04) ? 1 : 0;
-  EXPECT_EQ(written, 26);  // 0, then every 6th planned step: 16 in stage 1, 9 in stage 2
-  EXPECT_TRUE(t.due(102, 1.08));
-  EXPECT_FALSE(t.due(105, 1.2));
+  EXPECT_EQ(written, 19);  // 0, then every 8th planned step: 12 in stage 1, 6 in stage 2
+  EXPECT_TRUE(t.due(104, 1.16));
+  EXPECT_FALSE(t.due(102, 1.08));
 }
 
 TEST(VtkThinning, AnEventsStateTakesThePlaceOfTheDueOnesLessThanASpacingAfterIt) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <chord/app/decimal_fast_path.hpp>
 #include <chord/app/file_text.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/app/plot_thinning.hpp>
@@ -349,7 +350,9 @@ void csv_numbers(std::string_view line, std::vector<double>& out,
     const char* comma = std::find(at, end, ',');
     double v = std::nan("");
     const bool read = !wanted || (out.size() < wanted->size() && (*wanted)[out.size()]);
-    if (read && comma > at && std::from_chars(at, comma, v).ec != std::errc()) v = std::nan("");
+    if (read && comma > at && !decimal_fast_path(at, comma, v) &&
+        std::from_chars(at, comma, v).ec != std::errc())
+      v = std::nan("");
     out.push_back(v);
     if (comma == end) break;
     at = comma + 1;

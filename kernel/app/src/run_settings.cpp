@@ -110,7 +110,7 @@ const ParamSchema& output_schema() {
          "vtk_every", ParamType::integer,
          "write exactly every n-th converged step to the ParaView files (1: "
          "every step). Default: 'every', thinned by a multiple of it (every "
-         "2nd step at most) to about 25 files by the planned steps done when "
+         "2nd step at most) to about 20 files by the planned steps done when "
          "the number of steps is known (step reductions add none), as the run "
          "goes when not (the spacing doubles every 6 files); the steps with an element "
          "event or a subdivision, after a load factor turn, and the last of "

@@ -201,6 +201,7 @@ void panel(std::string& out, const SvgPanel& p, double x0, double width, double 
   }
   for (const SvgCurve& c : p.curves) {
     std::string d;
+    d.reserve(16 * c.points.size());  // "L1234.5 678.9" a point
     bool pen_down = false;
     for (const auto& q : c.points) {
       if (!std::isfinite(q[0]) || !std::isfinite(q[1])) {

@@ -30,12 +30,12 @@
 namespace chord {
 
 /// Known length: about this many states.
-inline constexpr long kMaxVtkStates = 25;
+inline constexpr long kMaxVtkStates = 20;
 /// The closest spacing of a thinned series, in steps: every 2nd step at most (history.csv
 /// and the plots have every step; `vtk_every: 1` writes them all).
 inline constexpr long kMinVtkSpacing = 2;
 /// Unknown length: states written at each spacing before it doubles (about 20 states for
-/// 100 steps, 30 for 600: as many as a run of known length over the usual lengths).
+/// 100 steps, 35 for 600: about as many as a run of known length over the usual lengths).
 inline constexpr long kStatesPerSpacing = 6;
 
 /// A time-history stage as planned: from `start` to `end` in `steps` steps.
