@@ -2,16 +2,15 @@
 #include <bit>
 #include <cerrno>
 #include <charconv>
+#include <chord/app/file_text.hpp>
 #include <chord/app/output_file.hpp>
 #include <chord/app/vtk_output.hpp>
 #include <chord/app/xml_text.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -186,10 +185,7 @@ void VtkSeries::restore(const std::string& text, int files) {
 
 std::string VtkSeries::collection_text() const {
   if (!collection_file_.is_open()) return {};
-  std::ifstream in(collection_, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return file_text(collection_).value_or("");
 }
 
 void VtkSeries::build_mesh(const Model& model) {
@@ -236,13 +232,10 @@ void VtkSeries::build_mesh(const Model& model) {
     a.element_id.push_back(elements[e].id);
   }
   a.built_mesh = a.mesh;
-  a.mesh_built = true;
 }
 
-void VtkSeries::write_state_arrays(const Model& model, const DrawnState& state,
+void VtkSeries::write_state_arrays(const Model& model, const Vector& U, const DrawnState& state,
                                    std::size_t points) {
-  static const Vector empty;
-  const Vector& U = state.displacements ? *state.displacements : empty;
   Arrays& a = arrays_;
   const bool v = state.velocities != nullptr, acc = state.accelerations != nullptr;
   a.displacement.resize(3 * points);
@@ -321,9 +314,10 @@ void VtkSeries::write(const Model& model, long index, double time_value,
     mesh.insert(mesh.end(), nodes.begin(), nodes.end());
     if (!shape.empty()) points += shape.size() - 2;
   }
-  const bool same_mesh = a.mesh_built && mesh == a.built_mesh;
+  // (The mesh has at least the node count: an empty built_mesh is none built yet.)
+  const bool same_mesh = mesh == a.built_mesh;
   if (!same_mesh) build_mesh(model);
-  write_state_arrays(model, state, points);
+  write_state_arrays(model, U, state, points);
 
   // Cell data: every quantity any element reports (NaN where an element does not report
   // it). Elements of a kind report the same names in the same order: a name is looked for
@@ -389,17 +383,16 @@ void VtkSeries::write(const Model& model, long index, double time_value,
 
     AppendedData data(appended_);
     // The rest of the header depends only on the arrays' names and sizes and the element
-    // types: the same from file to file until the mesh changes (subdivision).
-    const bool same_layout = !layout_.text.empty() && layout_.points == points &&
-                             layout_.velocities == (state.velocities != nullptr) &&
-                             layout_.accelerations == (state.accelerations != nullptr) &&
-                             layout_.report_names == report_names &&
-                             layout_.connectivity == a.connectivity.size() &&
-                             layout_.types.size() == n_elements && [&] {
-                               for (std::size_t e = 0; e < n_elements; ++e)
-                                 if (layout_.types[e] != model.elements()[e].type) return false;
-                               return true;
-                             }();
+    // types: the same from file to file until the mesh changes (subdivision; the mesh
+    // arrays' sizes are the last file's when the mesh is).
+    const bool same_layout =
+        !layout_.text.empty() && same_mesh && layout_.velocities == (state.velocities != nullptr) &&
+        layout_.accelerations == (state.accelerations != nullptr) &&
+        layout_.report_names == report_names && layout_.types.size() == n_elements && [&] {
+          for (std::size_t e = 0; e < n_elements; ++e)
+            if (layout_.types[e] != model.elements()[e].type) return false;
+          return true;
+        }();
     // The arrays in the file's order; their elements (offsets) only for a new layout.
     Text os;
     if (!same_layout) os.s.reserve(4096);
@@ -440,11 +433,9 @@ void VtkSeries::write(const Model& model, long index, double time_value,
         " _");
     if (!same_layout) {
       layout_.text = std::move(os.s);
-      layout_.points = points;
       layout_.velocities = state.velocities != nullptr;
       layout_.accelerations = state.accelerations != nullptr;
       layout_.report_names = report_names;
-      layout_.connectivity = a.connectivity.size();
     }
     OutputFile out(std::move(path), OutputFile::Mode::truncate);
     out.write({head, layout_.text, data.bytes(), "\n  </AppendedData>\n</VTKFile>\n"});

@@ -5,6 +5,14 @@
 #include <utility>
 
 namespace chord {
+namespace {
+
+/// `steps` rounded up to a multiple of history.csv's `every`: the states are its rows.
+long on_history_rows(long steps, long every) {
+  return std::max(1L, (steps + every - 1) / every) * every;
+}
+
+}  // namespace
 
 VtkThinning VtkThinning::exactly_every(long stride) {
   VtkThinning t;
@@ -22,11 +30,11 @@ VtkThinning VtkThinning::thinned(long every, long planned, bool load_turns,
   if (planned > 0) {
     const long steps_per_state =
         std::max(kMinVtkSpacing, (planned + kMaxVtkStates - 1) / kMaxVtkStates);
-    t.stride_ = std::max(1L, (steps_per_state + every - 1) / every) * every;
+    t.stride_ = on_history_rows(steps_per_state, every);
     t.by_progress_ = true;
     t.stages_ = std::move(stages);
   } else {
-    t.stride_ = std::max(1L, (kMinVtkSpacing + every - 1) / every) * every;
+    t.stride_ = on_history_rows(kMinVtkSpacing, every);
     t.first_level_end_ = kStatesPerSpacing * t.stride_;
   }
   return t;

@@ -50,8 +50,10 @@ class VtkSeries {
   void write_closing();
   /// The mesh arrays from arrays_.shapes (the points each element draws).
   void build_mesh(const Model& model);
-  /// A state's point arrays (`points` of them) from arrays_.shapes and the state.
-  void write_state_arrays(const Model& model, const DrawnState& state, std::size_t points);
+  /// A state's point arrays (`points` of them) from arrays_.shapes and the state (`U` its
+  /// displacements).
+  void write_state_arrays(const Model& model, const Vector& U, const DrawnState& state,
+                          std::size_t points);
 
   std::filesystem::path folder_;
   std::string name_;
@@ -70,10 +72,9 @@ class VtkSeries {
     std::vector<double> position;
     std::vector<std::int64_t> node_id, element_id, connectivity, offsets;
     std::vector<std::uint8_t> cell_type;
-    /// What they were built from, and this state's: node count, then per element its id,
-    /// shape points, node count and nodes.
+    /// What they were built from (empty: not yet), and this state's: node count, then per
+    /// element its id, shape points, node count and nodes.
     std::vector<std::int64_t> mesh, built_mesh;
-    bool mesh_built = false;
     /// The state's.
     std::vector<double> displacement, rotation, velocity, acceleration;
     std::vector<std::vector<Eigen::Vector3d>> shapes;  ///< per element; empty: not drawn
@@ -83,7 +84,6 @@ class VtkSeries {
   /// The header after the field data, as the last file wrote it, and what it depends on.
   struct Layout {
     std::string text;
-    std::size_t points = 0, connectivity = 0;
     bool velocities = false, accelerations = false;
     std::vector<std::string> report_names, types;
   } layout_;
