@@ -16,10 +16,11 @@ namespace chord {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'H', 'O', 'R', 'D', 'C', 'K', 'P'};
-constexpr std::uint32_t kFormat = 6;  // 2: the increment loop's layout, the ABI tag as text;
+constexpr std::uint32_t kFormat = 7;  // 2: the increment loop's layout, the ABI tag as text;
                                       // 3: the input digests; 4: member-load scales;
                                       // 5: the phases cut short; 6: the refinement
-                                      // journal's critical modes (limit-load goal)
+                                      // journal's critical modes (limit-load goal); 7: the
+                                      // ParaView series' thinning state
 
 /// FNV-1a, 64 bits: catches a truncated or damaged file.
 std::uint64_t checksum(const std::string& bytes) {

@@ -124,6 +124,12 @@ ResultsCheckpoint ResultsWriter::checkpoint() {
   if (vtk_) {
     at.vtk_collection = vtk_->collection_text();
     at.vtk_files = vtk_->files();
+    at.vtk_last_step = last_written_;
+    at.vtk_last_time = last_written_time_;
+    at.seen_load_factor = last_seen_.has_load_factor;
+    at.seen_load_factor_value = last_seen_.load_factor;
+    at.last_increment = last_increment_;
+    at.largest_increment = largest_increment_;
   }
   return at;
 }
@@ -157,7 +163,15 @@ void ResultsWriter::enable_vtk(const VtkThinning& thinning, int segments) {
   vtk_segments_ = segments;
   vtk_ = std::make_unique<VtkSeries>(directory_ / "vtk", "step", directory_ / "steps.pvd", segments,
                                      !resumed_.has_value());
-  if (resumed_) vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
+  if (resumed_) {
+    vtk_->restore(resumed_->vtk_collection, resumed_->vtk_files);
+    last_written_ = resumed_->vtk_last_step;
+    last_written_time_ = resumed_->vtk_last_time;
+    last_seen_.has_load_factor = resumed_->seen_load_factor;
+    last_seen_.load_factor = resumed_->seen_load_factor_value;
+    last_increment_ = resumed_->last_increment;
+    largest_increment_ = resumed_->largest_increment;
+  }
 }
 
 bool ResultsWriter::load_factor_turned(const HistoryRow& row) {

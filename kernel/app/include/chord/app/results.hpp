@@ -29,11 +29,18 @@ struct ResultsCheckpoint {
   std::string vtk_collection;  ///< steps.pvd's text (empty: no ParaView file yet)
   int vtk_files = 0;
   double wall_seconds = 0.0;  ///< of the run so far, resumed parts included
+  /// What the series' thinning remembers (so that a resumed run writes the same states): the
+  /// last state written, and the load factor turn detector's last row and increments.
+  long vtk_last_step = -1;
+  double vtk_last_time = 0.0;
+  bool seen_load_factor = false;
+  double seen_load_factor_value = 0.0, last_increment = 0.0, largest_increment = 0.0;
 
   template <class Archive, class Self>
   static void io(Archive& ar, Self& self) {
     ar(self.history_bytes, self.progress_bytes, self.vtk_collection, self.vtk_files,
-       self.wall_seconds);
+       self.wall_seconds, self.vtk_last_step, self.vtk_last_time, self.seen_load_factor,
+       self.seen_load_factor_value, self.last_increment, self.largest_increment);
   }
 };
 
